@@ -1,0 +1,1 @@
+# The basic agent: world model, abilities, blackboard, and the SWI-Prolog foreign library.
