@@ -3,6 +3,7 @@ BUILD_DIR   ?= build
 BUILD_TYPE  ?= Release
 ASAN_DIR    ?= build-asan
 JOBS        ?= 2
+MAKEFLAGS   += --no-print-directory
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build debug asan test test-prolog test-cpp test-asan demo bench clean

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs every benchmark the project has and writes their tables under docs/bench/.
+#   scripts/bench.sh BUILD_DIR
+set -uo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+export ICP_ROOT=$(pwd) ICP_BUILD_DIR=$(pwd)/$build
+mkdir -p docs/bench
+status=0
+run() {
+  echo "== $1"
+  shift
+  "$@" || { echo "benchmark failed: $*" >&2; status=1; }
+}
+[ -f interpreter/bench/progression.pl ] && run "progression vs regression" swipl interpreter/bench/progression.pl
+[ -x "$build/sim/icp_sim_bench" ] && run "soccer server cycles per second" "$build/sim/icp_sim_bench" --out docs/bench/sim.md
+[ -f agent_cpp/bench/run.sh ] && run "blackboard round trip" bash agent_cpp/bench/run.sh "$build"
+[ -f domain/bench/run.sh ] && run "projection (Figure 10)" bash domain/bench/run.sh "$build"
+echo "tables written under docs/bench/"
+exit $status
