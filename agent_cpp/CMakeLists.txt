@@ -1,1 +1,35 @@
-# The basic agent: world model, abilities, blackboard, and the SWI-Prolog foreign library.
+# The basic agent: a library (blackboard, world model, protocol, abilities),
+# the SWI-Prolog foreign library over the blackboard, and thin executables.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SWIPL REQUIRED IMPORTED_TARGET swipl)
+
+add_library(icp_blackboard_core STATIC
+  src/blackboard/futex.cpp
+  src/blackboard/shm_segment.cpp
+  src/blackboard/robust_mutex.cpp
+  src/blackboard/layout.cpp
+  src/blackboard/header_check.cpp
+  src/blackboard/body_blackboard.cpp
+  src/blackboard/controller_blackboard.cpp
+)
+target_include_directories(icp_blackboard_core PUBLIC include)
+target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt)
+
+# The foreign library: loaded into swipl, which provides the PL_* symbols.
+add_library(icp_blackboard SHARED
+  prolog/icp_blackboard.cpp
+)
+target_include_directories(icp_blackboard PRIVATE ${SWIPL_INCLUDE_DIRS})
+target_link_libraries(icp_blackboard PRIVATE icp_blackboard_core)
+set_target_properties(icp_blackboard PROPERTIES PREFIX "lib" OUTPUT_NAME icp_blackboard)
+
+# A blackboard peer for tests and the round-trip benchmark: answers every
+# command with started/done events and publishes a synthetic world.
+add_executable(icp_bb_echo app/bb_echo.cpp)
+target_link_libraries(icp_bb_echo PRIVATE icp_blackboard_core CLI11::CLI11)
+
+add_executable(icp_blackboard_tests
+  tests/blackboard_test.cpp
+)
+target_link_libraries(icp_blackboard_tests PRIVATE icp_blackboard_core GTest::gtest_main)
+gtest_discover_tests(icp_blackboard_tests)

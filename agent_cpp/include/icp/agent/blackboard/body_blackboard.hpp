@@ -1,0 +1,49 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "icp/agent/blackboard/layout.hpp"
+#include "icp/agent/blackboard/peer_status.hpp"
+#include "icp/agent/blackboard/shm_segment.hpp"
+
+/// The body's side of the blackboard: owns the segment, publishes the world,
+/// consumes commands, produces events, watches the controller.
+namespace icp::agent::bb {
+
+class BodyBlackboard {
+ public:
+  /// Creates segment `name` (mode 0600), or takes over an existing one left
+  /// by a body that died (its generation is then incremented, pending
+  /// commands dropped). Throws BlackboardError: kVersionMismatch if the
+  /// existing segment has another layout, kBusy if a live body holds it.
+  explicit BodyBlackboard(const std::string& name);
+  ~BodyBlackboard();  ///< marks the body exited, releases it, unlinks the name
+  BodyBlackboard(const BodyBlackboard&) = delete;
+  BodyBlackboard& operator=(const BodyBlackboard&) = delete;
+
+  const std::string& name() const { return shm_.name(); }
+  /// This body's generation (1 for a fresh segment, +1 per restart).
+  std::uint32_t generation() const;
+
+  void publish(const WorldSnapshot& world);
+  /// Next command of the current controller (older generations are dropped).
+  std::optional<Command> pop_command();
+  /// Blocks at most `timeout_ns` for a command; true if one is pending.
+  bool wait_command(std::int64_t timeout_ns);
+  /// False when the event queue is full (counted, the controller reports it).
+  bool push_event(const Event& event);
+
+  /// Probes the controller's liveness mutex (non-blocking, ~100 ns).
+  PeerStatus controller() const;
+
+  /// Test hook: the raw segment.
+  Segment& segment() const { return *seg_; }
+
+ private:
+  ShmSegment shm_;
+  Segment* seg_ = nullptr;
+  bool locked_ = false;
+};
+
+}  // namespace icp::agent::bb

@@ -1,0 +1,141 @@
+#pragma once
+
+#include <pthread.h>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include "icp/agent/blackboard/seqlock.hpp"
+#include "icp/agent/blackboard/spsc_queue.hpp"
+
+/// The blackboard segment: one POSIX shared-memory object per player,
+/// created by the basic agent (the body) and opened by the Prolog controller.
+/// Every struct here is standard-layout and trivially copyable except the
+/// atomics and mutexes, which both sides initialise only through the body.
+namespace icp::agent::bb {
+
+/// "ICPBBRD1" read as a little-endian 64-bit integer.
+inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
+/// Bumped whenever any struct of this file changes.
+inline constexpr std::uint32_t kLayoutVersion = 1;
+
+inline constexpr std::uint32_t kMaxPlayers = 22;
+inline constexpr std::uint32_t kCommandCapacity = 64;   ///< power of two
+inline constexpr std::uint32_t kEventCapacity = 256;    ///< power of two
+inline constexpr std::size_t kNameLen = 32;             ///< ability / play mode names
+inline constexpr std::size_t kReasonLen = 64;           ///< failure reasons
+inline constexpr std::size_t kAtomLen = 24;             ///< atom parameters
+inline constexpr std::uint32_t kMaxParams = 6;
+
+/// One player in the world snapshot. Positions in metres and velocities in
+/// metres per cycle, in the own team's frame (own goal at x = -52.5);
+/// directions in degrees in that frame.
+struct PlayerSlot {
+  double x = 0, y = 0, vx = 0, vy = 0;
+  double body = 0, neck = 0;
+  double stamina = 0, effort = 1;
+  std::int32_t unum = 0;
+  std::int32_t own_team = 0;  ///< 1 teammate (or self), 0 opponent
+  std::int32_t goalie = 0;
+  std::int32_t kickable = 0;  ///< the ball is within this player's kickable distance
+  std::int32_t ball_owner = 0;
+  std::int32_t kicked = 0;    ///< kicked the ball in the last cycle
+};
+
+/// The world model as the body published it for one server cycle.
+struct WorldSnapshot {
+  std::int64_t cycle = -1;           ///< -1 until the first full state
+  std::int32_t side = 0;             ///< 1 left, -1 right, 0 unknown
+  std::int32_t unum = 0;             ///< own uniform number
+  std::int32_t score_own = 0, score_opp = 0;
+  char playmode[kNameLen] = {};      ///< rcssserver name, `_l`/`_r` made `_own`/`_opp`
+  double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
+  std::int32_t ball_valid = 0;
+  std::int32_t num_players = 0;
+  std::int32_t self_index = -1;      ///< index of self in players, -1 if not seen
+  std::int32_t last_kicker = 0;      ///< unum > 0 teammate, -unum opponent, 0 none
+  PlayerSlot players[kMaxPlayers] = {};
+};
+
+/// A typed ability parameter.
+struct Param {
+  enum Kind : std::int32_t { kNone = 0, kInt = 1, kFloat = 2, kPoint = 3, kAtom = 4 };
+  std::int32_t kind = kNone;
+  std::int32_t pad = 0;
+  double x = 0;  ///< the number, or the point's x
+  double y = 0;  ///< the point's y
+  char atom[kAtomLen] = {};
+};
+
+/// Prolog -> body: start an ability. A new command preempts the running one.
+struct Command {
+  std::uint64_t id = 0;
+  std::uint32_t controller_generation = 0;  ///< commands of an older controller are dropped
+  std::uint32_t num_params = 0;
+  char ability[kNameLen] = {};
+  Param params[kMaxParams] = {};
+};
+
+/// Body -> Prolog.
+struct Event {
+  enum Kind : std::uint32_t {
+    kNone = 0,
+    kStarted = 1,       ///< ability `id` started
+    kDone = 2,          ///< ability `id` ended successfully
+    kFailed = 3,        ///< ability `id` failed with `reason`
+    kPlaymode = 4,      ///< play mode changed to `text`
+    kPassReceived = 5,  ///< teammate `player` controls a ball passed by a teammate
+    kBallKicked = 6,    ///< `player` kicked the ball
+    kCycle = 7,         ///< the world snapshot of `cycle` was published
+  };
+  std::uint64_t id = 0;
+  std::int64_t cycle = 0;
+  std::uint32_t kind = kNone;
+  std::int32_t player = 0;  ///< unum > 0 teammate, -unum opponent
+  char text[kNameLen] = {};
+  char reason[kReasonLen] = {};
+};
+
+/// Fixed fields at offset 0 of every segment, checked by the opener.
+struct Header {
+  std::uint64_t magic = 0;  ///< written last by the creator
+  std::uint32_t layout_version = 0;
+  std::uint32_t header_size = 0;
+  std::uint64_t segment_size = 0;
+  std::uint32_t world_size = 0;
+  std::uint32_t command_size = 0;
+  std::uint32_t event_size = 0;
+  std::uint32_t command_capacity = 0;
+  std::uint32_t event_capacity = 0;
+  std::uint32_t pad = 0;
+};
+
+/// Body state as seen in the liveness block.
+enum class BodyState : std::uint32_t { kStarting = 0, kRunning = 1, kExited = 2 };
+
+/// Liveness: each side holds its robust, process-shared mutex while it is
+/// attached, so the kernel hands the other side EOWNERDEAD when it dies.
+struct Liveness {
+  pthread_mutex_t body_mutex;
+  pthread_mutex_t controller_mutex;
+  std::atomic<std::uint32_t> body_generation;        ///< +1 at every body (re)start
+  std::atomic<std::uint32_t> controller_generation;  ///< +1 at every controller open
+  std::atomic<std::int32_t> body_pid;
+  std::atomic<std::int32_t> controller_pid;
+  std::atomic<std::uint32_t> body_state;
+  std::atomic<std::uint32_t> pad;
+};
+
+struct alignas(64) Segment {
+  Header header;
+  alignas(64) Liveness live;
+  alignas(64) Seqlock<WorldSnapshot> world;
+  alignas(64) SpscQueue<Command, kCommandCapacity> commands;
+  alignas(64) SpscQueue<Event, kEventCapacity> events;
+};
+
+/// The header a body of this build writes.
+Header expected_header();
+
+}  // namespace icp::agent::bb

@@ -1,0 +1,107 @@
+#include "icp/agent/blackboard/body_blackboard.hpp"
+
+#include <unistd.h>
+
+#include <new>
+
+#include "icp/agent/blackboard/controller_blackboard.hpp"
+#include "icp/agent/blackboard/error.hpp"
+#include "robust_mutex.hpp"
+
+namespace icp::agent::bb {
+namespace {
+
+std::uint64_t load_magic(const Header& h) {
+  return __atomic_load_n(&h.magic, __ATOMIC_ACQUIRE);
+}
+
+}  // namespace
+
+BodyBlackboard::BodyBlackboard(const std::string& name) {
+  bool existed = false;
+  shm_ = ShmSegment::create(name, sizeof(Segment), existed);
+  if (!existed) {
+    seg_ = new (shm_.data()) Segment();
+    detail::init_robust(seg_->live.body_mutex);
+    detail::init_robust(seg_->live.controller_mutex);
+    detail::lock_for(seg_->live.body_mutex, 0);
+    locked_ = true;
+    seg_->live.body_generation.store(1);
+    seg_->live.controller_generation.store(0);
+    seg_->live.controller_pid.store(0);
+    seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
+    seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
+    Header h = expected_header();
+    h.magic = 0;
+    seg_->header = h;
+    __atomic_store_n(&seg_->header.magic, kMagic, __ATOMIC_RELEASE);
+    return;
+  }
+  // Someone left a segment of that name: take it over if it is ours and its body is gone.
+  shm_ = ShmSegment::open(name);
+  if (shm_.size() < sizeof(Header))
+    throw BlackboardError(ErrorKind::kNotABlackboard,
+                          "'" + name + "' exists but is too small to be a blackboard");
+  Header found = *static_cast<const Header*>(shm_.data());
+  found.magic = load_magic(*static_cast<const Header*>(shm_.data()));
+  ControllerBlackboard::check_header(found, name, "an earlier body", "this body");
+  seg_ = std::launder(static_cast<Segment*>(shm_.data()));
+  switch (detail::lock_for(seg_->live.body_mutex, 500)) {
+    case detail::LockResult::kTimeout: {
+      const auto pid = seg_->live.body_pid.load();
+      seg_ = nullptr;
+      throw BlackboardError(ErrorKind::kBusy, "blackboard '" + name +
+                                                  "' is in use by a running body (pid " +
+                                                  std::to_string(pid) + ")");
+    }
+    case detail::LockResult::kLocked:
+    case detail::LockResult::kPreviousOwnerDied:
+      break;
+  }
+  locked_ = true;
+  seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
+  seg_->commands.clear();
+  seg_->live.body_generation.fetch_add(1);
+  seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
+}
+
+BodyBlackboard::~BodyBlackboard() {
+  if (seg_ == nullptr) return;
+  seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kExited));
+  if (locked_) pthread_mutex_unlock(&seg_->live.body_mutex);
+  // Wake a controller blocked on events so that it notices at once.
+  seg_->events.wake_consumer();
+  shm_.unlink();
+}
+
+std::uint32_t BodyBlackboard::generation() const { return seg_->live.body_generation.load(); }
+
+void BodyBlackboard::publish(const WorldSnapshot& world) { seg_->world.write(world); }
+
+std::optional<Command> BodyBlackboard::pop_command() {
+  while (auto c = seg_->commands.pop()) {
+    if (c->controller_generation == seg_->live.controller_generation.load()) return c;
+  }
+  return std::nullopt;
+}
+
+bool BodyBlackboard::wait_command(std::int64_t timeout_ns) { return seg_->commands.wait(timeout_ns); }
+
+bool BodyBlackboard::push_event(const Event& event) { return seg_->events.push(event); }
+
+PeerStatus BodyBlackboard::controller() const {
+  PeerStatus s;
+  s.generation = seg_->live.controller_generation.load();
+  s.pid = seg_->live.controller_pid.load();
+  switch (detail::probe(seg_->live.controller_mutex)) {
+    case detail::ProbeResult::kHeld: s.state = PeerState::kAttached; break;
+    case detail::ProbeResult::kOwnerDied: s.state = PeerState::kDied; break;
+    case detail::ProbeResult::kFree:
+      // A controller that detaches cleanly clears its pid first.
+      s.state = s.pid != 0 ? PeerState::kDied : PeerState::kAbsent;
+      break;
+  }
+  return s;
+}
+
+}  // namespace icp::agent::bb

@@ -1,0 +1,79 @@
+#include "icp/agent/blackboard/controller_blackboard.hpp"
+
+#include <unistd.h>
+
+#include <new>
+
+#include "icp/agent/blackboard/error.hpp"
+#include "robust_mutex.hpp"
+
+namespace icp::agent::bb {
+
+ControllerBlackboard::ControllerBlackboard(const std::string& name) {
+  shm_ = ShmSegment::open(name);
+  if (shm_.size() < sizeof(Header))
+    throw BlackboardError(ErrorKind::kNotABlackboard,
+                          "'" + name + "' is too small to be an ICPGolog blackboard");
+  const auto* raw = static_cast<const Header*>(shm_.data());
+  Header found = *raw;
+  found.magic = __atomic_load_n(&raw->magic, __ATOMIC_ACQUIRE);
+  if (found.magic == 0)
+    throw BlackboardError(ErrorKind::kNotReady,
+                          "blackboard '" + name + "' is still being initialised by its body");
+  check_header(found, name, "the body (basic agent)", "this controller (foreign library)");
+  if (shm_.size() < sizeof(Segment))
+    throw BlackboardError(ErrorKind::kNotABlackboard, "blackboard '" + name + "' is truncated");
+  seg_ = std::launder(static_cast<Segment*>(shm_.data()));
+  switch (detail::lock_for(seg_->live.controller_mutex, 300)) {
+    case detail::LockResult::kTimeout: {
+      const auto pid = seg_->live.controller_pid.load();
+      seg_ = nullptr;
+      throw BlackboardError(ErrorKind::kBusy, "blackboard '" + name +
+                                                  "' already has a controller (pid " +
+                                                  std::to_string(pid) + ")");
+    }
+    case detail::LockResult::kLocked:
+    case detail::LockResult::kPreviousOwnerDied:
+      break;
+  }
+  seg_->events.clear();
+  generation_ = seg_->live.controller_generation.fetch_add(1) + 1;
+  seg_->live.controller_pid.store(static_cast<std::int32_t>(getpid()));
+}
+
+ControllerBlackboard::~ControllerBlackboard() {
+  if (seg_ == nullptr) return;
+  seg_->live.controller_pid.store(0);
+  pthread_mutex_unlock(&seg_->live.controller_mutex);
+}
+
+WorldSnapshot ControllerBlackboard::world() const { return seg_->world.read(); }
+
+bool ControllerBlackboard::send(Command command) {
+  command.controller_generation = generation_;
+  return seg_->commands.push(command);
+}
+
+std::optional<Event> ControllerBlackboard::pop_event() { return seg_->events.pop(); }
+
+bool ControllerBlackboard::wait_event(std::int64_t timeout_ns) { return seg_->events.wait(timeout_ns); }
+
+std::uint32_t ControllerBlackboard::event_overflows() const { return seg_->events.overflows(); }
+
+PeerStatus ControllerBlackboard::body() const {
+  PeerStatus s;
+  s.generation = seg_->live.body_generation.load();
+  s.pid = seg_->live.body_pid.load();
+  switch (detail::probe(seg_->live.body_mutex)) {
+    case detail::ProbeResult::kHeld: s.state = PeerState::kAttached; break;
+    case detail::ProbeResult::kOwnerDied: s.state = PeerState::kDied; break;
+    case detail::ProbeResult::kFree:
+      s.state = seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited)
+                    ? PeerState::kAbsent
+                    : PeerState::kDied;
+      break;
+  }
+  return s;
+}
+
+}  // namespace icp::agent::bb

@@ -1,0 +1,374 @@
+// The blackboard across processes: header refusal, seqlock, both queues,
+// liveness after SIGKILL of either side, restart detection.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "icp/agent/blackboard/body_blackboard.hpp"
+#include "icp/agent/blackboard/controller_blackboard.hpp"
+#include "icp/agent/blackboard/error.hpp"
+
+using namespace icp::agent::bb;
+
+namespace {
+
+std::string unique_name(const char* what) {
+  static int n = 0;
+  return "/icp_bb_test_" + std::to_string(getpid()) + "_" + what + "_" + std::to_string(n++);
+}
+
+/// A pipe to tell the parent that the child reached a point.
+struct Signal {
+  int fds[2];
+  Signal() { EXPECT_EQ(pipe(fds), 0); }
+  ~Signal() { close(fds[0]); close(fds[1]); }
+  void post() { char c = 1; (void)!write(fds[1], &c, 1); }
+  void await() { char c; (void)!read(fds[0], &c, 1); }
+};
+
+int wait_child(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+Event numbered_event(std::uint64_t i) {
+  Event e;
+  e.kind = Event::kDone;
+  e.id = i;
+  e.cycle = static_cast<std::int64_t>(i * 3);
+  std::snprintf(e.text, sizeof e.text, "a%llu", static_cast<unsigned long long>(i));
+  return e;
+}
+
+}  // namespace
+
+TEST(BlackboardHeader, FreshSegmentIsOwnerOnly) {
+  const auto name = unique_name("perm");
+  BodyBlackboard body(name);
+  struct stat st {};
+  ASSERT_EQ(stat(("/dev/shm" + name).c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  EXPECT_EQ(body.generation(), 1u);
+}
+
+TEST(BlackboardHeader, ControllerRefusesOtherLayoutVersion) {
+  const auto name = unique_name("ver");
+  BodyBlackboard body(name);
+  body.segment().header.layout_version = kLayoutVersion + 98;
+  try {
+    ControllerBlackboard c(name);
+    FAIL() << "opened a blackboard of another layout version";
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("layout version " + std::to_string(kLayoutVersion + 98) + " (written by the body"),
+              std::string::npos) << msg;
+    EXPECT_NE(msg.find("controller (foreign library) speaks layout version " +
+                       std::to_string(kLayoutVersion)),
+              std::string::npos) << msg;
+  }
+}
+
+TEST(BlackboardHeader, ControllerRefusesOtherSizes) {
+  const auto name = unique_name("size");
+  BodyBlackboard body(name);
+  body.segment().header.event_size += 8;
+  try {
+    ControllerBlackboard c(name);
+    FAIL() << "opened a blackboard with another event size";
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
+    EXPECT_NE(std::string(e.what()).find("the event size is " + std::to_string(sizeof(Event) + 8)),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(BlackboardHeader, ControllerRefusesForeignSegmentAndMissingOne) {
+  const auto name = unique_name("foreign");
+  const int fd = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(ftruncate(fd, sizeof(Segment)), 0);
+  void* p = mmap(nullptr, sizeof(Segment), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  std::memset(p, 0x5a, 64);
+  munmap(p, sizeof(Segment));
+  close(fd);
+  try {
+    ControllerBlackboard c(name);
+    FAIL();
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kNotABlackboard);
+  }
+  // A body does not clobber it either.
+  EXPECT_THROW(BodyBlackboard b(name), BlackboardError);
+  shm_unlink(name.c_str());
+  try {
+    ControllerBlackboard c(name);
+    FAIL();
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kNotFound);
+  }
+}
+
+TEST(BlackboardHeader, RestartingBodyRefusesOtherLayout) {
+  const auto name = unique_name("bodyver");
+  Signal ready;
+  const pid_t child = fork();
+  if (child == 0) {
+    BodyBlackboard body(name);
+    body.segment().header.layout_version = kLayoutVersion + 1;
+    ready.post();
+    pause();
+    _exit(0);
+  }
+  ready.await();
+  kill(child, SIGKILL);
+  wait_child(child);
+  try {
+    BodyBlackboard b(name);
+    FAIL();
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
+    EXPECT_NE(std::string(e.what()).find("written by an earlier body), but this body speaks"),
+              std::string::npos) << e.what();
+  }
+  shm_unlink(name.c_str());
+}
+
+TEST(BlackboardWorld, NoTornReadsUnderAWriterInAnotherProcess) {
+  const auto name = unique_name("torn");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  constexpr int kWrites = 200000;
+  const pid_t child = fork();
+  if (child == 0) {
+    // Every field of snapshot k is a function of k.
+    WorldSnapshot w;
+    for (int k = 1; k <= kWrites; ++k) {
+      w.cycle = k;
+      w.ball_x = k;
+      w.ball_vy = -k;
+      w.score_own = k;
+      for (auto& p : w.players) {
+        p.x = k;
+        p.unum = k;
+        p.stamina = 2.0 * k;
+      }
+      body.publish(w);
+    }
+    _exit(0);
+  }
+  std::int64_t last = 0;
+  int distinct = 0;
+  long reads = 0;
+  bool torn = false;
+  while (last < kWrites) {
+    const WorldSnapshot w = ctl.world();
+    ++reads;
+    const auto k = w.cycle;
+    if (k <= 0) continue;
+    bool ok = w.ball_x == k && w.ball_vy == -k && w.score_own == k;
+    for (const auto& p : w.players) ok = ok && p.x == k && p.unum == k && p.stamina == 2.0 * k;
+    if (!ok) torn = true;
+    EXPECT_GE(k, last);
+    if (k != last) ++distinct;
+    last = k;
+    if (torn) break;
+  }
+  EXPECT_FALSE(torn);
+  EXPECT_EQ(WEXITSTATUS(wait_child(child)), 0);
+  EXPECT_GT(distinct, 1);
+  EXPECT_GT(reads, distinct / 2);
+}
+
+TEST(BlackboardQueues, EventsCrossProcessesInOrderNoneLost) {
+  const auto name = unique_name("events");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  constexpr std::uint64_t kN = 20000;
+  const pid_t child = fork();
+  if (child == 0) {
+    for (std::uint64_t i = 1; i <= kN; ++i)
+      while (!body.push_event(numbered_event(i))) usleep(50);
+    _exit(0);
+  }
+  std::uint64_t next = 1;
+  while (next <= kN) {
+    if (!ctl.wait_event(50'000'000)) continue;
+    while (auto e = ctl.pop_event()) {
+      ASSERT_EQ(e->id, next);
+      ASSERT_EQ(e->cycle, static_cast<std::int64_t>(next * 3));
+      char want[32];
+      std::snprintf(want, sizeof want, "a%llu", static_cast<unsigned long long>(next));
+      ASSERT_STREQ(e->text, want);
+      ++next;
+    }
+  }
+  EXPECT_EQ(wait_child(child), 0);
+  EXPECT_FALSE(ctl.pop_event().has_value());
+}
+
+TEST(BlackboardQueues, CommandsCrossProcessesInOrderAndAreEchoed) {
+  const auto name = unique_name("cmds");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  constexpr std::uint64_t kN = 5000;
+  const pid_t child = fork();
+  if (child == 0) {
+    std::uint64_t expect = 1;
+    while (expect <= kN) {
+      body.wait_command(20'000'000);
+      while (auto c = body.pop_command()) {
+        if (c->id != expect || c->params[0].x != static_cast<double>(expect)) _exit(3);
+        Event e;
+        e.kind = Event::kDone;
+        e.id = c->id;
+        while (!body.push_event(e)) usleep(10);
+        ++expect;
+      }
+    }
+    _exit(0);
+  }
+  std::uint64_t sent = 0, received = 0;
+  while (received < kN) {
+    while (sent < kN) {
+      Command c;
+      c.id = sent + 1;
+      c.num_params = 1;
+      c.params[0].kind = Param::kFloat;
+      c.params[0].x = static_cast<double>(sent + 1);
+      std::strcpy(c.ability, "dash");
+      if (!ctl.send(c)) break;
+      ++sent;
+    }
+    ctl.wait_event(20'000'000);
+    while (auto e = ctl.pop_event()) {
+      ASSERT_EQ(e->id, received + 1);
+      ++received;
+    }
+  }
+  EXPECT_EQ(WEXITSTATUS(wait_child(child)), 0);
+}
+
+TEST(BlackboardQueues, OverflowIsRefusedAndCounted) {
+  const auto name = unique_name("overflow");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  const std::uint32_t n = kEventCapacity + 44;
+  std::uint32_t accepted = 0;
+  for (std::uint32_t i = 1; i <= n; ++i) accepted += body.push_event(numbered_event(i)) ? 1 : 0;
+  EXPECT_EQ(accepted, kEventCapacity);
+  EXPECT_EQ(ctl.event_overflows(), 44u);
+  std::uint64_t next = 1;
+  while (auto e = ctl.pop_event()) EXPECT_EQ(e->id, next++);
+  EXPECT_EQ(next, kEventCapacity + 1u);
+
+  Command c;
+  std::uint32_t sent = 0;
+  for (std::uint32_t i = 0; i < kCommandCapacity + 5; ++i) sent += ctl.send(c) ? 1 : 0;
+  EXPECT_EQ(sent, kCommandCapacity);
+}
+
+TEST(BlackboardQueues, WaitTimesOutWithoutEvents) {
+  const auto name = unique_name("timeout");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  EXPECT_FALSE(ctl.wait_event(5'000'000));
+  body.push_event(numbered_event(7));
+  EXPECT_TRUE(ctl.wait_event(5'000'000));
+}
+
+TEST(BlackboardLiveness, ControllerSeesBodyKilled) {
+  const auto name = unique_name("bodykill");
+  Signal ready;
+  const pid_t child = fork();
+  if (child == 0) {
+    BodyBlackboard body(name);
+    ready.post();
+    pause();
+    _exit(0);
+  }
+  ready.await();
+  ControllerBlackboard ctl(name);
+  EXPECT_EQ(ctl.body().state, PeerState::kAttached);
+  EXPECT_EQ(ctl.body().generation, 1u);
+  kill(child, SIGKILL);
+  wait_child(child);
+  // The first probe after the death sees it, and every later one too.
+  EXPECT_EQ(ctl.body().state, PeerState::kDied);
+  EXPECT_EQ(ctl.body().state, PeerState::kDied);
+
+  // A restarted body takes over the segment with the next generation.
+  Signal again;
+  const pid_t child2 = fork();
+  if (child2 == 0) {
+    BodyBlackboard body(name);
+    again.post();
+    pause();
+    _exit(0);
+  }
+  again.await();
+  const PeerStatus s = ctl.body();
+  EXPECT_EQ(s.state, PeerState::kAttached);
+  EXPECT_EQ(s.generation, 2u);
+  EXPECT_EQ(s.pid, child2);
+  kill(child2, SIGTERM);
+  wait_child(child2);
+  shm_unlink(name.c_str());
+}
+
+TEST(BlackboardLiveness, ControllerSeesBodyExitCleanly) {
+  const auto name = unique_name("bodyexit");
+  auto body = std::make_unique<BodyBlackboard>(name);
+  ControllerBlackboard ctl(name);
+  body.reset();
+  EXPECT_EQ(ctl.body().state, PeerState::kAbsent);
+}
+
+TEST(BlackboardLiveness, BodySeesControllerKilledAndNewOne) {
+  const auto name = unique_name("ctlkill");
+  BodyBlackboard body(name);
+  EXPECT_EQ(body.controller().state, PeerState::kAbsent);
+  Signal ready;
+  const pid_t child = fork();
+  if (child == 0) {
+    ControllerBlackboard ctl(name);
+    Command c;
+    c.id = 1;
+    ctl.send(c);
+    ready.post();
+    pause();
+    _exit(0);
+  }
+  ready.await();
+  EXPECT_EQ(body.controller().state, PeerState::kAttached);
+  kill(child, SIGKILL);
+  wait_child(child);
+  EXPECT_EQ(body.controller().state, PeerState::kDied);
+  EXPECT_EQ(body.controller().state, PeerState::kDied);
+  {
+    // A new controller: the dead one's pending command is dropped.
+    ControllerBlackboard ctl(name);
+    EXPECT_EQ(ctl.generation(), 2u);
+    EXPECT_EQ(body.controller().state, PeerState::kAttached);
+    EXPECT_FALSE(body.pop_command().has_value());
+    Command c;
+    c.id = 2;
+    ctl.send(c);
+    auto got = body.pop_command();
+    ASSERT_TRUE(got.has_value());
+    EXPECT_EQ(got->id, 2u);
+    // Only one controller at a time.
+    EXPECT_THROW(ControllerBlackboard second(name), BlackboardError);
+  }
+  EXPECT_EQ(body.controller().state, PeerState::kAbsent);
+}
