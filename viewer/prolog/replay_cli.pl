@@ -236,7 +236,7 @@ replay_snapshot(Html, Png, Opts) :-
     chromium_screenshot(Url, Png, [window(W, H)]),
     png_read_file(Png, Image),
     png_colour_stats(Image, Stats),
-    (   Stats.colours < 3 ; Stats.dominant_share > 0.99
+    (   ( Stats.colours < 3 ; Stats.dominant_share > 0.99 )
     ->  throw(error(replay(blank_snapshot(Png, Stats)), _))
     ;   true
     ),

@@ -456,7 +456,7 @@
       first_cycle: frames[0].t, last_cycle: frames[n - 1].t,
       playmode: fr.pm, score: fr.score, teams: fr.teams,
       playing: view.playing, speed: view.speed,
-      scale: Math.round(view.scale * 100) / 100,
+      scale: Math.round(view.scale * 10000) / 10000,
       canvas: { w: view.cssW, h: view.cssH },
       ball: ball, players: shown, overlays: overlays
     });

@@ -1,0 +1,201 @@
+/*  The replay page in a real headless browser (Debian's chromium).
+    Run: swipl tests/run_plunit.pl viewer/tests/browser.plt
+
+    The page is generated from the fixture log and traces, opened at a
+    cycle (URL fragment #cycle=N, keys pressed through #keys=...), and its
+    DOM dumped after its script ran: the state it wrote (<pre id="state">)
+    and the texts it shows are checked against the fixture.  A screenshot
+    is decoded (viewer/prolog/png.pl) and must show the team colours.
+*/
+:- use_module('../prolog/headless').
+:- use_module('../prolog/replay_cli').
+:- use_module('../prolog/png').
+:- use_module(replay_fixture).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(filesex)).
+
+:- dynamic fixture_dir/1, dumped/3.
+
+% One page for the whole file (generating it is cheap, the browser is not).
+setup_page :-
+    tmp_file(icp_browser, Dir),
+    make_directory(Dir),
+    directory_file_path(Dir, 'game.rcg', Rcg),
+    directory_file_path(Dir, 'p2.jsonl', T2),
+    directory_file_path(Dir, 'p3.jsonl', T3),
+    directory_file_path(Dir, 'replay.html', Html),
+    fixture_write_rcg(Rcg, []),
+    fixture_write_trace(T2, p2),
+    fixture_write_trace(T3, p3),
+    replay_generate(Rcg, [T2, T3], [out(Html), quiet(true)]),
+    asserta(fixture_dir(Dir)).
+
+cleanup_page :-
+    retractall(dumped(_, _, _)),
+    (   retract(fixture_dir(Dir))
+    ->  delete_directory_and_contents(Dir)
+    ;   true
+    ).
+
+page(Html) :-
+    fixture_dir(Dir),
+    directory_file_path(Dir, 'replay.html', Html).
+
+% open_at(+Fragment, -State, -Dom): one browser run per fragment.
+open_at(Fragment, State, Dom) :-
+    dumped(Fragment, State, Dom),
+    !.
+open_at(Fragment, State, Dom) :-
+    page(Html),
+    file_url(Html, Fragment, Url),
+    chromium_dump_dom(Url, [window(900, 600)], Dom),
+    page_state(Dom, State),
+    assertz(dumped(Fragment, State, Dom)).
+
+% element_text(+Dom, +Id, -Text): text of the element with that id.
+element_text(Dom, Id, Text) :-
+    format(string(Open), "id=\"~w\"", [Id]),
+    once(sub_string(Dom, B, _, _, Open)),
+    sub_string(Dom, B, _, 0, From),
+    once(sub_string(From, G, 1, _, ">")),
+    S is G + 1,
+    once(sub_string(From, E, _, _, "</")),
+    L is E - S,
+    sub_string(From, S, L, _, Text).
+
+player(State, Side, Unum, P) :-
+    member(P, State.players),
+    P.side == Side, P.unum =:= Unum,
+    !.
+
+near(A, B, Tol) :- abs(A - B) =< Tol.
+
+drawn_where_it_is(State, Obj) :-
+    Scale = State.scale,
+    W = State.canvas.w, H = State.canvas.h,
+    EPX is W / 2 + Obj.x * Scale,
+    EPY is H / 2 + Obj.y * Scale,
+    assertion(near(Obj.px, EPX, 0.2)),
+    assertion(near(Obj.py, EPY, 0.2)).
+
+:- begin_tests(browser, [setup(setup_page), cleanup(cleanup_page)]).
+
+test(chromium_is_installed) :-
+    assertion(chromium_executable(_)).
+
+test(state_at_cycle_12) :-
+    open_at('cycle=12', S, Dom),
+    assertion(S.cycle == 12),
+    assertion(S.frames == 41),
+    assertion(S.playmode == "play_on"),
+    assertion(S.score == [0, 0]),
+    assertion(S.teams == ["Alpha", "Beta"]),
+    fixture_ball(12, BX, BY),
+    assertion(near(S.ball.x, BX, 1e-6)),
+    assertion(near(S.ball.y, BY, 1e-6)),
+    drawn_where_it_is(S, S.ball),
+    length(S.players, 3),
+    forall(member(Side-U, [l-2, l-3, r-1]),
+           ( atom_string(Side, SS),
+             player(S, SS, U, P),
+             fixture_player(Side, U, 12, X, Y),
+             assertion(near(P.x, X, 1e-6)),
+             assertion(near(P.y, Y, 1e-6)),
+             drawn_where_it_is(S, P) )),
+    player(S, "r", 1, G),
+    assertion(G.goalie == true),
+    % what the page shows as text
+    element_text(Dom, playmode, PMText),
+    assertion(PMText == "play_on"),
+    element_text(Dom, cycle, CText),
+    assertion(CText == "12"),
+    element_text(Dom, 'team-l', TL), assertion(TL == "Alpha"),
+    element_text(Dom, 'score-l', SL), assertion(SL == "0").
+
+test(overlays_at_cycle_12) :-
+    open_at('cycle=12', S, Dom),
+    O = S.overlays.p2,
+    assertion(O.visible == true),
+    assertion(O.player == "l2"),
+    assertion(O.plan == "PLANNED DOUBLE PASS."),
+    assertion(O.projection.prob =:= 0.9),
+    assertion(O.projection.cond == "passSucceeds(2,3)"),
+    O.sends = [Last|_],
+    assertion(Last.action == "moveToPos(2,[-18.71,-1.88])"),
+    assertion(Last.time == 12),
+    maplist([P, Ob]>>get_dict(object, P, Ob), O.paths, Objects),
+    msort(Objects, Sorted),
+    assertion(Sorted == ["2", "ball"]),
+    O3 = S.overlays.p3,
+    O3.sends = [L3|_],
+    assertion(L3.action == "kickTo(3,[-18.71,-1.88],0.4)"),
+    assertion(sub_string(Dom, _, _, _, "P(passSucceeds(2,3)) = 0.900")).
+
+test(before_any_projection) :-
+    open_at('cycle=3&hide=p3', S, _),
+    O = S.overlays.p2,
+    assertion(O.projection == null),
+    assertion(O.plan == null),
+    O.sends = [Only],
+    assertion(Only.action == "intercept(2)"),
+    assertion(S.overlays.p3.visible == false).
+
+test(goal_and_score) :-
+    open_at('cycle=36', S, Dom),
+    assertion(S.playmode == "goal_l"),
+    assertion(S.score == [1, 0]),
+    element_text(Dom, playmode, PMText), assertion(PMText == "goal_l"),
+    element_text(Dom, 'score-l', SL), assertion(SL == "1"),
+    assertion(S.overlays.p2.end == "succeeded").
+
+test(keyboard_steps_toggles_and_speed) :-
+    open_at('cycle=10&keys=ArrowRight,ArrowRight,Shift+ArrowRight,1,%2B', S, _),
+    assertion(S.cycle == 22),
+    fixture_ball(22, BX, _),
+    assertion(near(S.ball.x, BX, 1e-6)),
+    assertion(S.overlays.p2.visible == false),
+    assertion(S.overlays.p3.visible == true),
+    assertion(S.speed =:= 2).
+
+% cycle 500 is beyond the log: its last cycle (40) is shown; End stays
+% there, two steps back reach 38.
+test(cycle_beyond_the_log_then_end_and_back) :-
+    open_at('cycle=500&keys=End,ArrowLeft,j', S, _),
+    assertion(S.cycle == 38),
+    assertion(S.frame == 38).
+
+test(snapshot_is_not_blank) :-
+    page(Html),
+    fixture_dir(Dir),
+    directory_file_path(Dir, 'c12.png', Png),
+    replay_snapshot(Html, Png, [cycle(12), width(640), height(420), quiet(true)]),
+    png_read_file(Png, Image),
+    Image = png(W, H, _),
+    assertion(W == 640), assertion(H == 420),
+    png_colour_stats(Image, Stats),
+    assertion(Stats.colours > 50),
+    assertion(Stats.dominant_share < 0.8),
+    % the fill colours of the page's players and ball (viewer.js COLOURS)
+    png_count_colour(Image, 0xffd21f, Yellow),
+    png_count_colour(Image, 0xc77dff, Goalie),
+    png_count_colour(Image, 0xffffff, Ball),
+    png_count_colour(Image, 0xf4f4f4, Lines),
+    assertion(Yellow > 40),
+    assertion(Goalie > 20),
+    assertion(Ball > 15),
+    assertion(Lines > 100).
+
+test(blank_page_is_detected) :-
+    fixture_dir(Dir),
+    directory_file_path(Dir, 'blank.html', Blank),
+    directory_file_path(Dir, 'blank.png', Png),
+    setup_call_cleanup(open(Blank, write, O),
+                       format(O, "<html><body style='background:#fff'></body></html>~n", []),
+                       close(O)),
+    catch(replay_snapshot(Blank, Png, [width(200), height(120), quiet(true)]), E, true),
+    assertion(nonvar(E)),
+    assertion(E = error(replay(blank_snapshot(_, _)), _)).
+
+:- end_tests(browser).
