@@ -57,6 +57,10 @@ with strings for names and modes (ready for library(http/json)).
 
 :- multifile prolog:message//1.
 
+prolog:message(error(domain_error(rcg_header, binary(V)), context(_, File))) -->
+    !,
+    [ '~w: a binary game log (rcg version ~w); only the text versions 4, 5 and 6 are read (rcgconvert converts)'-
+      [File, V] ].
 prolog:message(error(domain_error(rcg_header, Found), context(_, File))) -->
     [ '~w: not a text game log (rcg version 4, 5 or 6): first line is ~q'-
       [File, Found] ].
@@ -69,12 +73,25 @@ prolog:message(error(domain_error(rcg_header, Found), context(_, File))) -->
 
 rcg_read_file(File, Game) :-
     must_be(ground, File),
+    binary_header_check(File),
     setup_call_cleanup(
         open(File, read, In, [encoding(utf8)]),
         catch(rcg_read_stream(In, Game),
               error(domain_error(rcg_header, H), _),
               throw(error(domain_error(rcg_header, H), context(rcg_read_file/2, File)))),
         close(In)).
+
+% A binary log (versions 1-3) starts with "ULG" and a byte 1..3: say so
+% before reading it as text.
+binary_header_check(File) :-
+    setup_call_cleanup(
+        open(File, read, In, [type(binary)]),
+        ( length(Bytes, 4), maplist(get_byte(In), Bytes) ),
+        close(In)),
+    (   Bytes = [0'U, 0'L, 0'G, V], V >= 1, V =< 3
+    ->  throw(error(domain_error(rcg_header, binary(V)), context(rcg_read_file/2, File)))
+    ;   true
+    ).
 
 %!  rcg_parse_string(+Text, -Game) is det.
 %
@@ -129,7 +146,7 @@ strip_blanks(Codes, Stripped) :-
 
 % lines(+In, +LineNo, +State, +Acc0, -Acc, -LineCount)
 lines(In, N, State0, Acc0, Acc, Count) :-
-    read_line_to_codes(In, Codes),
+    read_line_to_string(In, Codes),
     (   Codes == end_of_file
     ->  Acc = Acc0, Count is N - 1
     ;   line(Codes, N, State0, State, Acc0, Acc1),
@@ -138,9 +155,9 @@ lines(In, N, State0, Acc0, Acc, Count) :-
     ).
 
 line(Codes, N, State0, State, Acc0, Acc) :-
-    (   all_blank(Codes)
+    (   split_string(Codes, "", " \t\r\n", [""])
     ->  State = State0, Acc = Acc0
-    ;   catch(sexp_parse(Codes, Term), error(syntax_error(sexp(Why)), _), (Term = bad(Why)))
+    ;   catch(sexp_parse_line(Codes, Term), error(syntax_error(sexp(Why)), _), (Term = bad(Why)))
     ->  (   Term = bad(Why)
         ->  State = State0, skip(N, syntax(Why), Acc0, Acc)
         ;   catch(item(Term, State0, State, Acc0, Acc), error(rcg_item(Why), _),
@@ -150,9 +167,6 @@ line(Codes, N, State0, State, Acc0, Acc) :-
             skip(N, not_understood, Acc0, Acc)
         )
     ).
-
-all_blank(Codes) :-
-    forall(member(C, Codes), C =< 0' ).
 
 skip(N, Why, acc(F, T, P, PP, M, L, S, Sk0, I, Ex0),
              acc(F, T, P, PP, M, L, S, Sk, I, Ex)) :-

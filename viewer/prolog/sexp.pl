@@ -1,6 +1,7 @@
 :- module(sexp,
           [ sexp_parse/2,               % +Codes, -Term
-            sexp_parse_all/2            % +Codes, -Terms
+            sexp_parse_all/2,           % +Codes, -Terms
+            sexp_parse_line/2           % +String, -Term
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -50,6 +51,94 @@ sexp_parse_all(Codes, Terms) :-
     (   Rest == []
     ->  true
     ;   syntax_error(sexp(unbalanced_close))
+    ).
+
+%!  sexp_parse_line(+Line, -Term) is det.
+%
+%   Like sexp_parse/2 on a string.  A line without quotes (most of a game
+%   log) is split into words by library code first, which is several
+%   times faster than reading it code by code.
+
+sexp_parse_line(Line, Term) :-
+    must_be(string, Line),
+    (   sub_string(Line, _, _, _, "\"")
+    ->  string_codes(Line, Codes),
+        sexp_parse(Codes, Term)
+    ;   fast_read(Line, Term0)
+    ->  Term = Term0
+    ;   split_string(Line, " \t\r\n", " \t\r\n", Words),
+        foldl(word_tokens, Words, Tokens, []),
+        items(Tokens, Terms, Rest),
+        (   Rest \== []
+        ->  syntax_error(sexp(unbalanced_close))
+        ;   Terms = [Term]
+        ->  true
+        ;   Terms == []
+        ->  syntax_error(sexp(empty))
+        ;   syntax_error(sexp(trailing_input))
+        )
+    ).
+
+% fast_read(+Line, -Term): the line rewritten as a Prolog list and read
+% by the system's term reader (`(a (b 1))` is read as `[a,[b,1]]`;
+% capitalised names come back as variables and are bound to their names).
+% Fails unless the result is made of lists, atoms and numbers only, so
+% anything unusual goes through the tokenizer below.
+fast_read(Line, Term) :-
+    split_string(Line, " \t\r\n", " \t\r\n", Words0),
+    exclude(==(""), Words0, Words),
+    atomic_list_concat(Words, ',', A0),
+    atomic_list_concat(Os, '(', A0),
+    atomic_list_concat(Os, '[', A1),
+    atomic_list_concat(Cs, ')', A1),
+    atomic_list_concat(Cs, ']', A2),
+    sub_atom(A2, 0, 1, _, '['),
+    catch(term_string(T, A2, [variable_names(Bs), syntax_errors(quiet)]), _, fail),
+    maplist(bind_name, Bs),
+    plain(T),
+    Term = T.
+
+bind_name(Name = Var) :-
+    (   var(Var) -> Var = Name ; true ).
+
+plain(T) :-
+    (   is_list(T)
+    ->  maplist(plain, T)
+    ;   ( integer(T) ; float(T) )
+    ->  true
+    ;   atom(T), T \== []
+    ).
+
+word_tokens("", Ts, Ts) :- !.
+word_tokens(W, [tok(V)|Ts], Ts) :-
+    split_string(W, "()", "", [_]),
+    !,
+    word_value(W, V).
+word_tokens(W, Ts0, Ts) :-
+    string_codes(W, Cs),
+    code_tokens(Cs, Ts0, Ts).
+
+code_tokens([], Ts, Ts).
+code_tokens([C|Cs], Ts0, Ts) :-
+    (   C == 0'(
+    ->  Ts0 = [open|Ts1], code_tokens(Cs, Ts1, Ts)
+    ;   C == 0')
+    ->  Ts0 = [close|Ts1], code_tokens(Cs, Ts1, Ts)
+    ;   bare([C|Cs], TCodes, Rest),
+        token_value(TCodes, V),
+        Ts0 = [tok(V)|Ts1],
+        code_tokens(Rest, Ts1, Ts)
+    ).
+
+% word_value(+Word, -Value): as token_value/2, for a string.
+word_value(W, V) :-
+    (   string_code(1, W, C),
+        ( code_type(C, digit) ; C == 0'- ; C == 0'+ ),
+        split_string(W, "", "0123456789.+-eExabcdefABCDEF", [""]),
+        string_codes(W, Cs),
+        numeric(Cs)
+    ->  number_string(V, W)
+    ;   atom_string(V, W)
     ).
 
 % items(+Tokens, -Items, -Rest): read items until a ')' or the end.

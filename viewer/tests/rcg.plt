@@ -162,6 +162,15 @@ test(not_a_text_log, error(domain_error(rcg_header, _))) :-
 test(binary_log, error(domain_error(rcg_header, _))) :-
     atom_codes(Bin, [0'U, 0'L, 0'G, 3, 0, 1, 2]),
     rcg_parse_string(Bin, _).
+test(binary_log_file) :-
+    tmp_file(bin, F),
+    setup_call_cleanup(
+        ( open(F, write, O, [type(binary)]), maplist(put_byte(O), [0'U, 0'L, 0'G, 3, 0, 2, 255, 254]), close(O) ),
+        catch(rcg_read_file(F, _), E, true),
+        delete_file(F)),
+    assertion(E = error(domain_error(rcg_header, binary(3)), _)),
+    message_to_codes(E, Msg),
+    assertion(sub_atom(Msg, _, _, _, 'binary game log')).
 test(missing_file, error(existence_error(source_sink, _))) :-
     rcg_read_file('/nonexistent/game.rcg', _).
 test(header_error_names_the_file) :-
