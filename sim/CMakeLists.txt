@@ -1,9 +1,32 @@
-# The soccer server: a library (physics, referee, protocol) and a thin main.
+# The soccer server: a library (physics, referee, protocol, scenarios, log,
+# UDP server) and thin mains.
+add_library(icp_sim_protocol
+  src/sexp.cpp
+  src/command_parser.cpp
+  src/play_mode.cpp
+)
+target_include_directories(icp_sim_protocol PUBLIC include)
+
 add_library(icp_sim
   src/motion_model.cpp
+  src/player_actions.cpp
+  src/param_table.cpp
+  src/world.cpp
+  src/referee.cpp
+  src/scenario.cpp
+  src/bot.cpp
+  src/game.cpp
+  src/messages.cpp
+  src/game_log.cpp
+  src/udp_socket.cpp
+  src/server.cpp
 )
 target_include_directories(icp_sim PUBLIC include)
-target_link_libraries(icp_sim PUBLIC Eigen3::Eigen box2d::box2d)
+target_link_libraries(icp_sim PUBLIC icp_sim_protocol Eigen3::Eigen box2d::box2d
+  PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(icp_server app/icp_server.cpp)
+target_link_libraries(icp_server PRIVATE icp_sim CLI11::CLI11)
 
 add_executable(icp_sim_tests
   tests/motion_model_test.cpp

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <optional>
+
+#include "icp/sim/command.hpp"
+#include "icp/sim/play_mode.hpp"
+#include "icp/sim/scenario.hpp"
+#include "icp/sim/world.hpp"
+
+/// Built-in scripted players. Each cycle a bot reads the true state and
+/// returns at most one body command, as a client would send it.
+namespace icp::sim {
+
+/// The command of bot `self` (a player index of `world`) with behaviour `spec`.
+std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world,
+                                         std::size_t self, PlayMode mode, bool may_kick);
+
+/// Turn-or-dash towards `target`; nullopt when within `tolerance` metres.
+std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,
+                                         const Eigen::Vector2d& target, double tolerance);
+
+/// The point where player `p` can first reach the ball moving freely, with
+/// the number of cycles it takes (rcssserver's decay model, 1 m/cycle).
+std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const PlayerState& p,
+                                                   const BallState& ball);
+
+}  // namespace icp::sim

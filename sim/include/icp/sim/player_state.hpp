@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+
+/// Everything the server keeps about one player, in global coordinates
+/// (the left team's goal at x = -52.5). Angles in degrees, normalised to
+/// (-180, 180]; the neck angle is relative to the body.
+namespace icp::sim {
+
+/// Flags of the rcg log's player state word (rcssserver's values).
+enum PlayerFlags : unsigned {
+  kStateDisable = 0x0,
+  kStateStand = 0x1,
+  kStateKick = 0x2,
+  kStateKickFault = 0x4,
+  kStateGoalie = 0x8,
+  kStateCatch = 0x10,
+  kStateCatchFault = 0x20,
+};
+
+struct CommandCounts {
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0,
+      say = 0;
+};
+
+struct PlayerState {
+  char side = 'l';  ///< 'l' or 'r'
+  int unum = 1;     ///< 1..11
+  bool goalie = false;
+  bool enabled = true;  ///< false for an external slot no client holds
+  Eigen::Vector2d pos{0.0, 0.0};
+  Eigen::Vector2d vel{0.0, 0.0};  ///< metres per cycle
+  Eigen::Vector2d accel{0.0, 0.0};  ///< pending, applied at the next step
+  double body = 0.0;
+  double neck = 0.0;
+  double stamina = 8000.0;
+  double effort = 1.0;
+  double recovery = 1.0;
+  double capacity = 130600.0;
+  CommandCounts counts;
+  unsigned flags = kStateStand;  ///< this cycle's kick/catch flags for the log
+  bool body_command_done = false;  ///< one of dash/turn/kick/move/catch this cycle
+  bool neck_command_done = false;
+  int catch_ban = 0;
+  int goalie_moves = 0;  ///< moves since the last catch
+  bool high_quality = true;
+  int view_width = 1;  ///< 0 narrow, 1 normal, 2 wide
+
+  double side_sign() const { return side == 'l' ? 1.0 : -1.0; }
+};
+
+struct BallState {
+  Eigen::Vector2d pos{0.0, 0.0};
+  Eigen::Vector2d vel{0.0, 0.0};
+  Eigen::Vector2d accel{0.0, 0.0};
+};
+
+}  // namespace icp::sim

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "icp/sim/play_mode.hpp"
+#include "icp/sim/world.hpp"
+
+/// The referee: play modes, goals, ball out over touch and goal lines,
+/// restarts with the ball placed where they belong, opponents kept
+/// kick_off_clear_distance (9.15 m) from the ball at restarts, halves and the
+/// score. It acts on the world after each cycle's motion.
+namespace icp::sim {
+
+/// A change of play mode, as announced by `(hear T referee MSG)`.
+struct RefereeCall {
+  int time = 0;
+  PlayMode mode = PlayMode::PlayOn;
+  std::string message;  ///< what players hear: the mode name, or goal_l_N / goal_r_N
+};
+
+class Referee {
+ public:
+  explicit Referee(const ServerParams& params, PlayMode start = PlayMode::BeforeKickOff);
+
+  PlayMode mode() const { return mode_; }
+  const std::array<int, 2>& score() const { return score_; }  ///< {left, right}
+  /// Player index of the goalie holding the ball after a catch, if any.
+  std::optional<std::size_t> ball_catcher() const { return catcher_; }
+
+  /// Changes the mode now (trainer, kick-off, scenario start); sets up the
+  /// restart: places the ball for kick-offs and clears opponents.
+  void change_mode(World& world, PlayMode mode, int time);
+
+  /// Whether player `i` may kick in the current mode (rcssserver forbids
+  /// kicks in before_kick_off, goal_*, time_over; at restarts only the side
+  /// that has the restart kicks).
+  bool may_kick(const World& world, std::size_t i) const;
+  /// Whether `move` works for player `i` now (before kick-off, after a goal,
+  /// or the goalie holding the ball, up to goalie_max_moves).
+  bool may_move(const World& world, std::size_t i) const;
+
+  /// A kick by player `i` happened this cycle (ends a restart).
+  void on_kick(World& world, std::size_t i, int time);
+  /// Goalie `i` caught the ball.
+  void on_catch(World& world, std::size_t i, int time);
+
+  /// Judges the state after a cycle's motion at game time `time`.
+  void judge(World& world, int time);
+
+  /// The calls made since the last take_calls().
+  std::vector<RefereeCall> take_calls();
+
+ private:
+  void call(PlayMode mode, int time, std::string message = {});
+  void clear_opponents(World& world);
+  void reset_for_kick_off(World& world);
+  void check_ball(World& world, int time);
+
+  ServerParams params_;
+  PlayMode mode_;
+  int mode_since_ = 0;
+  std::array<int, 2> score_{0, 0};
+  std::optional<std::size_t> catcher_;
+  Eigen::Vector2d prev_ball_{0.0, 0.0};
+  bool have_prev_ball_ = false;
+  std::vector<RefereeCall> calls_;
+};
+
+}  // namespace icp::sim

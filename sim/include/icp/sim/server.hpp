@@ -1,0 +1,92 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "icp/sim/game.hpp"
+#include "icp/sim/game_log.hpp"
+#include "icp/sim/udp_socket.hpp"
+
+/// The soccer server process: a Game driven over UDP with rcssserver's
+/// player protocol (one socket per client after its init) and a trainer port,
+/// in real time (one cycle per simulator_step) or synchronous mode (the next
+/// cycle starts as soon as every client has sent (done), at the latest after
+/// synch_timeout_ms).
+namespace icp::sim {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t player_port = 6000;   ///< 0: any free port
+  std::uint16_t trainer_port = 6001;  ///< 0: any free port
+  bool sync = false;
+  std::uint64_t seed = 1;
+  int max_cycles = 0;             ///< 0: no limit beyond the scenario's
+  std::string log_dir;            ///< empty: no log and no outcome file
+  std::string log_name;           ///< base name of the .rcg/.json; default SCENARIO-SEED
+  bool quiet = false;
+  int wait_clients = -1;          ///< clients to wait for before cycle 0; -1: all external slots
+  int connect_timeout_ms = 30000; ///< then the run ends with outcome "missing_clients"
+};
+
+class Server {
+ public:
+  /// Binds the ports and opens the log; throws on failure.
+  Server(const ServerOptions& options, const ServerParams& params, Scenario scenario);
+  ~Server();
+
+  std::uint16_t player_port() const { return player_socket_.port(); }
+  std::uint16_t trainer_port() const { return trainer_socket_.port(); }
+
+  /// Runs until the game ends or `stop` becomes true; writes the outcome.
+  /// Returns 0 when the game ended, 2 for missing clients, 130 when stopped.
+  int run(const std::atomic<bool>& stop);
+
+  const Game& game() const { return game_; }
+  long protocol_errors() const { return errors_; }
+  std::uint64_t cycles_run() const { return cycles_; }
+
+ private:
+  struct Client {
+    UdpSocket socket;
+    Endpoint peer;
+    std::size_t player = 0;
+    double version = 15.0;
+    bool done = false;
+  };
+  struct Trainer {
+    Endpoint peer;
+    bool sync = false;  ///< sent (init): waited for in sync mode
+    bool done = false;
+    bool ear = false;
+  };
+
+  void poll_once(int timeout_ms);
+  void on_main_port(const Datagram& d);
+  void on_client(Client& c, const std::string& text);
+  void on_trainer(const Datagram& d);
+  void add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect);
+  void send_cycle_messages();
+  bool all_done() const;
+  void step_cycle();
+  void finish(const std::string& reason);
+  void info(const std::string& line) const;
+
+  ServerOptions options_;
+  ServerParams params_;
+  Game game_;
+  UdpSocket player_socket_;
+  UdpSocket trainer_socket_;
+  std::vector<std::unique_ptr<Client>> clients_;
+  std::optional<Trainer> trainer_;
+  std::unique_ptr<GameLog> log_;
+  std::string outcome_path_;
+  long errors_ = 0;
+  std::uint64_t cycles_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace icp::sim

@@ -1,0 +1,146 @@
+#include "icp/sim/messages.hpp"
+
+#include <cmath>
+
+#include "icp/sim/command_parser.hpp"
+#include "icp/sim/player_actions.hpp"
+
+namespace icp::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string num(double v) { return format_number(v); }
+std::string inum(double v) { return std::to_string(static_cast<long>(std::lround(v))); }
+
+const char* view_width_name(int w) { return w == 0 ? "narrow" : w == 2 ? "wide" : "normal"; }
+
+}  // namespace
+
+std::string format_init_reply(char side, int unum, PlayMode mode) {
+  return std::string("(init ") + side + " " + std::to_string(unum) + " " +
+         std::string(play_mode_name(mode)) + ")";
+}
+
+std::string format_reconnect_reply(char side, PlayMode mode) {
+  return std::string("(reconnect ") + side + " " + std::string(play_mode_name(mode)) + ")";
+}
+
+std::string format_error(const std::string& word) { return "(error " + word + ")"; }
+
+std::string format_hear_referee(int time, const std::string& message) {
+  return "(hear " + std::to_string(time) + " referee " + message + ")";
+}
+
+std::string format_hear_player(int time, double dir, bool teammate, int unum,
+                               const std::string& message) {
+  std::string s = "(hear " + std::to_string(time) + " " + inum(dir);
+  if (teammate) {
+    s += " our " + std::to_string(unum);
+  } else {
+    s += " opp";
+  }
+  return s + " \"" + message + "\")";
+}
+
+std::string play_mode_string(const Game& game) {
+  const PlayMode m = game.play_mode();
+  if (game.referee().ball_catcher()) {
+    if (m == PlayMode::FreeKickL) return "goalie_catch_ball_l";
+    if (m == PlayMode::FreeKickR) return "goalie_catch_ball_r";
+  }
+  return std::string(play_mode_name(m));
+}
+
+std::string format_sense_body(int time, const PlayerState& p) {
+  const double speed = p.vel.norm();
+  const double head = p.body + p.neck;
+  const double speed_dir =
+      speed > 0.0 ? normalize_angle(std::atan2(p.vel.y(), p.vel.x()) * 180.0 / kPi - head) : 0.0;
+  const CommandCounts& c = p.counts;
+  std::string s = "(sense_body " + std::to_string(time);
+  s += std::string(" (view_mode ") + (p.high_quality ? "high" : "low") + " " +
+       view_width_name(p.view_width) + ")";
+  s += " (stamina " + num(std::floor(p.stamina + 0.5)) + " " + num(p.effort) + " " +
+       num(std::floor(p.capacity + 0.5)) + ")";
+  s += " (speed " + num(std::round(speed * 100.0) / 100.0) + " " + inum(speed_dir) + ")";
+  s += " (head_angle " + inum(p.neck) + ")";
+  s += " (kick " + std::to_string(c.kick) + ")";
+  s += " (dash " + std::to_string(c.dash) + ")";
+  s += " (turn " + std::to_string(c.turn) + ")";
+  s += " (say " + std::to_string(c.say) + ")";
+  s += " (turn_neck " + std::to_string(c.turn_neck) + ")";
+  s += " (catch " + std::to_string(c.catch_) + ")";
+  s += " (move " + std::to_string(c.move) + ")";
+  s += " (change_view " + std::to_string(c.change_view) + ")";
+  s += " (arm (movable 0) (expires 0) (target 0 0) (count 0))";
+  s += " (focus (target none) (count 0))";
+  s += " (tackle (expires 0) (count 0))";
+  s += " (collision none)";
+  s += " (foul (charged 0) (card none))";
+  s += ")";
+  return s;
+}
+
+std::string format_fullstate(const Game& game, std::size_t self) {
+  const World& w = game.world();
+  const PlayerState& me = w.player(self);
+  const CommandCounts& c = me.counts;
+  std::string s = "(fullstate " + std::to_string(game.time());
+  s += " (pmode " + play_mode_string(game) + ")";
+  s += std::string(" (vmode ") + (me.high_quality ? "high" : "low") + " " +
+       view_width_name(me.view_width) + ")";
+  s += " (count " + std::to_string(c.kick) + " " + std::to_string(c.dash) + " " +
+       std::to_string(c.turn) + " " + std::to_string(c.catch_) + " " + std::to_string(c.move) +
+       " " + std::to_string(c.turn_neck) + " " + std::to_string(c.change_view) + " " +
+       std::to_string(c.say) + ")";
+  s += " (arm (movable 0) (expires 0) (target 0 0) (count 0))";
+  int ours = game.referee().score()[0];
+  int theirs = game.referee().score()[1];
+  if (me.side == 'r') std::swap(ours, theirs);
+  s += " (score " + std::to_string(ours) + " " + std::to_string(theirs) + ")";
+  const BallState& b = w.ball();
+  s += " ((b) " + num(b.pos.x()) + " " + num(b.pos.y()) + " " + num(b.vel.x()) + " " +
+       num(b.vel.y()) + ")";
+  for (const PlayerState& p : w.players()) {
+    if (!p.enabled) continue;
+    s += std::string(" ((p ") + p.side + " " + std::to_string(p.unum) + (p.goalie ? " g" : "") +
+         " 0) " + num(p.pos.x()) + " " + num(p.pos.y()) + " " + num(p.vel.x()) + " " +
+         num(p.vel.y()) + " " + num(p.body) + " " + num(p.neck);
+    s += " (stamina " + num(p.stamina) + " " + num(p.effort) + " " + num(p.recovery) + " " +
+         num(p.capacity) + ")";
+    if ((p.flags & kStateKick) != 0) s += " k";
+    s += ")";
+  }
+  s += ")";
+  return s;
+}
+
+std::string format_score(const Game& game, char side) {
+  int ours = game.referee().score()[0];
+  int theirs = game.referee().score()[1];
+  if (side == 'r') std::swap(ours, theirs);
+  return "(score " + std::to_string(game.time()) + " " + std::to_string(ours) + " " +
+         std::to_string(theirs) + ")";
+}
+
+std::string format_look(const Game& game) {
+  const World& w = game.world();
+  const double hl = game.params().half_length();
+  std::string s = "(ok look " + std::to_string(game.time());
+  s += " ((g l) " + num(-hl) + " 0) ((g r) " + num(hl) + " 0)";
+  const BallState& b = w.ball();
+  s += " ((b) " + num(b.pos.x()) + " " + num(b.pos.y()) + " " + num(b.vel.x()) + " " +
+       num(b.vel.y()) + ")";
+  for (const PlayerState& p : w.players()) {
+    if (!p.enabled) continue;
+    const std::string& team = game.team_name(p.side);
+    s += " ((p \"" + (team.empty() ? std::string("null") : team) + "\" " +
+         std::to_string(p.unum) + (p.goalie ? " goalie" : "") + ") " + num(p.pos.x()) + " " +
+         num(p.pos.y()) + " " + num(p.vel.x()) + " " + num(p.vel.y()) + " " + num(p.body) + " " +
+         num(p.neck) + ")";
+  }
+  return s + ")";
+}
+
+}  // namespace icp::sim

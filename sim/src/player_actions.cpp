@@ -1,0 +1,108 @@
+#include "icp/sim/player_actions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icp::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double deg2rad(double d) { return d * kPi / 180.0; }
+double rad2deg(double r) { return r * 180.0 / kPi; }
+Eigen::Vector2d polar(double r, double deg) {
+  return {r * std::cos(deg2rad(deg)), r * std::sin(deg2rad(deg))};
+}
+
+}  // namespace
+
+double normalize_angle(double deg) {
+  if (!std::isfinite(deg)) return 0.0;
+  double a = std::fmod(deg, 360.0);
+  if (a > 180.0) a -= 360.0;
+  if (a <= -180.0) a += 360.0;
+  return a;
+}
+
+bool is_kickable(const ServerParams& sp, const PlayerState& player, const BallState& ball) {
+  return (ball.pos - player.pos).norm() <= sp.kickable_distance();
+}
+
+Eigen::Vector2d kick_acceleration(const ServerParams& sp, const PlayerState& player,
+                                  const BallState& ball, double power, double dir, Rng* rng) {
+  if (!is_kickable(sp, player, ball)) return {0.0, 0.0};
+  power = std::clamp(power, sp.min_power, sp.max_power);
+  dir = std::clamp(dir, sp.min_moment, sp.max_moment);
+  const Eigen::Vector2d rel = ball.pos - player.pos;
+  const double ball_dir = rad2deg(std::atan2(rel.y(), rel.x()));
+  const double dir_diff = std::fabs(normalize_angle(ball_dir - player.body));
+  const double gap = std::max(0.0, rel.norm() - sp.player_size - sp.ball_size);
+  const double eff = power * sp.kick_power_rate *
+                     (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * gap / sp.kickable_margin);
+  Eigen::Vector2d accel = polar(eff, normalize_angle(player.body + dir));
+  if (rng != nullptr && sp.noise) {
+    const double power_rand = sp.kick_rand * std::fabs(eff) * std::fabs(power) / sp.max_power;
+    const double speed_rand = sp.kick_rand * ball.vel.norm();
+    const double max_rand = power_rand + speed_rand;
+    const double r = rng->uniform(0.0, max_rand);
+    const double th = rng->uniform(-180.0, 180.0);
+    accel += polar(r, th);
+  }
+  return accel;
+}
+
+Eigen::Vector2d dash_acceleration(const ServerParams& sp, PlayerState& player, double power,
+                                  double dir) {
+  power = std::clamp(power, sp.min_dash_power, sp.max_dash_power);
+  const bool back = power < 0.0;
+  double need = back ? -2.0 * power : power;
+  need = std::min(need, player.stamina + sp.extra_stamina);
+  player.stamina = std::max(0.0, player.stamina - need);
+  power = back ? need / -2.0 : need;
+
+  dir = std::clamp(dir, sp.min_dash_angle, sp.max_dash_angle);
+  if (sp.dash_angle_step > 0.0) dir = sp.dash_angle_step * std::round(dir / sp.dash_angle_step);
+  const double a = std::fabs(dir);
+  double dir_rate = a > 90.0 ? sp.back_dash_rate - (sp.back_dash_rate - sp.side_dash_rate) *
+                                                       (1.0 - (a - 90.0) / 90.0)
+                             : sp.side_dash_rate + (1.0 - sp.side_dash_rate) * (1.0 - a / 90.0);
+  dir_rate = std::clamp(dir_rate, 0.0, 1.0);
+  const double eff = std::fabs(player.effort * power * dir_rate * sp.dash_power_rate);
+  const double heading = normalize_angle(player.body + dir + (back ? 180.0 : 0.0));
+  return polar(eff, heading);
+}
+
+double turn_angle(const ServerParams& sp, const PlayerState& player, double moment, Rng* rng) {
+  moment = std::clamp(moment, sp.min_moment, sp.max_moment);
+  double noise = 0.0;
+  if (rng != nullptr && sp.noise) noise = rng->uniform(-sp.player_rand, sp.player_rand);
+  return (1.0 + noise) * moment / (1.0 + sp.inertia_moment * player.vel.norm());
+}
+
+void update_stamina(const ServerParams& sp, PlayerState& p) {
+  if (p.stamina <= sp.recover_dec_thr * sp.stamina_max && p.recovery > sp.recover_min) {
+    p.recovery = std::max(sp.recover_min, p.recovery - sp.recover_dec);
+  }
+  if (p.stamina <= sp.effort_dec_thr * sp.stamina_max && p.effort > sp.effort_min) {
+    p.effort = std::max(sp.effort_min, p.effort - sp.effort_dec);
+  }
+  if (p.stamina >= sp.effort_inc_thr * sp.stamina_max && p.effort < sp.effort_max) {
+    p.effort = std::min(sp.effort_max, p.effort + sp.effort_inc);
+  }
+  double inc = std::min(p.recovery * sp.stamina_inc_max, sp.stamina_max - p.stamina);
+  if (sp.stamina_capacity >= 0.0) {
+    inc = std::min(inc, p.capacity);
+    p.capacity = std::max(0.0, p.capacity - inc);
+  }
+  p.stamina = std::min(sp.stamina_max, p.stamina + std::max(0.0, inc));
+}
+
+bool in_catch_area(const ServerParams& sp, const PlayerState& player, const BallState& ball,
+                   double dir) {
+  const Eigen::Vector2d rel = ball.pos - player.pos;
+  const double th = -deg2rad(normalize_angle(player.body + dir));
+  const double x = rel.x() * std::cos(th) - rel.y() * std::sin(th);
+  const double y = rel.x() * std::sin(th) + rel.y() * std::cos(th);
+  return x >= 0.0 && x <= sp.catchable_area_l && std::fabs(y) <= sp.catchable_area_w / 2.0;
+}
+
+}  // namespace icp::sim

@@ -1,0 +1,237 @@
+#include "icp/sim/referee.hpp"
+
+#include <cmath>
+
+namespace icp::sim {
+namespace {
+
+double sign(double v) { return v < 0.0 ? -1.0 : 1.0; }
+
+bool is_kick_off(PlayMode m) { return m == PlayMode::KickOffL || m == PlayMode::KickOffR; }
+
+}  // namespace
+
+Referee::Referee(const ServerParams& params, PlayMode start) : params_(params), mode_(start) {}
+
+void Referee::call(PlayMode mode, int time, std::string message) {
+  mode_ = mode;
+  mode_since_ = time;
+  if (message.empty()) message = std::string(play_mode_name(mode));
+  calls_.push_back({time, mode, std::move(message)});
+}
+
+std::vector<RefereeCall> Referee::take_calls() {
+  std::vector<RefereeCall> out;
+  out.swap(calls_);
+  return out;
+}
+
+void Referee::change_mode(World& world, PlayMode mode, int time) {
+  catcher_.reset();
+  call(mode, time);
+  if (is_kick_off(mode)) reset_for_kick_off(world);
+  if (mode == PlayMode::DropBall || mode == PlayMode::PlayOn) {
+    world.place_ball(world.ball().pos, world.ball().vel);
+  }
+  clear_opponents(world);
+  have_prev_ball_ = false;
+}
+
+bool Referee::may_kick(const World& world, std::size_t i) const {
+  switch (mode_) {
+    case PlayMode::BeforeKickOff:
+    case PlayMode::GoalL:
+    case PlayMode::GoalR:
+    case PlayMode::TimeOver:
+    case PlayMode::FirstHalfOver:
+    case PlayMode::Null:
+      return false;
+    default:
+      break;
+  }
+  if (is_restart(mode_)) {
+    if (catcher_) return *catcher_ == i;
+    return world.player(i).side == play_mode_side(mode_);
+  }
+  return true;
+}
+
+bool Referee::may_move(const World& world, std::size_t i) const {
+  if (mode_ == PlayMode::BeforeKickOff || mode_ == PlayMode::GoalL || mode_ == PlayMode::GoalR) {
+    return true;
+  }
+  if (catcher_ && *catcher_ == i) {
+    return params_.goalie_max_moves < 0 || world.player(i).goalie_moves < params_.goalie_max_moves;
+  }
+  return false;
+}
+
+void Referee::on_kick(World& world, std::size_t i, int time) {
+  (void)world;
+  (void)i;
+  if (is_restart(mode_) || mode_ == PlayMode::DropBall) {
+    catcher_.reset();
+    call(PlayMode::PlayOn, time);
+  }
+}
+
+void Referee::on_catch(World& world, std::size_t i, int time) {
+  const PlayerState& g = world.player(i);
+  world.place_ball(world.ball().pos, {0.0, 0.0});
+  const PlayMode fk = g.side == 'l' ? PlayMode::FreeKickL : PlayMode::FreeKickR;
+  call(fk, time, g.side == 'l' ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+  catcher_ = i;
+  world.player(i).goalie_moves = 0;
+}
+
+void Referee::reset_for_kick_off(World& world) {
+  world.place_ball({0.0, 0.0});
+  for (std::size_t i = 0; i < world.player_count(); ++i) {
+    const PlayerState& p = world.player(i);
+    if (!p.enabled) continue;
+    const double own = -p.side_sign();  // sign of x in the own half
+    if (p.pos.x() * own < 0.0) world.place_player(i, {-p.pos.x(), p.pos.y()}, Eigen::Vector2d{0, 0});
+  }
+}
+
+void Referee::clear_opponents(World& world) {
+  const char side = play_mode_side(mode_);
+  if (!is_restart(mode_) || side == 0) return;
+  const Eigen::Vector2d ball = world.ball().pos;
+  const double r = params_.kick_off_clear_distance;
+  for (std::size_t i = 0; i < world.player_count(); ++i) {
+    const PlayerState& p = world.player(i);
+    if (!p.enabled || p.side == side) continue;
+    Eigen::Vector2d d = p.pos - ball;
+    const double dist = d.norm();
+    if (dist >= r) continue;
+    if (dist < 1e-6) d = Eigen::Vector2d(-p.side_sign() * -1.0, 0.0);
+    d.normalize();
+    Eigen::Vector2d target = ball + d * (r + 0.01);
+    if (is_kick_off(mode_)) {
+      // Stay in the own half: x of the own side's sign.
+      const double own = -p.side_sign();
+      if (target.x() * own < 0.0) target.x() = -target.x();
+    }
+    const double lim_x = params_.half_length() + params_.pitch_margin - params_.player_size;
+    const double lim_y = params_.half_width() + params_.pitch_margin - params_.player_size;
+    if (std::fabs(target.x()) > lim_x || std::fabs(target.y()) > lim_y) {
+      target = ball - d * (r + 0.01);
+    }
+    world.place_player(i, target, Eigen::Vector2d{0.0, 0.0});
+  }
+}
+
+void Referee::check_ball(World& world, int time) {
+  const BallState& b = world.ball();
+  const double hl = params_.half_length();
+  const double hw = params_.half_width();
+  const double rs = params_.ball_size;
+  const Eigen::Vector2d prev = have_prev_ball_ ? prev_ball_ : b.pos - b.vel / params_.ball_decay;
+  const auto toucher = world.last_toucher();
+  const char toucher_side = toucher ? world.player(*toucher).side : 0;
+
+  if (std::fabs(b.pos.x()) > hl + rs) {
+    const double line = sign(b.pos.x()) * hl;
+    double y_cross = b.pos.y();
+    const double dx = b.pos.x() - prev.x();
+    if (std::fabs(dx) > 1e-9 && std::fabs(prev.x()) <= hl + rs) {
+      const double t = (line - prev.x()) / dx;
+      if (t >= 0.0 && t <= 1.0) y_cross = prev.y() + t * (b.pos.y() - prev.y());
+    }
+    const char defender = b.pos.x() > 0.0 ? 'r' : 'l';
+    const char attacker = defender == 'r' ? 'l' : 'r';
+    if (std::fabs(y_cross) < params_.goal_width / 2.0) {
+      const int idx = attacker == 'l' ? 0 : 1;
+      ++score_[idx];
+      call(attacker == 'l' ? PlayMode::GoalL : PlayMode::GoalR, time,
+           std::string(attacker == 'l' ? "goal_l_" : "goal_r_") + std::to_string(score_[idx]));
+      world.place_ball(b.pos, {0.0, 0.0});
+      world.clear_last_toucher();
+      return;
+    }
+    const double ys = sign(b.pos.y());
+    if (toucher_side == defender) {
+      call(attacker == 'l' ? PlayMode::CornerKickL : PlayMode::CornerKickR, time);
+      world.place_ball({sign(b.pos.x()) * (hl - params_.corner_kick_margin),
+                        ys * (hw - params_.corner_kick_margin)});
+    } else {
+      call(defender == 'l' ? PlayMode::GoalKickL : PlayMode::GoalKickR, time);
+      world.place_ball({sign(b.pos.x()) * (hl - params_.goal_area_length),
+                        ys * params_.goal_area_width / 2.0});
+    }
+    world.clear_last_toucher();
+    clear_opponents(world);
+    return;
+  }
+  if (std::fabs(b.pos.y()) > hw + rs) {
+    const double line = sign(b.pos.y()) * hw;
+    double x_cross = b.pos.x();
+    const double dy = b.pos.y() - prev.y();
+    if (std::fabs(dy) > 1e-9) {
+      const double t = (line - prev.y()) / dy;
+      if (t >= 0.0 && t <= 1.0) x_cross = prev.x() + t * (b.pos.x() - prev.x());
+    }
+    x_cross = std::clamp(x_cross, -hl, hl);
+    const char taker = toucher_side == 'l' ? 'r' : 'l';
+    call(taker == 'l' ? PlayMode::KickInL : PlayMode::KickInR, time);
+    world.place_ball({x_cross, line});
+    world.clear_last_toucher();
+    clear_opponents(world);
+  }
+}
+
+void Referee::judge(World& world, int time) {
+  if (params_.half_time_cycles > 0 && mode_ != PlayMode::TimeOver) {
+    const int end = params_.half_time_cycles * params_.nr_normal_halfs;
+    if (time >= end) {
+      call(PlayMode::TimeOver, time);
+      return;
+    }
+    if (time > 0 && time % params_.half_time_cycles == 0) {
+      call(PlayMode::FirstHalfOver, time);
+      world.place_ball({0.0, 0.0});
+      return;
+    }
+  }
+  switch (mode_) {
+    case PlayMode::GoalL:
+    case PlayMode::GoalR:
+      if (time - mode_since_ >= params_.after_goal_cycles) {
+        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL, time);
+      }
+      break;
+    case PlayMode::FirstHalfOver:
+      if (time - mode_since_ >= params_.after_goal_cycles) {
+        change_mode(world, PlayMode::KickOffR, time);
+      }
+      break;
+    case PlayMode::DropBall:
+      change_mode(world, PlayMode::PlayOn, time);
+      break;
+    case PlayMode::PlayOn:
+      check_ball(world, time);
+      break;
+    default:
+      if (is_restart(mode_)) {
+        if (catcher_) {
+          const PlayerState& g = world.player(*catcher_);
+          const double a = g.body * 3.14159265358979323846 / 180.0;
+          const double d = params_.player_size + params_.ball_size;
+          world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
+        } else if (world.ball().vel.norm() > 0.0) {
+          world.place_ball(world.ball().pos);
+        }
+        clear_opponents(world);
+        if (params_.drop_ball_time > 0 && time - mode_since_ >= params_.drop_ball_time) {
+          catcher_.reset();
+          call(PlayMode::DropBall, time);
+        }
+      }
+      break;
+  }
+  prev_ball_ = world.ball().pos;
+  have_prev_ball_ = true;
+}
+
+}  // namespace icp::sim

@@ -1,0 +1,320 @@
+#include "icp/sim/server.hpp"
+
+#include <poll.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "icp/sim/command_parser.hpp"
+#include "icp/sim/messages.hpp"
+#include "icp/sim/param_table.hpp"
+#include "icp/sim/player_actions.hpp"
+
+namespace icp::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
+
+int ms_until(Clock::time_point t) {
+  const auto d = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
+  return d < 0 ? 0 : static_cast<int>(d);
+}
+
+}  // namespace
+
+Server::Server(const ServerOptions& options, const ServerParams& params, Scenario scenario)
+    : options_(options),
+      params_(params),
+      game_(params, std::move(scenario), options.seed),
+      player_socket_(options.host, options.player_port),
+      trainer_socket_(options.host, options.trainer_port) {
+  if (!options_.log_dir.empty()) {
+    std::filesystem::create_directories(options_.log_dir);
+    const std::string base = options_.log_name.empty()
+                                 ? game_.scenario().name + "-" + std::to_string(options_.seed)
+                                 : options_.log_name;
+    const std::filesystem::path dir(options_.log_dir);
+    log_ = std::make_unique<GameLog>((dir / (base + ".rcg")).string(), params_, options_.sync);
+    outcome_path_ = (dir / (base + ".json")).string();
+  }
+}
+
+Server::~Server() = default;
+
+void Server::info(const std::string& line) const {
+  if (!options_.quiet) std::cerr << "icp_server: " << line << "\n";
+}
+
+void Server::add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect) {
+  auto c = std::make_unique<Client>(Client{UdpSocket(options_.host, 0), peer, player, version,
+                                           false});
+  const PlayerState& p = game_.world().player(player);
+  if (reconnect) {
+    c->socket.send_to(peer, format_reconnect_reply(p.side, game_.play_mode()));
+  } else {
+    c->socket.send_to(peer, format_init_reply(p.side, p.unum, game_.play_mode()));
+  }
+  c->socket.send_to(peer, format_server_param(params_, options_.sync));
+  c->socket.send_to(peer, format_player_param(PlayerParams{}));
+  c->socket.send_to(peer, format_player_type(params_));
+  info("player " + std::string(1, p.side) + " " + std::to_string(p.unum) + " (team " +
+       game_.team_name(p.side) + ") connected from " + peer.to_string() + " on port " +
+       std::to_string(c->socket.port()));
+  clients_.push_back(std::move(c));
+}
+
+void Server::on_main_port(const Datagram& d) {
+  const auto parsed = parse_player_message(d.text);
+  if (parsed.commands.empty()) {
+    ++errors_;
+    player_socket_.send_to(d.from, format_error(parsed.ok() ? "illegal_command_form" : parsed.error));
+    return;
+  }
+  const PlayerCommand& first = parsed.commands.front();
+  if (const auto* init = std::get_if<InitCmd>(&first)) {
+    const auto slot = game_.claim(init->team, init->goalie);
+    if (!slot) {
+      ++errors_;
+      player_socket_.send_to(d.from, format_error("no_more_team_or_player_or_goalie"));
+      return;
+    }
+    add_client(d.from, *slot, init->version, false);
+    return;
+  }
+  if (const auto* rc = std::get_if<ReconnectCmd>(&first)) {
+    const auto slot = game_.reclaim(rc->team, rc->unum);
+    if (!slot) {
+      ++errors_;
+      player_socket_.send_to(d.from, format_error("reconnect"));
+      return;
+    }
+    add_client(d.from, *slot, 15.0, true);
+    return;
+  }
+  ++errors_;
+  player_socket_.send_to(d.from, format_error("illegal_command_form"));
+}
+
+void Server::on_client(Client& c, const std::string& text) {
+  const auto parsed = parse_player_message(text);
+  if (!parsed.ok()) {
+    ++errors_;
+    c.socket.send_to(c.peer, format_error(parsed.error));
+  }
+  for (const PlayerCommand& cmd : parsed.commands) {
+    if (std::holds_alternative<DoneCmd>(cmd)) {
+      c.done = true;
+    } else if (std::holds_alternative<ByeCmd>(cmd)) {
+      info("player index " + std::to_string(c.player) + " said bye");
+      game_.release(c.player);
+      c.player = static_cast<std::size_t>(-1);
+      return;
+    } else if (std::holds_alternative<InitCmd>(cmd) || std::holds_alternative<ReconnectCmd>(cmd)) {
+      ++errors_;
+      c.socket.send_to(c.peer, format_error("illegal_command_form"));
+    } else if (const auto* ign = std::get_if<IgnoredCmd>(&cmd)) {
+      if (ign->name == "sense_body") {
+        c.socket.send_to(c.peer, format_sense_body(game_.time(), game_.world().player(c.player)));
+      } else if (ign->name == "score") {
+        c.socket.send_to(c.peer, format_score(game_, game_.world().player(c.player).side));
+      }
+    } else {
+      game_.submit(c.player, cmd);
+    }
+  }
+}
+
+void Server::on_trainer(const Datagram& d) {
+  if (!trainer_ || !(trainer_->peer == d.from)) trainer_ = Trainer{d.from, false, false, false};
+  Trainer& t = *trainer_;
+  const auto parsed = parse_trainer_message(d.text);
+  if (!parsed.ok()) {
+    ++errors_;
+    trainer_socket_.send_to(t.peer, format_error(parsed.error));
+  }
+  for (const TrainerCommand& cmd : parsed.commands) {
+    std::string reply;
+    if (std::holds_alternative<TrainerInitCmd>(cmd)) {
+      t.sync = true;
+      reply = "(init ok)";
+    } else if (const auto* mb = std::get_if<TrainerMoveBallCmd>(&cmd)) {
+      game_.trainer_move_ball({mb->x, mb->y}, {mb->vx.value_or(0.0), mb->vy.value_or(0.0)});
+      reply = "(ok move)";
+    } else if (const auto* mp = std::get_if<TrainerMovePlayerCmd>(&cmd)) {
+      char side = 0;
+      if (game_.team_name('l') == mp->team) side = 'l';
+      else if (game_.team_name('r') == mp->team) side = 'r';
+      std::optional<Eigen::Vector2d> vel;
+      if (mp->vx && mp->vy) vel = Eigen::Vector2d(*mp->vx, *mp->vy);
+      if (side != 0 && game_.trainer_move_player(side, mp->unum, {mp->x, mp->y}, mp->body, vel)) {
+        reply = "(ok move)";
+      } else {
+        ++errors_;
+        reply = format_error("illegal_object_form");
+      }
+    } else if (const auto* cm = std::get_if<TrainerChangeModeCmd>(&cmd)) {
+      game_.trainer_change_mode(cm->mode);
+      reply = "(ok change_mode)";
+    } else if (std::holds_alternative<TrainerStartCmd>(cmd)) {
+      game_.trainer_start();
+      reply = "(ok start)";
+    } else if (std::holds_alternative<TrainerLookCmd>(cmd)) {
+      reply = format_look(game_);
+    } else if (std::holds_alternative<TrainerRecoverCmd>(cmd)) {
+      game_.trainer_recover();
+      reply = "(ok recover)";
+    } else if (std::holds_alternative<TrainerDoneCmd>(cmd)) {
+      t.done = true;
+    } else if (std::holds_alternative<TrainerByeCmd>(cmd)) {
+      trainer_.reset();
+      return;
+    } else if (const auto* ear = std::get_if<TrainerEarCmd>(&cmd)) {
+      t.ear = ear->on;
+      reply = std::string("(ok ear ") + (ear->on ? "on" : "off") + ")";
+    } else if (const auto* eye = std::get_if<TrainerEyeCmd>(&cmd)) {
+      reply = std::string("(ok eye ") + (eye->on ? "on" : "off") + ")";
+    }
+    if (!reply.empty()) trainer_socket_.send_to(t.peer, reply);
+  }
+}
+
+void Server::poll_once(int timeout_ms) {
+  std::vector<pollfd> fds;
+  fds.push_back({player_socket_.fd(), POLLIN, 0});
+  fds.push_back({trainer_socket_.fd(), POLLIN, 0});
+  for (const auto& c : clients_) fds.push_back({c->socket.fd(), POLLIN, 0});
+  const int n = ::poll(fds.data(), fds.size(), timeout_ms);
+  if (n <= 0) return;
+  if (fds[0].revents & POLLIN) {
+    while (auto d = player_socket_.receive()) on_main_port(*d);
+  }
+  if (fds[1].revents & POLLIN) {
+    while (auto d = trainer_socket_.receive()) on_trainer(*d);
+  }
+  const std::size_t known = fds.size() - 2;
+  for (std::size_t k = 0; k < known && k < clients_.size(); ++k) {
+    if (!(fds[k + 2].revents & POLLIN)) continue;
+    Client& c = *clients_[k];
+    while (auto d = c.socket.receive()) {
+      if (c.player == static_cast<std::size_t>(-1)) break;
+      c.peer = d->from;
+      on_client(c, d->text);
+    }
+  }
+  std::erase_if(clients_, [](const std::unique_ptr<Client>& c) {
+    return c->player == static_cast<std::size_t>(-1);
+  });
+}
+
+bool Server::all_done() const {
+  for (const auto& c : clients_) {
+    if (!c->done) return false;
+  }
+  return !(trainer_ && trainer_->sync && !trainer_->done);
+}
+
+void Server::send_cycle_messages() {
+  const std::vector<RefereeCall> calls = game_.take_calls();
+  const int t = game_.time();
+  const World& w = game_.world();
+  for (const auto& c : clients_) {
+    const PlayerState& me = w.player(c->player);
+    for (const RefereeCall& call : calls) c->socket.send_to(c->peer, format_hear_referee(t, call.message));
+    for (const Said& s : game_.said()) {
+      if (s.speaker == c->player) continue;
+      const PlayerState& sp = w.player(s.speaker);
+      const Eigen::Vector2d rel = sp.pos - me.pos;
+      if (rel.norm() > params_.audio_cut_dist) continue;
+      const double dir =
+          normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / kPi - (me.body + me.neck));
+      c->socket.send_to(c->peer,
+                        format_hear_player(t, dir, sp.side == me.side, sp.unum, s.message));
+    }
+    c->socket.send_to(c->peer, format_sense_body(t, me));
+    c->socket.send_to(c->peer, format_fullstate(game_, c->player));
+    if (options_.sync) c->socket.send_to(c->peer, format_think());
+    c->done = false;
+  }
+  if (trainer_) {
+    if (trainer_->ear) {
+      for (const RefereeCall& call : calls) {
+        trainer_socket_.send_to(trainer_->peer, format_hear_referee(t, call.message));
+      }
+    }
+    if (options_.sync && trainer_->sync) trainer_socket_.send_to(trainer_->peer, format_think());
+    trainer_->done = false;
+  }
+  if (log_) log_->write_cycle(game_, calls);
+}
+
+void Server::step_cycle() {
+  game_.step();
+  ++cycles_;
+  if (options_.max_cycles > 0 && game_.time() >= options_.max_cycles) game_.end("cycle_limit");
+}
+
+void Server::finish(const std::string& reason) {
+  if (finished_) return;
+  finished_ = true;
+  game_.end(reason);
+  // Clients learn that the run is over as they would at the end of a match.
+  for (const auto& c : clients_) {
+    c->socket.send_to(c->peer, format_hear_referee(game_.time(), "time_over"));
+  }
+  if (!outcome_path_.empty()) {
+    std::ofstream out(outcome_path_, std::ios::binary);
+    out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(), errors_);
+  }
+  if (!options_.quiet) {
+    std::cout << "icp_server outcome=" << game_.outcome()->name
+              << " cycle=" << game_.outcome()->cycle << " score=" << game_.referee().score()[0]
+              << ":" << game_.referee().score()[1] << std::endl;
+  }
+}
+
+int Server::run(const std::atomic<bool>& stop) {
+  const int want = options_.wait_clients >= 0 ? options_.wait_clients
+                                              : static_cast<int>(game_.external_slot_count());
+  const auto connect_deadline = Clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
+  while (static_cast<int>(game_.claimed_slot_count()) < want) {
+    if (stop) {
+      finish("interrupted");
+      return 130;
+    }
+    if (Clock::now() >= connect_deadline) {
+      info("only " + std::to_string(game_.claimed_slot_count()) + " of " + std::to_string(want) +
+           " clients connected");
+      finish("missing_clients");
+      return 2;
+    }
+    poll_once(20);
+  }
+  send_cycle_messages();
+  auto tick = Clock::now();
+  while (!game_.outcome()) {
+    if (options_.sync) {
+      const auto deadline = Clock::now() + std::chrono::milliseconds(params_.synch_timeout_ms);
+      poll_once(0);
+      while (!all_done() && Clock::now() < deadline && !stop) {
+        poll_once(std::min(20, ms_until(deadline)));
+      }
+    } else {
+      tick += std::chrono::milliseconds(params_.simulator_step_ms);
+      while (Clock::now() < tick && !stop) poll_once(std::min(20, ms_until(tick)));
+    }
+    if (stop) {
+      finish("interrupted");
+      return 130;
+    }
+    step_cycle();
+    send_cycle_messages();
+  }
+  finish(game_.outcome()->name);
+  return 0;
+}
+
+}  // namespace icp::sim
