@@ -17,13 +17,14 @@ The interpreter writes one JSON object per line:
 
     {"agent":"p2", "time":17, "kind":"send", "action":"directPass(2,3,normal)"}
 
-with `agent` (a name), `time` (the server cycle the event belongs to),
+with `agent` (a name; null or missing: the trace file's base name, so
+`out/trace2.jsonl` is agent `trace2`), `time` (the server cycle the event belongs to),
 `kind` and, per kind:
 
 | kind    | fields |
 |---------|--------|
-| send    | action: the ability sent to the body |
-| project | cond, prob, cached, configs, traces, pruned: a probabilistic projection test |
+| send    | action: the ability sent; optional actor (who performs it) and own (false: planned for a teammate, not executed here) |
+| project | cond, prob, cached, configs, traces, pruned, optional program: a probabilistic projection test |
 | wait    | cond: the agent waits for an exogenous action or condition |
 | exog    | action: an exogenous action arrived |
 | sense   | action, value |
@@ -57,51 +58,58 @@ trace_kind(end).
 %   Trace holds the events of the JSON-lines file File, in file order.
 
 trace_read_file(File, Trace) :-
+    file_base_name(File, Base),
+    file_name_extension(Name, _, Base),
+    atom_string(Name, Default),
     setup_call_cleanup(
         open(File, read, In, [encoding(utf8)]),
-        trace_read_stream(In, Trace),
+        trace_read_stream(In, Default, Trace),
         close(In)).
 
 %!  trace_parse_string(+Text, -Trace) is det.
+%!  trace_parse_string(+Text, +DefaultAgent, -Trace) is det.
 %
-%   Like trace_read_file/2 on a string of JSON lines.
+%   Like trace_read_file/2 on a string of JSON lines; events without an
+%   agent belong to DefaultAgent (default "agent").
 
 trace_parse_string(Text, Trace) :-
+    trace_parse_string(Text, "agent", Trace).
+
+trace_parse_string(Text, Default, Trace) :-
     setup_call_cleanup(
         open_string(Text, In),
-        trace_read_stream(In, Trace),
+        trace_read_stream(In, Default, Trace),
         close(In)).
 
-trace_read_stream(In, trace{events:Events, skipped:Skipped, unknown_kinds:Unknown}) :-
-    read_events(In, [], EventsR, 0, Skipped, 0, Unknown),
+trace_read_stream(In, Default, trace{events:Events, skipped:Skipped, unknown_kinds:Unknown}) :-
+    read_events(In, Default, [], EventsR, 0, Skipped, 0, Unknown),
     reverse(EventsR, Events).
 
-read_events(In, Es0, Es, S0, S, U0, U) :-
+read_events(In, Def, Es0, Es, S0, S, U0, U) :-
     read_line_to_string(In, Line),
     (   Line == end_of_file
     ->  Es = Es0, S = S0, U = U0
     ;   split_string(Line, "", " \t\r", [""])
-    ->  read_events(In, Es0, Es, S0, S, U0, U)
+    ->  read_events(In, Def, Es0, Es, S0, S, U0, U)
     ;   catch(atom_json_dict(Line, Dict, [value_string_as(string)]), _, fail),
         is_dict(Dict)
-    ->  (   event(Dict, Event)
-        ->  read_events(In, [Event|Es0], Es, S0, S, U0, U)
+    ->  (   event(Dict, Def, Event)
+        ->  read_events(In, Def, [Event|Es0], Es, S0, S, U0, U)
         ;   known_shape(Dict, Known),
             Known == false
         ->  U1 is U0 + 1,
-            read_events(In, Es0, Es, S0, S, U1, U)
+            read_events(In, Def, Es0, Es, S0, S, U1, U)
         ;   S1 is S0 + 1,
-            read_events(In, Es0, Es, S1, S, U0, U)
+            read_events(In, Def, Es0, Es, S1, S, U0, U)
         )
     ;   S1 is S0 + 1,
-        read_events(In, Es0, Es, S1, S, U0, U)
+        read_events(In, Def, Es0, Es, S1, S, U0, U)
     ).
 
 % known_shape(+Dict, -KnownKind): has agent, time and kind; KnownKind
 % tells whether the kind is one the viewer shows (then the event was
 % malformed) or not (an unknown kind, ignored).
 known_shape(Dict, Known) :-
-    get_dict(agent, Dict, _),
     get_dict(time, Dict, T), number(T),
     get_dict(kind, Dict, K),
     (   text_atom(K, Kind), trace_kind(Kind)
@@ -109,9 +117,11 @@ known_shape(Dict, Known) :-
     ;   Known = false
     ).
 
-event(Dict0, Event) :-
-    get_dict(agent, Dict0, A),
-    agent_name(A, Agent),
+event(Dict0, Default, Event) :-
+    (   get_dict(agent, Dict0, A), A \== null
+    ->  agent_name(A, Agent)
+    ;   Agent = Default
+    ),
     get_dict(time, Dict0, T), number(T),
     get_dict(kind, Dict0, K), text_atom(K, Kind),
     trace_kind(Kind),

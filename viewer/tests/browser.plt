@@ -128,9 +128,14 @@ test(overlays_at_cycle_12) :-
     maplist([P, Ob]>>get_dict(object, P, Ob), O.paths, Objects),
     msort(Objects, Sorted),
     assertion(Sorted == ["2", "ball"]),
+    assertion(O.projection.program == "[directPass(2,3,normal),receivePass(3)]"),
     O3 = S.overlays.p3,
-    O3.sends = [L3|_],
+    O3.sends = [L3, P3|_],
     assertion(L3.action == "kickTo(3,[-18.71,-1.88],0.4)"),
+    assertion(P3.action == "directPass(2,3,normal)"),
+    assertion(P3.own == false),
+    assertion(P3.actor == "2"),
+    assertion(sub_string(Dom, _, _, _, "directPass(2,3,normal)  (for 2)")),
     assertion(sub_string(Dom, _, _, _, "P(passSucceeds(2,3)) = 0.900")).
 
 test(before_any_projection) :-

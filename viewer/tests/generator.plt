@@ -123,6 +123,18 @@ test(bad_path_is_skipped) :-
     assertion(E.agent == "7"),
     assertion(T.skipped == 1).
 
+test(agent_from_the_file_name) :-
+    tmp_file(tr, Dir), make_directory(Dir),
+    directory_file_path(Dir, 'trace2.jsonl', F),
+    setup_call_cleanup(
+        ( open(F, write, O),
+          format(O, "{\"agent\":null,\"time\":3,\"kind\":\"print\",\"text\":\"a\"}~n{\"time\":4,\"kind\":\"end\",\"status\":\"ok\"}~n", []),
+          close(O) ),
+        trace_read_file(F, T),
+        delete_directory_and_contents(Dir)),
+    maplist([E, A]>>get_dict(agent, E, A), T.events, Agents),
+    assertion(Agents == ["trace2", "trace2"]).
+
 test(merge_sorts_by_time_stably) :-
     trace_parse_string("{\"agent\":\"a\",\"time\":5,\"kind\":\"print\",\"text\":\"x\"}\n{\"agent\":\"b\",\"time\":1,\"kind\":\"print\",\"text\":\"y\"}\n", T1),
     trace_parse_string("{\"agent\":\"a\",\"time\":2,\"kind\":\"send\",\"action\":\"s1\"}\n{\"agent\":\"a\",\"time\":5,\"kind\":\"send\",\"action\":\"s2\"}\n", T2),

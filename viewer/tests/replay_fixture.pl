@@ -117,11 +117,11 @@ fixture_write_trace(File, Agent) :-
 trace_line(A, L) :-
     format(atom(L), '{"agent":"~w","time":2,"kind":"send","action":"intercept(2)"}', [A]).
 trace_line(A, L) :-
-    format(atom(L), '{"agent":"~w","time":5,"kind":"project","cond":"passSucceeds(2,3)","prob":0.9,"cached":false,"configs":1,"traces":2,"pruned":0.0}', [A]).
+    format(atom(L), '{"agent":"~w","time":5,"kind":"project","cond":"passSucceeds(2,3)","program":"[directPass(2,3,normal),receivePass(3)]","prob":0.9,"cached":false,"configs":1,"traces":2,"pruned":0.0}', [A]).
 trace_line(A, L) :-
     format(atom(L), '{"agent":"~w","time":5,"kind":"print","text":"PLANNED DOUBLE PASS."}', [A]).
-trace_line(A, L) :-
-    format(atom(L), '{"agent":"~w","time":5,"kind":"send","action":"directPass(2,3,normal)"}', [A]).
+trace_line(p2, '{"agent":"p2","time":5,"kind":"send","action":"directPass(2,3,normal)","actor":"2","own":true}').
+trace_line(p3, '{"agent":"p3","time":5,"kind":"send","action":"directPass(2,3,normal)","actor":"2","own":false}').
 trace_line(A, L) :-
     format(atom(L), '{"agent":"~w","time":5,"kind":"path","object":"ball","points":[[5,-26.25,-3.5],[10,-22.5,-3.0],[15,-18.75,-2.5]]}', [A]).
 trace_line(p2, '{"agent":"p2","time":12,"kind":"send","action":"moveToPos(2,[-18.71,-1.88])"}').

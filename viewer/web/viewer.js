@@ -103,7 +103,11 @@
         case 'print': if (o.plan === null) o.plan = { time: e.time, text: text(e.text) }; break;
         case 'project': if (o.projection === null) o.projection = e; break;
         case 'send':
-          if (sendsFound < 6) { o.sends.push({ time: e.time, action: text(e.action) }); sendsFound++; }
+          if (sendsFound < 6) {
+            o.sends.push({ time: e.time, action: text(e.action), own: e.own !== false,
+                           actor: e.actor === undefined || e.actor === null ? null : text(e.actor) });
+            sendsFound++;
+          }
           break;
         case 'wait': if (o.wait === null) o.wait = e; break;
         case 'exog': if (o.exog === null) o.exog = e; break;
@@ -309,7 +313,7 @@
       ctx.beginPath(); ctx.arc(x, y, r + 4, 0, 2 * Math.PI); ctx.stroke();
       var label = [];
       if (o.projection && typeof o.projection.prob === 'number') label.push('P=' + o.projection.prob.toFixed(2));
-      if (o.sends.length) label.push(o.sends[0].action.replace(/\(.*$/, ''));
+      if (o.sends.length) label.push(o.sends[0].action.replace(/\(.*$/, '') + (o.sends[0].own ? '' : ' (for ' + (o.sends[0].actor || '?') + ')'));
       if (label.length) {
         ctx.font = 'bold 12px system-ui, "DejaVu Sans", sans-serif';
         ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
@@ -353,6 +357,8 @@
     });
   }
 
+  function clip(s, n) { return s.length > n ? s.slice(0, n - 1) + '\u2026' : s; }
+
   function row(k, v, cls) {
     var d = document.createElement('div');
     d.className = 'row' + (cls ? ' ' + cls : '');
@@ -378,7 +384,10 @@
     var b = a.body;
     while (b.firstChild) b.removeChild(b.firstChild);
     if (o.plan) b.appendChild(row('plan', o.plan.text + ' @' + o.plan.time, 'plan'));
-    if (o.projection) b.appendChild(row('projection', describeProjection(o.projection), 'prob'));
+    if (o.projection) {
+      b.appendChild(row('projection', describeProjection(o.projection), 'prob'));
+      if (o.projection.program !== undefined) b.appendChild(row('projected program', clip(text(o.projection.program), 240)));
+    }
     if (o.wait) b.appendChild(row('waiting for', text(o.wait.cond) + ' @' + o.wait.time));
     if (o.exog) b.appendChild(row('exogenous', text(o.exog.action) + ' @' + o.exog.time));
     if (o.sense) b.appendChild(row('sensed', text(o.sense.action) + ' = ' + text(o.sense.value) + ' @' + o.sense.time));
@@ -394,6 +403,11 @@
         if (s.time === t) li.className = 'now';
         var ts = document.createElement('span'); ts.className = 't'; ts.textContent = s.time;
         li.appendChild(ts); li.appendChild(document.createTextNode(s.action));
+        if (!s.own) {
+          li.classList.add('other');
+          li.title = 'planned for ' + (s.actor || 'a teammate') + ', not executed by this agent';
+          li.appendChild(document.createTextNode('  (for ' + (s.actor || 'teammate') + ')'));
+        }
         ol.appendChild(li);
       });
       b.appendChild(ol);
@@ -424,8 +438,10 @@
         visible: visible, colour: a.colour,
         player: a.player ? a.player.side + a.player.unum : null,
         plan: o.plan ? o.plan.text : null,
-        projection: o.projection ? { cond: text(o.projection.cond), prob: o.projection.prob, time: o.projection.time } : null,
-        sends: o.sends.map(function (s) { return { time: s.time, action: s.action }; }),
+        projection: o.projection ? { cond: text(o.projection.cond), prob: o.projection.prob, time: o.projection.time,
+                                     cached: !!o.projection.cached,
+                                     program: o.projection.program === undefined ? null : text(o.projection.program) } : null,
+        sends: o.sends.map(function (s) { return { time: s.time, action: s.action, own: s.own, actor: s.actor }; }),
         paths: Object.keys(o.paths).map(function (k) {
           var e = o.paths[k];
           return { object: k, made: e.time, points: e.points.length };
