@@ -68,7 +68,9 @@ file_url(File, Fragment, Url) :-
 %!  chromium_dump_dom(+Url, +Options, -Dom) is det.
 %
 %   Dom (a string) is the serialized DOM of Url after its scripts ran.
-%   Options: window(W, H) (default 1000 x 720), timeout(Seconds).
+%   Options: window(W, H) (default 1000 x 720), timeout(Seconds),
+%   virtual_time(Ms): let the page's timers run for Ms milliseconds of
+%   the browser's virtual time first (deterministic, not wall-clock).
 
 chromium_dump_dom(Url, Options, Dom) :-
     run_chromium(['--dump-dom', Url], Options, Dom).
@@ -105,7 +107,12 @@ run_chromium(Args, Options, Stdout) :-
               '--disable-extensions', '--disable-sync', '--mute-audio',
               '--hide-scrollbars', '--disable-dev-shm-usage',
               '--force-device-scale-factor=1', Size, Prof ],
-    append(Flags, Args, AllArgs),
+    (   option(virtual_time(VT), Options)
+    ->  format(atom(VTA), '--virtual-time-budget=~d', [VT]),
+        Flags1 = [VTA|Flags]
+    ;   Flags1 = Flags
+    ),
+    append(Flags1, Args, AllArgs),
     setup_call_cleanup(
         open(ErrLog, write, Err),
         run_process(Exe, AllArgs, Err, Timeout, Status, Stdout),

@@ -50,7 +50,11 @@ open_at(Fragment, State, Dom) :-
 open_at(Fragment, State, Dom) :-
     page(Html),
     file_url(Html, Fragment, Url),
-    chromium_dump_dom(Url, [window(900, 600)], Dom),
+    (   sub_atom(Fragment, _, _, _, 'play=1')
+    ->  Opts = [virtual_time(1000)]       % 1 s of the page's (virtual) time
+    ;   Opts = []
+    ),
+    chromium_dump_dom(Url, [window(900, 600)|Opts], Dom),
     page_state(Dom, State),
     assertz(dumped(Fragment, State, Dom)).
 
@@ -170,6 +174,16 @@ test(cycle_beyond_the_log_then_end_and_back) :-
     open_at('cycle=500&keys=End,ArrowLeft,j', S, _),
     assertion(S.cycle == 38),
     assertion(S.frame == 38).
+
+% Playing: one cycle per 100 ms of (virtual) time at speed 1, four at 4.
+test(play_advances_one_cycle_per_100ms) :-
+    open_at('cycle=5&play=1', S, _),
+    assertion(between(14, 16, S.cycle)),
+    assertion(S.playing == true).
+test(play_at_speed_4_stops_at_the_end) :-
+    open_at('cycle=20&play=1&speed=4', S, _),
+    assertion(S.cycle == 40),
+    assertion(S.playing == false).
 
 test(snapshot_is_not_blank) :-
     page(Html),

@@ -503,9 +503,10 @@
 
   function tick() {
     if (!view.playing) return;
-    if (view.frame >= frames.length - 1) { pause(); return; }
-    setFrame(view.frame + 1);
-    view.timer = setTimeout(tick, CYCLE_MS / view.speed);
+    view.frame = Math.min(frames.length - 1, view.frame + 1);
+    if (view.frame >= frames.length - 1) pause();   // stop at the last cycle
+    else view.timer = setTimeout(tick, CYCLE_MS / view.speed);
+    render();
   }
   function play() {
     if (view.playing || frames.length < 2) return;
