@@ -1,0 +1,539 @@
+/*  The soccer domain of the ICPGolog paper
+
+    Dylla, Ferrein, Lakemeyer: "Specifying multirobot coordination in
+    ICPGolog -- from simulation towards real robots", section 4.1 and
+    Figures 2-7. The declarations and procedures follow the paper's
+    figures; docs/DOMAIN.md says where and why they differ.
+
+    A plain domain file for the interpreter (LANGUAGE.md section 1):
+
+        interpreter/icpgolog check domain/soccer/soccer.pl
+
+    Names: teammates are their uniform numbers (2, 3), opponents opp(N);
+    positions are [X,Y] in metres in the team's own coordinates (the
+    opponent's goal at x = +52.5); one time unit is one server cycle.
+    The world (docs/ENVIRONMENT.md) reports ballPos and playerPos(P) as
+    decay/4 models, kickable(P), ballOwner(P), play-mode changes and the
+    exogenous ballKicked(P) / passReceived(P).
+
+    How an action takes time: an action is instantaneous; `ends_when(A, C)`
+    makes the program wait until C holds after A, in projection (under the
+    models below) and on-line (in the world, for the agent's own abilities
+    and for a teammate's alike). Actions with `actor(A, none)` are the
+    agent's own bookkeeping: never sent to the body, effects applied by
+    every agent that runs them.
+*/
+
+:- use_module(soccer_models).
+
+% ===========================================================================
+% Who plays
+
+player(N) :- between(1, 11, N).
+player(opp(N)) :- between(1, 11, N).
+
+teammate(N) :- between(1, 11, N).
+opponent(opp(N)) :- between(1, 11, N).
+
+data_functor(opp/1).
+
+% ===========================================================================
+% Section 4.1: the declarations of the paper
+
+%  (1) Does the agent see the ball?
+prim_fluent(seeBall).
+initial_val(seeBall, true).
+
+%  (2)-(5) The server's play mode, changed by the exogenous changePlaymode
+%  only when the mode is legal. modeChanges counts the changes (Figure 2's
+%  branches use it to notice the next change).
+prim_fluent(playmode).
+initial_val(playmode, before_kick_off).
+exog_action(changePlaymode(_PM)).
+poss(changePlaymode(_), true).
+causes_val(changePlaymode(PM), playmode, PM, legal(PM)).
+causes_val(changePlaymode(PM), modeChanges, modeChanges + 1, legal(PM)).
+
+def(legal(PM), prolog(legal_playmode(PM))).
+
+prim_fluent(modeChanges).
+initial_val(modeChanges, 0).
+prim_fluent(modeChangesSeen).
+initial_val(modeChangesSeen, 0).
+prim_action(noteModeChange).
+poss(noteModeChange, true).
+causes_val(noteModeChange, modeChangesSeen, modeChanges, true).
+
+%  (6)-(8) The pass partner. search_next_Passpartner(Own) gives the next
+%  teammate that Own can see, nearest first, and nil after the last one
+%  (Figure 4 loops over them). The paper declares it a sensing action of
+%  Own; here every agent computes it from its own world model (the
+%  teammate must find the same partner without being told), so it is a
+%  bookkeeping action with a computed effect.
+prim_fluent(passPartner).
+initial_val(passPartner, nil).
+prim_action(search_next_Passpartner(_Own)).
+poss(search_next_Passpartner(_), true).
+causes_val(search_next_Passpartner(Own), passPartner, P,
+           prolog(next_pass_partner(Own, P))).
+prim_action(initializePassPartner).
+poss(initializePassPartner, true).
+causes_val(initializePassPartner, passPartner, nil, true).
+
+%  (9), (13), (14) The ball's position: continuous; the world reports it
+%  every cycle as the server's decaying motion, kicks change it in
+%  projection.
+cont_fluent(ballPos).
+initial_ll(ballPos, constant([0.0, 0.0])).
+
+%  The players, as the world reports them.
+cont_fluent(playerPos(P)) :- player(P).
+prim_fluent(playerDir(P)) :- player(P).
+prim_fluent(ballOwner(P)) :- player(P).
+prim_fluent(kickable(P)) :- player(P).
+prim_fluent(score).
+initial_val(score, [0, 0]).
+
+%  Who kicked the ball last: a pass is received from somebody else.
+prim_fluent(lastKicker).
+initial_val(lastKicker, nil).
+exog_action(ballKicked(_P)).
+poss(ballKicked(_), true).
+causes_val(ballKicked(P), lastKicker, P, true).
+
+exog_action(passReceived(_P)).
+poss(passReceived(_), true).
+causes_val(passReceived(P), kickable(P), true, true).
+
+%  The opponent closest to the way of a pass to P: set for every teammate P
+%  whenever the ball is kicked (the paper's closestOppToPass(P), used by the
+%  opponent models of Figures 5 and 7 when the pass is under way).
+prim_fluent(closestOppToPass(P)) :- teammate(P).
+prim_fluent(closestOppToShot).
+initial_val(closestOppToShot, nil).
+
+%  (10)-(12) The direct pass: possible for the ball holder to a teammate it
+%  sees. The ball starts to roll towards the recipient (the server's
+%  decaying motion, arriving with the speed of the pass mode). Who owns the
+%  ball afterwards (the paper's `not(passIntercepted(X,Y))`) is decided
+%  where the ball is received or intercepted: receivePass and the
+%  opponent models race for it.
+prim_action(directPass(_Sender, _Recipient, _Mode)).
+poss(directPass(X, Y, _), and(isBallKickable(X), seePlayer(Y))).
+causes_val(directPass(_, Y, Mode), ballPos, decay(ballPos, V, now + D, 0.94),
+           prolog(pass_kick(Y, Mode, V, D))).
+causes_val(directPass(X, _, _), kickable(X), false, true).
+causes_val(directPass(X, _, _), ballOwner(X), false, true).
+causes_val(directPass(X, _, _), lastKicker, X, true).
+causes_val(directPass(_, _, _), closestOppToPass(T), O, prolog(closest_opp_to_pass(T, O))).
+ends_when(directPass(X, Y, _), or(ball_left(X), ball_far(Y))).
+
+%  The other abilities of the basic agent used here.
+prim_action(kickTo(_P, _Pos, _EndSpeed)).
+poss(kickTo(P, _, _), isBallKickable(P)).
+causes_val(kickTo(_, Pos, End), ballPos, decay(ballPos, V, now + D, 0.94),
+           prolog(kick_to(Pos, End, V, D))).
+causes_val(kickTo(P, _, _), kickable(P), false, true).
+causes_val(kickTo(P, _, _), ballOwner(P), false, true).
+causes_val(kickTo(P, _, _), lastKicker, P, true).
+causes_val(kickTo(_, _, _), closestOppToPass(T), O, prolog(closest_opp_to_pass(T, O))).
+ends_when(kickTo(P, _, _), ball_left(P)).
+
+prim_action(goalShot(_P)).
+poss(goalShot(P), isBallKickable(P)).
+causes_val(goalShot(_), ballPos, decay(ballPos, V, now + D, 0.94),
+           prolog(goal_shot_kick(V, D))).
+causes_val(goalShot(P), kickable(P), false, true).
+causes_val(goalShot(P), ballOwner(P), false, true).
+causes_val(goalShot(P), lastKicker, P, true).
+causes_val(goalShot(_), closestOppToShot, O, prolog(closest_opp_to_shot(O))).
+ends_when(goalShot(P), ball_left(P)).
+
+prim_action(moveToPos(_P, _Pos)).
+poss(moveToPos(_, _), true).
+causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, 1, now), true).
+ends_when(moveToPos(P, Pos),
+          or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), ball_lost])).
+
+prim_action(receivePass(_P)).
+poss(receivePass(_), true).
+ends_when(receivePass(P), or(ball_near_player(P), ball_far(P))).
+
+prim_action(intercept(_P)).
+poss(intercept(_), true).
+causes_val(intercept(P), playerPos(P), run(playerPos(P), Pos, 1, now),
+           prolog(own_intercept_point(P, Pos))).
+ends_when(intercept(P), or([kickable(P), dist(ballPos, playerPos(P)) =< 1.0, ball_lost])).
+
+prim_action(holdBall(_P)).
+poss(holdBall(P), isBallKickable(P)).
+
+%  look_for_free_space(Own, Partner) sets freePos: a free point behind the
+%  opponent closest to Own, where Own can receive the pass back.
+prim_fluent(freePos).
+initial_val(freePos, nil).
+prim_action(look_for_free_space(_Own, _Partner)).
+poss(look_for_free_space(_, _), true).
+causes_val(look_for_free_space(Own, _), freePos, Pos,
+           prolog(free_position(Own, Pos))).
+
+%  Bookkeeping of Figures 4 and 6.
+prim_fluent(trySucceeded).
+initial_val(trySucceeded, false).
+prim_action(setTrySucceeded(_B)).
+poss(setTrySucceeded(_), true).
+causes_val(setTrySucceeded(B), trySucceeded, B, true).
+
+prim_fluent(passFinished).
+initial_val(passFinished, false).
+prim_action(setPassFinished).
+poss(setPassFinished, true).
+causes_val(setPassFinished, passFinished, true, true).
+
+%  A timer for wait(N) (Figure 2's `wait(1)`).
+prim_fluent(timer).
+initial_val(timer, 0).
+prim_action(startTimer).
+poss(startTimer, true).
+causes_val(startTimer, timer, now, true).
+
+%  The agent's own bookkeeping: not sent to the body.
+actor(initializePassPartner, none).
+actor(search_next_Passpartner(_), none).
+actor(look_for_free_space(_, _), none).
+actor(setTrySucceeded(_), none).
+actor(setPassFinished, none).
+actor(startTimer, none).
+actor(noteModeChange, none).
+
+% ===========================================================================
+% What the world does in the models of Figures 5 and 7: only projections
+% execute these (the receiver stops the ball, an opponent runs for it and
+% takes it).
+
+exog_action(oppIntercept(_Opp, _Model)).
+poss(oppIntercept(_, _), true).
+causes_val(oppIntercept(O, M), playerPos(O), run(playerPos(O), Pos, D, now),
+           prolog(opp_intercept_run(O, M, Pos, D))).
+
+exog_action(interceptBall(_Opp)).
+poss(interceptBall(_), true).
+causes_val(interceptBall(O), kickable(O), true, true).
+causes_val(interceptBall(O), ballOwner(O), true, true).
+causes_val(interceptBall(_), ballPos, constant(ballPos), true).
+
+% ===========================================================================
+% Low-level model of a running player (a user model, LANGUAGE.md section 1):
+% run(P0, Target, Delay, T0) stands at P0 for Delay cycles (turning), then
+% runs at full dash towards Target and stops there (soccer_models:run_at/3).
+% Positions change only at whole cycles, so waitFor is exact on it.
+
+ll_value(run(P0, Target, Delay, T0), T, Pos) :-
+    run_at(run(P0, Target, Delay, T0), T, Pos).
+ll_steps(run(_, _, Delay, T0), Phase, 1) :-
+    Phase is T0 + Delay.
+
+%  The paths the trace reports for the chosen projection (the paper's
+%  setBallProj / setPlayerProj lines of Figure 9).
+path_object(ball, ballPos).
+path_object(P, playerPos(P)) :- player(P).
+
+% ===========================================================================
+% Definitions: conditions and expressions
+
+def(isBallKickable(P), or(kickable(P), ball_near_player(P))).
+def(has_ball(P), isBallKickable(P)).
+def(seePlayer(P), prolog(sees_player(P))).
+
+%  The ball is within stopping distance of P and came from somebody else.
+def(ball_near_player(P), and(dist(ballPos, playerPos(P)) =< 1.0, lastKicker \= P)).
+%  The ball has left the kicker P.
+def(ball_left(P), dist(ballPos, playerPos(P)) > 2.0).
+%  The ball is gone for P: an opponent has it, or it is far away.
+def(ball_far(P), or(ball_lost, dist(ballPos, playerPos(P)) > 40)).
+def(ball_lost, kickable(opp(_))).
+
+%  The opponent models of Figure 7 reach the ball within reach(Model).
+def(reach(1), 1.085).
+def(reach(2), 0.8).
+def(opp_reaches_ball(O, M), dist(ballPos, playerPos(O)) =< reach(M)).
+
+%  The shot: the ball crosses the goal line between the posts.
+def(goal_reached, and(x_of(ballPos) >= 52.5, abs(y_of(ballPos)) =< 7.0)).
+def(oppGoal, [52.5, 0.0]).
+def(shooting_range(P), dist(playerPos(P), oppGoal) =< 30).
+
+%  The teammate that plays the ball: the one who has it, else the one that
+%  gets there first. Both agents compute it from their own world model.
+def(ball_holder(P), prolog(ball_holder(P))).
+
+%  The referee has stopped the play.
+def(play_stopped, and(neg(playmode = play_on), neg(playmode = before_kick_off))).
+
+% ===========================================================================
+% The procedures of Figures 2-7
+
+%  Figure 2: the top level. One withCtrl branch per play mode, run by
+%  prioritized concurrency; a branch is cut off as soon as its play mode
+%  ends and another one takes over.
+proc(soccer_agent,
+     pconc([ withCtrl(playmode = before_kick_off, while(true, place_on_field)),
+             withCtrl(playmode = play_on, while(true, play_soccer)),
+             withCtrl(play_stopped, while(true, play_interrupted)) ])).
+
+proc(place_on_field, wait(1)).
+
+proc(play_interrupted,
+     [ noteModeChange,
+       print('PLAY INTERRUPTED BY THE REFEREE.'),
+       waitFor(modeChanges > modeChangesSeen) ]).
+
+proc(wait(N), [startTimer, waitFor(now >= timer + N)]).
+
+%  Figure 3: selecting a behaviour. The first try that succeeds is
+%  executed, the later ones are skipped. Own is the ball holder: both the
+%  ball holder and its teammates run this from the ball holder's view.
+proc(play_soccer,
+     pi(Own, [ ?(ball_holder(Own)),
+               if(neg(has_ball(Own)), intercept(Own)),
+               setTrySucceeded(false),
+               try_goal_shot(Own),
+               if(trySucceeded = false, try_double_passes(Own)),
+               if(trySucceeded = false, try_direct_passes(Own)),
+               if(trySucceeded = false, keep_ball(Own)) ])).
+
+proc(keep_ball(Own), [ if(has_ball(Own), holdBall(Own)), wait(1) ]).
+
+%  Figure 4: evaluating double passes with each pass partner in turn.
+proc(try_double_passes(Own),
+     [ initializePassPartner,
+       search_next_Passpartner(Own),
+       while(and(neg(passPartner = nil), trySucceeded = false),
+             if(pproj(has_ball(Own), try_double_pass(Own, passPartner)) >= 0.9,
+                [ print('PLANNED DOUBLE PASS.'),
+                  execute_double_pass(Own, passPartner) ],
+                search_next_Passpartner(Own))) ]).
+
+%  Figure 5: projecting one double pass, the opponent closest to each pass
+%  way trying to intercept it.
+proc(try_double_pass(Own, TargetPlayer),
+     [ look_for_free_space(Own, TargetPlayer),
+       directPass(Own, TargetPlayer, pass_NORMAL),
+       pconc([ pconc(receivePass(TargetPlayer),
+                     intercept_direct_pass(closestOppToPass(TargetPlayer), TargetPlayer)),
+               if(isBallKickable(TargetPlayer),
+                  [ kickTo(TargetPlayer, freePos, 0.8),
+                    intercept_direct_pass(closestOppToPass(Own), Own) ]) ],
+             [ moveToPos(Own, freePos),
+               receivePass(Own) ]) ]).
+
+%  Figure 6: executing the double pass. Each agent performs only its own
+%  actions and waits (ends_when) for the world to show its teammate's. The
+%  ball holder runs to the free position while the first pass is under way,
+%  as the projection of Figure 5 has it.
+proc(execute_double_pass(Own, _TargetPlayer),
+     [ look_for_free_space(Own, passPartner),
+       directPass(Own, passPartner, pass_NORMAL),
+       pconc([ receivePass(passPartner),
+               kickTo(passPartner, freePos, 0.8) ],
+             moveToPos(Own, freePos)),
+       receivePass(Own),
+       setPassFinished,
+       setTrySucceeded(true) ]).
+
+%  Figure 7: projecting a direct pass with the two opponent models, the
+%  sophisticated one with probability 0.7.
+proc(try_direct_pass(Own, TargetPlayer),
+     [ directPass(Own, TargetPlayer, pass_NORMAL),
+       pconc(prob_intercept_direct_pass(closestOppToPass(TargetPlayer), TargetPlayer),
+             waitFor(or(ball_near_player(TargetPlayer), ball_far(TargetPlayer)))) ]).
+
+proc(prob_intercept_direct_pass(Opp, TargetPlayer),
+     prob(0.7, intercept_direct_pass1(Opp, TargetPlayer),
+               intercept_direct_pass2(Opp, TargetPlayer))).
+
+%  Direct passes to each partner in turn, as Figure 4 does for double
+%  passes; a pass is played when it arrives with probability 0.6 or more.
+proc(try_direct_passes(Own),
+     [ initializePassPartner,
+       search_next_Passpartner(Own),
+       while(and(neg(passPartner = nil), trySucceeded = false),
+             if(pproj(has_ball(passPartner), try_direct_pass(Own, passPartner)) >= 0.6,
+                [ print('PLANNED DIRECT PASS.'),
+                  execute_direct_pass(Own, passPartner) ],
+                search_next_Passpartner(Own))) ]).
+
+proc(execute_direct_pass(Own, _TargetPlayer),
+     [ directPass(Own, passPartner, pass_NORMAL),
+       receivePass(passPartner),
+       setPassFinished,
+       setTrySucceeded(true) ]).
+
+%  The goal shot: shoot when the ball gets into the goal past the opponent
+%  closest to the shot's way with probability 0.9 or more.
+proc(try_goal_shot(Own),
+     if(and(shooting_range(Own), pproj(goal_reached, project_goal_shot(Own)) >= 0.9),
+        [ print('PLANNED GOAL SHOT.'),
+          goalShot(Own),
+          setTrySucceeded(true) ])).
+
+proc(project_goal_shot(Own),
+     [ goalShot(Own),
+       pconc(intercept_direct_pass1(closestOppToShot, Own),
+             waitFor(or(goal_reached, ball_lost))) ]).
+
+%  The opponent models (Figure 7): the opponent runs to where it can first
+%  reach the ball, and takes it if it gets there before the receiver.
+%  Model 1 is the sophisticated interceptor, model 2 the slow one
+%  (soccer_models:opponent_model/4).
+proc(intercept_direct_pass(Opp, TargetPlayer),
+     intercept_direct_pass1(Opp, TargetPlayer)).
+proc(intercept_direct_pass1(Opp, TargetPlayer),
+     opponent_intercepts(Opp, TargetPlayer, 1)).
+proc(intercept_direct_pass2(Opp, TargetPlayer),
+     opponent_intercepts(Opp, TargetPlayer, 2)).
+
+proc(opponent_intercepts(Opp, TargetPlayer, Model),
+     if(neg(Opp = nil),
+        [ oppIntercept(Opp, Model),
+          waitFor(or([ opp_reaches_ball(Opp, Model),
+                       ball_near_player(TargetPlayer),
+                       goal_reached ])),
+          if(and(opp_reaches_ball(Opp, Model), neg(ball_near_player(TargetPlayer))),
+             interceptBall(Opp)) ])).
+
+% ===========================================================================
+% Prolog helpers of the escapes (val/2, ll/2 and now/1 read the state)
+
+legal_playmode(PM) :- atom(PM), legal_pm(PM), !.
+
+legal_pm(before_kick_off).  legal_pm(play_on).  legal_pm(time_over).
+legal_pm(kick_off_own).     legal_pm(kick_off_opp).
+legal_pm(kick_in_own).      legal_pm(kick_in_opp).
+legal_pm(free_kick_own).    legal_pm(free_kick_opp).
+legal_pm(corner_kick_own).  legal_pm(corner_kick_opp).
+legal_pm(goal_kick_own).    legal_pm(goal_kick_opp).
+legal_pm(goal_own).         legal_pm(goal_opp).
+legal_pm(drop_ball).        legal_pm(first_half_over).
+
+known_pos(P, Pos) :- catch(val(playerPos(P), Pos), _, fail), is_list(Pos).
+
+sees_player(P) :- known_pos(P, _).
+
+next_pass_partner(Own, Next) :-
+    val(passPartner, Current),
+    (   known_pos(Own, OwnPos)
+    ->  findall(D-T, ( teammate(T), T \== Own, known_pos(T, TPos),
+                       vec_dist(OwnPos, TPos, D) ), Ps0),
+        keysort(Ps0, Ps),
+        pairs_values(Ps, Ts)
+    ;   Ts = []
+    ),
+    (   Current == nil
+    ->  ( Ts = [Next|_] -> true ; Next = nil )
+    ;   append(_, [Current|Rest], Ts)
+    ->  ( Rest = [Next|_] -> true ; Next = nil )
+    ;   Next = nil
+    ).
+
+ball_holder(P) :-
+    val(ballPos, Ball),
+    findall(D-T, ( teammate(T), known_pos(T, TPos), vec_dist(Ball, TPos, D) ), L0),
+    keysort(L0, L),
+    (   member(_-P0, L), catch(val(kickable(P0), true), _, fail)
+    ->  P = P0
+    ;   L = [_-P0|_]
+    ->  P = P0
+    ),
+    !.
+
+pass_kick(Y, Mode, V, Delay) :-
+    val(ballPos, B),
+    known_pos(Y, To),
+    pass_end_speed(Mode, End),
+    pass_velocity(B, To, End, V),
+    soccer_param(kick_delay, Delay).
+
+kick_to(Pos, End, V, Delay) :-
+    val(ballPos, B),
+    pass_velocity(B, Pos, End, V),
+    soccer_param(kick_delay, Delay).
+
+goal_shot_kick(V, Delay) :-
+    val(ballPos, B),
+    (   closest_opp_to_point([52.5, 0.0], Goalie), known_pos(Goalie, [_, GY])
+    ->  true
+    ;   GY = 0.0
+    ),
+    goal_target(GY, Target),
+    soccer_param(shot_speed, S),
+    vec_sub(Target, B, D),
+    vec_unit(D, U),
+    vec_scale(S, U, V),
+    soccer_param(kick_delay, Delay).
+
+closest_opponent(P, Opp) :-
+    known_pos(P, Pos),
+    closest_opp_to_point(Pos, Opp).
+
+closest_opp_to_point(Pos, Opp) :-
+    findall(D-O, ( opponent(O), known_pos(O, OP), vec_dist(Pos, OP, D) ), L),
+    keysort(L, [_-Opp|_]).
+
+%   closest_opp_to_pass(?T, -Opp): for each teammate T that is seen, the
+%   opponent closest to the way of the ball to T (nil if none is seen).
+closest_opp_to_pass(T, Opp) :-
+    val(ballPos, From),
+    teammate(T),
+    known_dest(T, To),
+    closest_opp_to_segment(From, To, Opp).
+
+%   Where P will be: the end of its run, or where it is.
+known_dest(P, Pos) :-
+    known_pos(P, Pos0),
+    (   catch(ll(playerPos(P), run(_, Target, _, _)), _, fail)
+    ->  Pos = Target
+    ;   Pos = Pos0
+    ).
+
+closest_opp_to_shot(Opp) :-
+    val(ballPos, From),
+    (   closest_opp_to_point([52.5, 0.0], Goalie), known_pos(Goalie, [_, GY])
+    ->  true
+    ;   GY = 0.0
+    ),
+    goal_target(GY, Target),
+    closest_opp_to_segment(From, Target, Opp).
+
+closest_opp_to_segment(From, To, Opp) :-
+    findall(D-O, ( opponent(O), known_pos(O, OP), segment_dist(From, To, OP, D) ), L),
+    (   keysort(L, [_-Opp0|_]) -> Opp = Opp0 ; Opp = nil ).
+
+free_position(Own, Pos) :-
+    known_pos(Own, OwnPos),
+    (   closest_opponent(Own, Opp), known_pos(Opp, OppPos)
+    ->  free_space(OwnPos, OppPos, Pos)
+    ;   vec_add(OwnPos, [8.0, 0.0], P0), clamp_to_field(P0, Pos)
+    ).
+
+own_intercept_point(P, Pos) :-
+    known_pos(P, From),
+    ll(ballPos, Ball),
+    now(Now),
+    (   ball_model(Ball, Model), intercept_point(1, From, Model, Now, _, Pos0)
+    ->  Pos = Pos0
+    ;   val(ballPos, Pos)
+    ).
+
+opp_intercept_run(O, M, Pos, Delay) :-
+    known_pos(O, From),
+    ll(ballPos, Ball),
+    now(Now),
+    opponent_model(M, Delay, _, _),
+    (   ball_model(Ball, Model), intercept_point(M, From, Model, Now, _, Pos0)
+    ->  Pos = Pos0
+    ;   Pos = From
+    ).
+
+ball_model(decay(P0, V0, T0, D), decay(P0, V0, T0, D)).
+ball_model(constant(P), decay(P, [0.0, 0.0], 0, 0.94)).

@@ -1,0 +1,276 @@
+:- module(soccer_models,
+          [ soccer_param/2,             % ?Name, ?Value
+            vec_add/3,                  % +A, +B, -C
+            vec_sub/3,                  % +A, +B, -C
+            vec_scale/3,                % +K, +A, -C
+            vec_norm/2,                 % +A, -Norm
+            vec_dist/3,                 % +A, +B, -Dist
+            vec_unit/2,                 % +A, -Unit
+            decay_at/4,                 % +DecayModel, +T, -Pos, -Vel
+            dash_distance/2,            % +Cycles, -Metres
+            run_at/3,                   % +RunModel, +T, -Pos
+            run_cycles/2,               % +Metres, -Cycles
+            pass_speed/3,               % +Dist, +EndSpeed, -Speed
+            pass_velocity/4,            % +From, +To, +EndSpeed, -Vel
+            pass_end_speed/2,           % ?Mode, ?EndSpeed
+            ball_arrival/6,             % +BallModel, +Now, +Target, +Radius, -T, -Pos
+            opponent_model/4,           % ?Model, -Reaction, -Reach, -Speed
+            intercept_point/6,          % +Model, +OppPos, +BallModel, +Now, -T, -Pos
+            segment_dist/4,             % +A, +B, +P, -Dist
+            goal_target/2,              % +GoalieY, -Target
+            free_space/3,               % +OwnPos, +OppPos, -Pos
+            clamp_to_field/2            % +Pos, -Clamped
+          ]).
+:- use_module(library(error)).
+
+/** <module> Low-level models of the soccer server's motion
+
+The numbers and closed forms the soccer domain (`soccer.pl`) uses to
+predict what the server will do. Every prediction follows rcssserver's
+per-cycle motion (ARCHITECTURE.md; the values of `sim/`'s ServerParams):
+
+  - the ball: after k whole cycles from a kick at `P0` with velocity `V0`
+    it is at `P0 + V0 (1 - 0.94^k) / 0.06`; a ball that must arrive at
+    distance `D` with speed `E` therefore needs the initial speed
+    `E + 0.06 D` (the closed form of pass_speed/3);
+  - a player dashing at full power from rest: acceleration 0.6 m/cycle²,
+    decay 0.4, so the distance covered after `n` cycles is
+    `n - (2/3)(1 - 0.4^n)` (dash_distance/2), settling at 1 m/cycle.
+
+Positions are `[X,Y]` lists in metres, in the team's own coordinates (own
+goal at x = -52.5, the opponent's goal at x = +52.5); times are server
+cycles. All predicates are pure: they take values and return values.
+
+@see soccer.pl for the domain that calls these from `prolog/1` escapes.
+*/
+
+%!  soccer_param(?Name, ?Value) is nondet.
+%
+%   The server parameters the models use, with rcssserver's defaults.
+
+soccer_param(ball_decay, 0.94).
+soccer_param(player_decay, 0.4).
+soccer_param(ball_speed_max, 3.0).
+soccer_param(ball_accel_max, 2.7).
+soccer_param(player_accel, 0.6).          % dash 100 * dash_power_rate 0.006
+soccer_param(kickable_distance, 1.085).   % player_size + ball_size + kickable_margin
+soccer_param(pitch_half_length, 52.5).
+soccer_param(pitch_half_width, 34.0).
+soccer_param(goal_half_width, 7.01).
+soccer_param(max_kick_speed, 2.2).        % what one good kick gives in practice
+soccer_param(shot_speed, 2.4).            % a goal shot's initial speed
+soccer_param(kick_delay, 0).              % cycles from the decision to the kick
+
+%   vector helpers ------------------------------------------------------
+
+%!  vec_add(+A, +B, -C) is det.
+%!  vec_sub(+A, +B, -C) is det.
+%!  vec_scale(+K, +A, -C) is det.
+%!  vec_norm(+A, -Norm) is det.
+%!  vec_dist(+A, +B, -Dist) is det.
+%
+%   2D vector arithmetic on `[X,Y]` lists.
+
+vec_add([X1,Y1], [X2,Y2], [X,Y]) :- X is X1+X2, Y is Y1+Y2.
+vec_sub([X1,Y1], [X2,Y2], [X,Y]) :- X is X1-X2, Y is Y1-Y2.
+vec_scale(K, [X1,Y1], [X,Y]) :- X is K*X1, Y is K*Y1.
+vec_norm([X,Y], N) :- N is sqrt(X*X+Y*Y).
+vec_dist(A, B, D) :- vec_sub(A, B, V), vec_norm(V, D).
+
+%!  segment_dist(+A, +B, +P, -Dist) is det.
+%
+%   Distance of point P from the segment A-B.
+
+segment_dist(A, B, P, D) :-
+    vec_sub(B, A, AB),
+    vec_sub(P, A, AP),
+    AB = [X1,Y1], AP = [X2,Y2],
+    L2 is X1*X1 + Y1*Y1,
+    (   L2 < 1.0e-12
+    ->  vec_norm(AP, D)
+    ;   T is max(0.0, min(1.0, (X1*X2 + Y1*Y2)/L2)),
+        vec_scale(T, AB, Off),
+        vec_add(A, Off, Q),
+        vec_dist(P, Q, D)
+    ).
+
+%!  vec_unit(+A, -Unit) is det.
+%
+%   A scaled to length 1; `[0,0]` stays `[0,0]`.
+
+vec_unit(A, U) :-
+    vec_norm(A, N),
+    (   N < 1.0e-9
+    ->  U = [0.0, 0.0]
+    ;   K is 1/N, vec_scale(K, A, U)
+    ).
+
+%   ball -----------------------------------------------------------------
+
+%!  decay_at(+Model, +T, -Pos, -Vel) is det.
+%
+%   Position and velocity at time T of `decay(P0, V0, T0, D)`: after
+%   k = floor(T - T0) whole cycles (none before T0).
+
+decay_at(decay(P0, V0, T0, D), T, Pos, Vel) :-
+    K is max(0, floor(T - T0 + 1.0e-9)),
+    DK is D**K,
+    F is (1 - DK)/(1 - D),
+    vec_scale(F, V0, Off),
+    vec_add(P0, Off, Pos),
+    vec_scale(DK, V0, Vel).
+
+%!  pass_speed(+Dist, +EndSpeed, -Speed) is det.
+%
+%   The initial speed of a ball that covers Dist metres and arrives with
+%   EndSpeed m/cycle: the decay model gives Speed - EndSpeed = 0.06 Dist.
+%   Capped at the speed one kick gives (max_kick_speed).
+
+pass_speed(Dist, End, Speed) :-
+    soccer_param(ball_decay, D),
+    soccer_param(max_kick_speed, Max),
+    Speed is min(Max, End + (1-D)*Dist).
+
+%!  pass_velocity(+From, +To, +EndSpeed, -Vel) is det.
+%
+%   The kick velocity from From towards To that arrives with EndSpeed.
+
+pass_velocity(From, To, End, Vel) :-
+    vec_sub(To, From, V),
+    vec_norm(V, Dist),
+    pass_speed(Dist, End, S),
+    vec_unit(V, U),
+    vec_scale(S, U, Vel).
+
+%!  pass_end_speed(?Mode, ?EndSpeed) is nondet.
+%
+%   The speed (m/cycle) at which a pass of this mode arrives: the modes of
+%   the basic agent's directPass.
+
+pass_end_speed(pass_NORMAL, 0.8).
+pass_end_speed(pass_FAST, 1.4).
+pass_end_speed(pass_SLOW, 0.4).
+
+%!  ball_arrival(+BallModel, +Now, +Target, +Radius, -T, -Pos) is semidet.
+%
+%   The first cycle T >= Now at which the ball of BallModel is within
+%   Radius of Target, and the ball's position then. Fails when the ball
+%   stops (or 200 cycles pass) before.
+
+ball_arrival(Model, Now, Target, Radius, T, Pos) :-
+    T0 is ceiling(Now - 1.0e-9),
+    Tmax is T0 + 200,
+    between(T0, Tmax, T),
+    decay_at(Model, T, Pos, _),
+    vec_dist(Pos, Target, Dist),
+    Dist =< Radius,
+    !.
+
+%   players ---------------------------------------------------------------
+
+%!  dash_distance(+Cycles, -Metres) is det.
+%
+%   Distance a player covers in Cycles cycles of dash 100 from rest:
+%   the per-cycle movement is 1 - 0.4^i, so the sum is
+%   n - (2/3)(1 - 0.4^n).
+
+dash_distance(N, 0.0) :- N =< 0, !.
+dash_distance(N, M) :-
+    soccer_param(player_decay, D),
+    soccer_param(player_accel, A),
+    Vmax is A/(1-D),                       % 1.0 m/cycle
+    M is Vmax*(N - D*(1 - D**N)/(1-D)).
+
+%!  run_cycles(+Metres, -Cycles) is det.
+%
+%   The number of whole cycles a player needs to run Metres from rest.
+
+run_cycles(M, 0) :- M =< 1.0e-9, !.
+run_cycles(M, N) :-
+    N0 is max(1, ceiling(M)),
+    run_cycles_(N0, M, N).
+
+run_cycles_(N, M, N) :- dash_distance(N, D), D >= M - 1.0e-9, !.
+run_cycles_(N0, M, N) :- N1 is N0+1, run_cycles_(N1, M, N).
+
+%!  run_at(+Model, +T, -Pos) is det.
+%
+%   Position at time T of `run(P0, Target, Delay, T0)`: a player at P0 that
+%   starts to run at full speed towards Target at time T0 + Delay (after
+%   turning) and stops there.
+
+run_at(run(P0, Target, Delay, T0), T, Pos) :-
+    N is max(0, floor(T - T0 - Delay + 1.0e-9)),
+    dash_distance(N, M),
+    vec_sub(Target, P0, V),
+    vec_norm(V, Dist),
+    (   M >= Dist
+    ->  Pos = Target
+    ;   vec_unit(V, U),
+        vec_scale(M, U, Off),
+        vec_add(P0, Off, Pos)
+    ).
+
+%!  opponent_model(?Model, -Reaction, -Reach, -SpeedScale) is nondet.
+%
+%   The two opponent models of the paper's Figure 7. `1` is the
+%   pessimistic one: the opponent reacts at once (one cycle to turn), runs
+%   at full speed to the best interception point and controls the ball
+%   within the kickable distance. `2` is the optimistic one: it reacts
+%   three cycles late, runs at 80 % and must come within 0.8 m.
+
+opponent_model(1, 1, 1.085, 1.0).
+opponent_model(2, 3, 0.8, 0.8).
+
+%!  intercept_point(+Model, +OppPos, +BallModel, +Now, -T, -Pos) is semidet.
+%
+%   The first cycle T >= Now at which an opponent of Model starting at
+%   OppPos at time Now can reach the ball, and the ball's position Pos
+%   then. Fails when it cannot within 60 cycles or before the ball stops.
+
+intercept_point(Model, OppPos, Ball, Now, T, Pos) :-
+    opponent_model(Model, Reaction, Reach, Scale),
+    T0 is ceiling(Now - 1.0e-9),
+    Tmax is T0 + 60,
+    between(T0, Tmax, T),
+    decay_at(Ball, T, Pos, Vel),
+    N is T - Now - Reaction,
+    dash_distance(N, Run),
+    vec_dist(OppPos, Pos, Dist),
+    Dist =< Reach + Scale*Run,
+    !,
+    _ = Vel.
+
+%!  goal_target(+GoalieY, -Target) is det.
+%
+%   Where a goal shot aims: one metre inside the post farther from the
+%   goalie (the goalie at GoalieY on the goal line's axis).
+
+goal_target(GY, [52.5, Y]) :-
+    soccer_param(goal_half_width, W),
+    (   GY >= 0 -> Y is -(W - 1.0) ; Y is W - 1.0 ).
+
+%   free space --------------------------------------------------------------
+
+%!  free_space(+OwnPos, +OppPos, -Pos) is det.
+%
+%   look_for_free_space: a point in the free region behind the opponent,
+%   where the ball holder at OwnPos can receive the pass back. It lies
+%   7 m beyond the opponent towards the opponent's goal, on the ball
+%   holder's lane pushed away from the opponent's by half their lateral
+%   offset, clamped into the field.
+
+free_space([OX,OY], [PX,PY], Pos) :-
+    X is max(OX, PX) + 7.0,
+    Y is OY + 0.5*(OY - PY),
+    clamp_to_field([X,Y], Pos).
+
+%!  clamp_to_field(+Pos, -Clamped) is det.
+%
+%   Pos moved 2 m inside the field lines if it lies beyond.
+
+clamp_to_field([X0,Y0], [X,Y]) :-
+    soccer_param(pitch_half_length, L),
+    soccer_param(pitch_half_width, W),
+    X is max(-L+2, min(L-2, X0)),
+    Y is max(-W+2, min(W-2, Y0)).

@@ -1,0 +1,168 @@
+/*  The soccer domain in the interpreter's simulated environment: it loads
+    and passes the load-time checks; projections from the paper's Figure 8
+    situation give the expected plan and probabilities; the on-line double
+    pass of both agents; the 0.7/0.3 opponent models; a play-mode change
+    interrupts the plan.
+
+    run: swipl tests/run_plunit.pl domain/tests/soccer_domain.plt
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+
+:- prolog_load_context(directory, Dir),
+   atomic_list_concat([Dir, '/../../interpreter/prolog/icpgolog'], Icp),
+   use_module(Icp),
+   atomic_list_concat([Dir, '/../soccer/soccer.pl'], Dom),
+   absolute_file_name(Dom, DomAbs),
+   assertz(soccer_file(DomAbs)),
+   atomic_list_concat([Dir, '/soccer_fixtures.pl'], Fix),
+   use_module(Fix).
+
+%   The domain is loaded once per process (module soccer_domain_test).
+soccer(Dom) :-
+    Dom = soccer_domain_test,
+    (   current_module(Dom), current_predicate(Dom:'$icp_decl'/3)
+    ->  true
+    ;   soccer_file(F), icp_load_domain(F, Dom, [module(Dom)])
+    ).
+
+%   A state from a list of Fluent = Raw updates on top of the initial one.
+state_of(Updates, Ctx, S) :-
+    soccer(Dom),
+    icp_context(Dom, [], Ctx),
+    icp_initial_state(Ctx, S0),
+    foldl(set_update(Ctx), Updates, S0, S).
+
+set_update(Ctx, F = V, S0, S) :- icp_state:state_set(Ctx, S0, F, V, S).
+
+proj(World, Cond, Prog, Prob, Stats) :-
+    world_updates(World, Ups),
+    state_of(Ups, Ctx, S),
+    icp_pproj_stats(Ctx, S, Cond, Prog, Prob, Stats).
+
+%   Run Prog on-line as agent Ag against the simulated world; Trace is the
+%   human-readable trace as a list of lines.
+online(Ag, World, Extra, Prog, Status, Executed, Lines) :-
+    soccer(Dom),
+    world_script(World, Script0),
+    append(Script0, Extra, Script),
+    with_output_to(string(Text),
+                   icp_run_sim(Dom, Prog, [agent(Ag), script(Script), human(current_output),
+                                           max_idle(5)],
+                               result(Status, _, Executed))),
+    split_string(Text, "\n", "", Lines).
+
+has_line(Lines, Sub) :- member(L, Lines), sub_string(L, _, _, _, Sub), !.
+
+:- begin_tests(soccer_load).
+
+test(loads_and_checks) :-
+    soccer(Dom),
+    icp_context(Dom, [], Ctx),
+    icp_initial_state(Ctx, S),
+    icp_eval(Ctx, S, playmode, PM),
+    assertion(PM == before_kick_off).
+
+test(figures_procedures_present) :-
+    soccer(Dom),
+    forall(member(P, [soccer_agent, play_soccer, try_double_passes(_),
+                      try_double_pass(_, _), execute_double_pass(_, _),
+                      try_direct_pass(_, _), prob_intercept_direct_pass(_, _),
+                      try_goal_shot(_)]),
+           assertion(icp_domain:dom_is_proc(Dom, P))).
+
+test(illegal_playmode_ignored) :-
+    state_of([], Ctx, S0),
+    icp_progress(Ctx, S0, changePlaymode(play_on), S1),
+    icp_progress(Ctx, S1, changePlaymode(no_such_mode), S2),
+    icp_eval(Ctx, S2, playmode, PM),
+    assertion(PM == play_on).
+
+:- end_tests(soccer_load).
+
+:- begin_tests(soccer_projection).
+
+test(double_pass_figure8, [true(Prob =:= 1.0)]) :-
+    proj(figure8, has_ball(2), try_double_pass(2, 3), Prob, stats(1, 1, _)).
+
+test(direct_pass_figure8, [true(Prob =:= 1.0)]) :-
+    proj(figure8, has_ball(3), try_direct_pass(2, 3), Prob, stats(1, 2, _)).
+
+%   An opponent 4 m beside the pass way: the sophisticated model (0.7)
+%   intercepts, the slow one (0.3) does not.
+test(opponent_models_07_03, [true(abs(Prob - 0.3) < 1.0e-9)]) :-
+    proj(side_opponent(4.0), has_ball(3), try_direct_pass(2, 3), Prob, stats(1, 2, _)).
+
+test(opponent_models_both_intercept, [true(Prob =:= 0.0)]) :-
+    proj(side_opponent(0.0), has_ball(3), try_direct_pass(2, 3), Prob, _).
+
+test(opponent_models_none_intercepts, [true(Prob =:= 1.0)]) :-
+    proj(side_opponent(9.0), has_ball(3), try_direct_pass(2, 3), Prob, _).
+
+%   A second opponent standing at the free position: the pass back fails.
+test(double_pass_blocked, [true(Prob =:= 0.0)]) :-
+    proj(figure8_blocked, has_ball(2), try_double_pass(2, 3), Prob, _).
+
+test(projected_arrival_times, [nondet]) :-
+    world_updates(figure8, Ups),
+    state_of(Ups, Ctx, S),
+    once(icp_offline(Ctx, try_double_pass(2, 3), S, run(Steps, SF))),
+    nth1(I1, Steps, act(kickTo(3, _, _))), I0 is I1 - 1,
+    nth1(I0, Steps, time(TFirst)),
+    icp_eval(Ctx, SF, now, TEnd),
+    assertion(TFirst =:= 8),
+    assertion(TEnd =:= 16),
+    icp_eval(Ctx, SF, dist(ballPos, playerPos(2)), D),
+    assertion(D =< 1.0).
+
+:- end_tests(soccer_projection).
+
+:- begin_tests(soccer_online).
+
+test(ball_holder_plans_double_pass) :-
+    online(2, figure8, [], play_soccer, Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(Executed = [directPass(2, 3, pass_NORMAL), moveToPos(2, _), receivePass(2)]),
+    assertion(has_line(Lines, "write(PLANNED DOUBLE PASS.)")),
+    assertion(has_line(Lines, "Prob. Proj. Test (cached result)")),
+    assertion(has_line(Lines, "send(nextSkill(3), receivePass)")).
+
+test(partner_plans_same_double_pass) :-
+    online(2, figure8, [], play_soccer, _, Ex2, L2),
+    online(3, figure8, [], play_soccer, Status, Ex3, L3),
+    assertion(Status == done),
+    assertion(Ex3 = [receivePass(3), kickTo(3, Free, 0.8)]),
+    assertion(memberchk(moveToPos(2, Free), Ex2)),
+    include([L]>>sub_string(L, _, _, _, "nextSkill"), L2, S2),
+    include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),
+    assertion(S2 == S3).
+
+test(direct_pass_when_double_pass_blocked) :-
+    online(2, figure8_blocked, [], play_soccer, Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(Executed == [directPass(2, 3, pass_NORMAL)]),
+    assertion(has_line(Lines, "write(PLANNED DIRECT PASS.)")),
+    assertion(\+ has_line(Lines, "DOUBLE PASS")).
+
+test(goal_shot_near_goal) :-
+    online(2, goal_chance, [], play_soccer, Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(Executed == [goalShot(2)]),
+    assertion(has_line(Lines, "write(PLANNED GOAL SHOT.)")).
+
+%   The referee stops play while the first pass is under way: the play_on
+%   branch of soccer_agent is cut off, the ball holder never runs for the
+%   pass back's reception, and the interruption branch takes over.
+test(playmode_change_interrupts) :-
+    online(2, figure8, [at(0, exog(changePlaymode(play_on))),
+                        at(4, exog(changePlaymode(free_kick_opp))),
+                        end_time(40)],
+           soccer_agent, _, Executed, Lines),
+    assertion(memberchk(directPass(2, 3, pass_NORMAL), Executed)),
+    assertion(\+ memberchk(receivePass(2), Executed)),
+    assertion(has_line(Lines, "exog(changePlaymode(free_kick_opp))")),
+    assertion(has_line(Lines, "write(PLAY INTERRUPTED BY THE REFEREE.)")).
+
+:- end_tests(soccer_online).
