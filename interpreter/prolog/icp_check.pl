@@ -1,0 +1,552 @@
+:- module(icp_check,
+          [ icp_check_domain/3,         % +Dom, +File, -Errors
+            icp_check_program/3,        % +Dom, +Program, -Errors
+            icp_check_condition/3,      % +Dom, +Cond, -Errors
+            construct/2,                % ?Name, ?Arity
+            expr_function/2,            % ?Name, ?Arity
+            cond_operator/2,            % ?Name, ?Arity
+            model_functor/2,            % ?Name, ?Arity
+            icp_subst/4,                % +X, +Y, +Term0, -Term
+            is_condition/1              % +Term
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+
+/** <module> Load-time checks of a domain (LANGUAGE.md section 8)
+
+Every procedure body, definition, precondition and effect axiom is walked
+with the syntax of the language: programs (section 3), conditions and
+expressions (section 2). A term is rejected when it names an undeclared
+fluent, action, procedure or definition, when a declared name is used with
+the wrong arity, or when a construct is malformed (`if/1`, `prob/3` with a
+probability outside [0,1], `pconc/1` without a list, ...). Every error is a
+term
+
+    load_error(File, Line, Where, Problem, Term)
+
+where `Where` is e.g. `proc(try_pass/2)` or `poss(up/1)`, and is printed by
+load_errors//1.
+
+Atoms in expression position are constants unless declared as fluents or
+definitions (`nil`, `pass_NORMAL`). A compound term in expression position
+must be a fluent, a definition, a built-in function or a declared data
+functor (`data_functor(opp/1)`).
+*/
+
+%!  construct(?Name, ?Arity) is nondet.
+%
+%   The program constructs of LANGUAGE.md section 3.
+
+construct(?, 1).
+construct(if, 2).
+construct(if, 3).
+construct(while, 2).
+construct(ndet, 2).
+construct(pi, 2).
+construct(pi, 3).
+construct(star, 1).
+construct(waitFor, 1).
+construct(withCtrl, 2).
+construct(pconc, 1).
+construct(pconc, 2).
+construct(conc, 2).
+construct(conc, 1).
+construct(prioritized_interrupts, 1).
+construct(prob, 3).
+construct(search, 1).
+construct(print, 1).
+
+%!  cond_operator(?Name, ?Arity) is nondet.
+cond_operator(true, 0).
+cond_operator(false, 0).
+cond_operator(and, 2).
+cond_operator(and, 1).
+cond_operator(or, 2).
+cond_operator(or, 1).
+cond_operator(neg, 1).
+cond_operator(not, 1).
+cond_operator(some, 2).
+cond_operator(some, 3).
+cond_operator(all, 2).
+cond_operator(all, 3).
+cond_operator(=, 2).
+cond_operator(\=, 2).
+cond_operator(<, 2).
+cond_operator(=<, 2).
+cond_operator(>, 2).
+cond_operator(>=, 2).
+cond_operator(prolog, 1).
+
+%!  expr_function(?Name, ?Arity) is nondet.
+%
+%   Built-in functions of expressions.
+
+expr_function(+, 2).
+expr_function(-, 2).
+expr_function(-, 1).
+expr_function(*, 2).
+expr_function(/, 2).
+expr_function(min, 2).
+expr_function(max, 2).
+expr_function(abs, 1).
+expr_function(sqrt, 1).
+expr_function(sin, 1).
+expr_function(cos, 1).
+expr_function(tan, 1).
+expr_function(atan2, 2).
+expr_function(exp, 1).
+expr_function(log, 1).
+expr_function(**, 2).
+expr_function(^, 2).
+expr_function(floor, 1).
+expr_function(ceiling, 1).
+expr_function(round, 1).
+expr_function(mod, 2).
+expr_function(dist, 2).
+expr_function(norm, 1).
+expr_function(dot, 2).
+expr_function(x_of, 1).
+expr_function(y_of, 1).
+expr_function(velocity, 1).
+expr_function(pproj, 2).
+
+%!  model_functor(?Name, ?Arity) is nondet.
+%
+%   The low-level models the library ships (icp_models).
+
+model_functor(constant, 1).
+model_functor(linear, 3).
+model_functor(decay, 4).
+
+%!  icp_check_domain(+Dom, +File, -Errors) is det.
+
+icp_check_domain(Dom, File, Errors) :-
+    findall(E, domain_error_(Dom, File, E), Errors0),
+    list_to_set(Errors0, Errors).
+
+domain_error_(Dom, File, E) :-
+    conflicting_decl(Dom, File, E).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, proc(H, B), File, Line),
+    (   \+ callable(H)
+    ->  E = load_error(File, Line, proc(H), malformed(proc_head), H)
+    ;   functor(H, N, A),
+        duplicate_proc(Dom, N, A, Line, File, E0)
+    ->  E = E0
+    ;   functor(H, N, A),
+        Ctx = c(Dom, File, Line, proc(N/A)),
+        check_program(B, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, def(H, B), File, Line),
+    functor(H, N, A),
+    Ctx = c(Dom, File, Line, def(N/A)),
+    check_cond_or_expr(B, Ctx, E).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, poss(A, C), File, Line),
+    Ctx = c(Dom, File, Line, poss(A)),
+    (   check_action_head(A, Ctx, E)
+    ;   check_cond(C, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, causes_val(A, F, V, C), File, Line),
+    Ctx = c(Dom, File, Line, causes_val(A, F)),
+    (   check_action_head(A, Ctx, E)
+    ;   check_fluent_head(F, Ctx, E)
+    ;   check_effect_value(F, V, Ctx, E)
+    ;   check_cond(C, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, senses(A, F), File, Line),
+    Ctx = c(Dom, File, Line, senses(A, F)),
+    (   check_action_head(A, Ctx, E)
+    ;   check_fluent_head(F, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, initial_val(F, V), File, Line),
+    Ctx = c(Dom, File, Line, initial_val(F)),
+    (   check_fluent_head(F, Ctx, E)
+    ;   check_expr(V, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, initial_ll(F, _), File, Line),
+    Ctx = c(Dom, File, Line, initial_ll(F)),
+    (   check_fluent_head(F, Ctx, E)
+    ;   nonvar(F), \+ icp_domain:dom_fluent_kind(Dom, F, cont),
+        icp_domain:dom_fluent_kind(Dom, F, prim),
+        E = load_error(File, Line, initial_ll(F), not_continuous(F), F)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, ends_when(A, C), File, Line),
+    Ctx = c(Dom, File, Line, ends_when(A)),
+    (   check_action_head(A, Ctx, E)
+    ;   check_cond(C, Ctx, E)
+    ).
+domain_error_(Dom, File, E) :-
+    clause_of(Dom, actor(A, _), File, Line),
+    Ctx = c(Dom, File, Line, actor(A)),
+    check_action_head(A, Ctx, E).
+domain_error_(Dom, File, E) :-
+    icp_domain:dom_decl(Dom, action(prim), N, Ar),
+    functor(T, N, Ar),
+    \+ clause(Dom:poss(T, _), _),
+    E = load_error(File, 0, prim_action(N/Ar), no_poss(N/Ar), T).
+
+conflicting_decl(Dom, File, load_error(File, 0, declarations, conflict(N/A, K1, K2), N/A)) :-
+    icp_domain:dom_decl(Dom, K1, N, A),
+    icp_domain:dom_decl(Dom, K2, N, A),
+    K1 @< K2,
+    \+ ( K1 = data ; K2 = data ).
+
+duplicate_proc(Dom, N, A, Line, File, load_error(File, Line, proc(N/A), duplicate(proc, N/A), N/A)) :-
+    functor(H, N, A),
+    findall(L, clause_of(Dom, proc(H, _), File, L), [First|_]),
+    First \== Line.
+
+%   Clauses of a hook that are facts (bodies cannot be checked statically;
+%   declarations with a body are enumerated instead).
+clause_of(Dom, Head, File, Line) :-
+    Head =.. [Name|Args],
+    length(Args, Ar),
+    functor(G, Name, Ar),
+    predicate_property(Dom:G, number_of_clauses(_)),
+    clause(Dom:Head, Body, Ref),
+    (   Body == true
+    ->  true
+    ;   % a declaration with a body: check each solution
+        catch(call(Dom:Body), _, fail)
+    ),
+    (   clause_property(Ref, line_count(Line)) -> true ; Line = 0 ),
+    (   clause_property(Ref, file(F)) -> File = F ; true ).
+
+%!  icp_check_program(+Dom, +Program, -Errors) is det.
+icp_check_program(Dom, P, Errors) :-
+    findall(E, check_program(P, c(Dom, program, 0, program), E), Errors).
+
+%!  icp_check_condition(+Dom, +Cond, -Errors) is det.
+icp_check_condition(Dom, C, Errors) :-
+    findall(E, check_cond(C, c(Dom, condition, 0, condition), E), Errors).
+
+err(c(_, File, Line, Where), Problem, Term, load_error(File, Line, Where, Problem, Term)).
+
+%   check_program(+P, +Ctx, -Error) is nondet: enumerates errors.
+check_program(P, _, _) :- var(P), !, fail.
+check_program([], _, _) :- !, fail.
+check_program([H|T], Ctx, E) :- !,
+    (   is_list([H|T])
+    ->  member(P, [H|T]), check_program(P, Ctx, E)
+    ;   err(Ctx, malformed(sequence, not_a_list), [H|T], E)
+    ).
+check_program(P, Ctx, E) :-
+    \+ callable(P), !,
+    err(Ctx, malformed(program, not_callable), P, E).
+check_program(P, Ctx, E) :-
+    functor(P, N, A),
+    (   construct(N, A)
+    ->  check_construct(P, Ctx, E)
+    ;   Ctx = c(Dom, _, _, _),
+        (   icp_domain:dom_is_action(Dom, P)
+        ->  P =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
+        ;   icp_domain:dom_is_proc(Dom, P)
+        ->  P =.. [_|Args], member(X, Args), check_argument(X, Ctx, E)
+        ;   construct(N, _)
+        ->  err(Ctx, malformed(N/A, wrong_arity), P, E)
+        ;   other_arities(Dom, N, A, [action(_), proc], Decl)
+        ->  err(Ctx, wrong_arity(N/A, Decl), P, E)
+        ;   icp_domain:dom_kind(Dom, P, K)
+        ->  err(Ctx, not_a_program(N/A, K), P, E)
+        ;   err(Ctx, undeclared(action_or_procedure, N/A), P, E)
+        )
+    ).
+
+other_arities(Dom, N, A, Kinds, Decl) :-
+    findall(N/A2-K,
+            ( member(K, Kinds), icp_domain:dom_decl(Dom, K, N, A2), A2 \== A ),
+            Decl),
+    Decl \== [].
+
+check_construct(?(C), Ctx, E) :- check_cond(C, Ctx, E).
+check_construct(if(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(if(C, P, Q), Ctx, E) :-
+    ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(while(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(ndet(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(pi(V, P), Ctx, E) :-
+    (   \+ pi_var(V)
+    ->  err(Ctx, malformed(pi, variable_expected), pi(V, P), E)
+    ;   rename_atom_var(V, P, P1), check_program(P1, Ctx, E)
+    ).
+check_construct(pi(V, D, P), Ctx, E) :-
+    (   \+ pi_var(V)
+    ->  err(Ctx, malformed(pi, variable_expected), pi(V, D, P), E)
+    ;   nonvar(D), \+ is_list(D)
+    ->  err(Ctx, malformed(pi, domain_not_a_list), pi(V, D, P), E)
+    ;   rename_atom_var(V, P, P1), check_program(P1, Ctx, E)
+    ).
+check_construct(star(P), Ctx, E) :- check_program(P, Ctx, E).
+check_construct(waitFor(C), Ctx, E) :- check_cond(C, Ctx, E).
+check_construct(withCtrl(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(pconc(L), Ctx, E) :- check_program_list(pconc, L, Ctx, E).
+check_construct(conc(L), Ctx, E) :- check_program_list(conc, L, Ctx, E).
+check_construct(pconc(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(conc(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(prioritized_interrupts(L), Ctx, E) :-
+    (   var(L) -> fail
+    ;   \+ is_list(L)
+    ->  err(Ctx, malformed(prioritized_interrupts, not_a_list), L, E)
+    ;   member(I, L), check_interrupt(I, Ctx, E)
+    ).
+check_construct(prob(Pr, P, Q), Ctx, E) :-
+    (   number(Pr), ( Pr < 0 ; Pr > 1 )
+    ->  err(Ctx, malformed(prob, probability_out_of_range(Pr)), prob(Pr, P, Q), E)
+    ;   check_expr(Pr, Ctx, E)
+    ;   check_program(P, Ctx, E)
+    ;   check_program(Q, Ctx, E)
+    ).
+check_construct(search(P), Ctx, E) :- check_program(P, Ctx, E).
+check_construct(print(_), _, _) :- fail.
+
+check_program_list(Name, L, Ctx, E) :-
+    (   var(L) -> fail
+    ;   is_list(L) -> member(P, L), check_program(P, Ctx, E)
+    ;   err(Ctx, malformed(Name, not_a_list), L, E)
+    ).
+
+check_interrupt(I, Ctx, E) :-
+    (   var(I) -> fail
+    ;   I = interrupt(C, P)
+    ->  ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) )
+    ;   I = interrupt(V, C, P)
+    ->  (   \+ pi_var(V)
+        ->  err(Ctx, malformed(interrupt, variable_expected), I, E)
+        ;   rename_atom_var(V, C-P, C1-P1),
+            ( check_cond(C1, Ctx, E) ; check_program(P1, Ctx, E) )
+        )
+    ;   err(Ctx, malformed(prioritized_interrupts, not_an_interrupt), I, E)
+    ).
+
+pi_var(V) :- var(V), !.
+pi_var(V) :- atom(V).
+
+rename_atom_var(V, T, T) :- var(V), !.
+rename_atom_var(V, T0, T) :- icp_subst(V, _, T0, T).
+
+%   The argument of a procedure call: an expression, or a program.
+check_argument(X, Ctx, E) :-
+    findall(E0, check_expr(X, Ctx, E0), Es),
+    Es \== [],
+    (   \+ check_program(X, Ctx, _)
+    ->  fail
+    ;   member(E, Es)
+    ).
+
+check_action_head(A, _, _) :- var(A), !, fail.
+check_action_head(A, Ctx, E) :-
+    Ctx = c(Dom, _, _, _),
+    (   icp_domain:dom_is_action(Dom, A)
+    ->  fail
+    ;   callable(A), functor(A, N, Ar),
+        other_arities(Dom, N, Ar, [action(_)], Decl)
+    ->  err(Ctx, wrong_arity(N/Ar, Decl), A, E)
+    ;   callable(A)
+    ->  functor(A, N, Ar), err(Ctx, undeclared(action, N/Ar), A, E)
+    ;   err(Ctx, malformed(action, not_callable), A, E)
+    ).
+
+check_fluent_head(F, _, _) :- var(F), !, fail.
+check_fluent_head(F, Ctx, E) :-
+    Ctx = c(Dom, _, _, _),
+    (   icp_domain:dom_fluent_kind(Dom, F, _)
+    ->  fail
+    ;   callable(F), functor(F, N, Ar),
+        other_arities(Dom, N, Ar, [fluent(_)], Decl)
+    ->  err(Ctx, wrong_arity(N/Ar, Decl), F, E)
+    ;   callable(F)
+    ->  functor(F, N, Ar), err(Ctx, undeclared(fluent, N/Ar), F, E)
+    ;   err(Ctx, malformed(fluent, not_callable), F, E)
+    ).
+
+check_effect_value(F, V, Ctx, E) :-
+    Ctx = c(Dom, _, _, _),
+    (   nonvar(F), icp_domain:dom_fluent_kind(Dom, F, cont),
+        compound(V), \+ is_list(V)
+    ->  check_model(V, Ctx, E)
+    ;   check_expr(V, Ctx, E)
+    ).
+
+check_model(M, Ctx, E) :-
+    Ctx = c(Dom, _, _, _),
+    functor(M, N, A),
+    (   model_functor(N, A)
+    ->  M =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
+    ;   predicate_property(Dom:ll_value(_, _, _), number_of_clauses(C)), C > 0
+    ->  M =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
+    ;   err(Ctx, unknown_model(N/A), M, E)
+    ).
+
+check_cond_or_expr(B, Ctx, E) :-
+    (   is_condition(B)
+    ->  check_cond(B, Ctx, E)
+    ;   check_expr(B, Ctx, E)
+    ).
+
+is_condition(B) :-
+    callable(B),
+    functor(B, N, A),
+    cond_operator(N, A), !.
+
+%   check_cond(+C, +Ctx, -E) is nondet.
+check_cond(C, _, _) :- var(C), !, fail.
+check_cond(C, Ctx, E) :- is_list(C), !, member(X, C), check_cond(X, Ctx, E).
+check_cond(C, Ctx, E) :-
+    \+ callable(C), !,
+    err(Ctx, malformed(condition, not_callable), C, E).
+check_cond(C, Ctx, E) :-
+    functor(C, N, A),
+    (   cond_operator(N, A)
+    ->  check_cond_op(C, Ctx, E)
+    ;   Ctx = c(Dom, _, _, _),
+        (   icp_domain:dom_fluent_kind(Dom, C, _)
+        ->  C =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
+        ;   icp_domain:dom_is_def(Dom, C)
+        ->  C =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
+        ;   cond_operator(N, _)
+        ->  err(Ctx, malformed(N/A, wrong_arity), C, E)
+        ;   other_arities(Dom, N, A, [fluent(_), def], Decl)
+        ->  err(Ctx, wrong_arity(N/A, Decl), C, E)
+        ;   icp_domain:dom_kind(Dom, C, K)
+        ->  err(Ctx, not_a_condition(N/A, K), C, E)
+        ;   err(Ctx, undeclared(fluent_or_condition, N/A), C, E)
+        )
+    ).
+
+check_cond_op(true, _, _) :- fail.
+check_cond_op(false, _, _) :- fail.
+check_cond_op(and(L), Ctx, E) :- check_cond_list(and, L, Ctx, E).
+check_cond_op(or(L), Ctx, E) :- check_cond_list(or, L, Ctx, E).
+check_cond_op(and(A, B), Ctx, E) :- ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
+check_cond_op(or(A, B), Ctx, E) :- ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
+check_cond_op(neg(A), Ctx, E) :- check_cond(A, Ctx, E).
+check_cond_op(not(A), Ctx, E) :- check_cond(A, Ctx, E).
+check_cond_op(some(V, C), Ctx, E) :- check_quant(some(V, C), V, C, Ctx, E).
+check_cond_op(all(V, C), Ctx, E) :- check_quant(all(V, C), V, C, Ctx, E).
+check_cond_op(some(V, D, C), Ctx, E) :- check_quant_d(some(V, D, C), V, D, C, Ctx, E).
+check_cond_op(all(V, D, C), Ctx, E) :- check_quant_d(all(V, D, C), V, D, C, Ctx, E).
+check_cond_op(prolog(G), Ctx, E) :-
+    Ctx = c(Dom, _, _, _),
+    (   var(G) -> fail
+    ;   \+ callable(G) -> err(Ctx, malformed(prolog, not_callable), G, E)
+    ;   prolog_goal_undefined(Dom, G, U) -> err(Ctx, undefined_prolog(U), G, E)
+    ).
+check_cond_op(C, Ctx, E) :-
+    C =.. [Op, L, R],
+    memberchk(Op, [=, \=, <, =<, >, >=]),
+    ( check_expr(L, Ctx, E) ; check_expr(R, Ctx, E) ).
+
+check_cond_list(Name, L, Ctx, E) :-
+    (   is_list(L) -> member(X, L), check_cond(X, Ctx, E)
+    ;   err(Ctx, malformed(Name, not_a_list), L, E)
+    ).
+
+check_quant(T, V, C, Ctx, E) :-
+    (   \+ pi_var(V) -> err(Ctx, malformed(quantifier, variable_expected), T, E)
+    ;   rename_atom_var(V, C, C1), check_cond(C1, Ctx, E)
+    ).
+check_quant_d(T, V, D, C, Ctx, E) :-
+    (   \+ pi_var(V) -> err(Ctx, malformed(quantifier, variable_expected), T, E)
+    ;   nonvar(D), \+ is_list(D) -> err(Ctx, malformed(quantifier, domain_not_a_list), T, E)
+    ;   rename_atom_var(V, C, C1), check_cond(C1, Ctx, E)
+    ).
+
+prolog_goal_undefined(Dom, G, U) :-
+    control_subgoal(G, S),
+    callable(S),
+    \+ control(S),
+    \+ predicate_defined(Dom, S),
+    functor(S, N, A),
+    U = N/A, !.
+
+control_subgoal(G, G) :- var(G), !, fail.
+control_subgoal((A, B), S) :- !, ( control_subgoal(A, S) ; control_subgoal(B, S) ).
+control_subgoal((A ; B), S) :- !, ( control_subgoal(A, S) ; control_subgoal(B, S) ).
+control_subgoal((A -> B), S) :- !, ( control_subgoal(A, S) ; control_subgoal(B, S) ).
+control_subgoal(\+ A, S) :- !, control_subgoal(A, S).
+control_subgoal(G, G).
+
+control(G) :- var(G).
+control((_, _)). control((_ ; _)). control((_ -> _)). control(\+ _).
+control(_:_).
+
+predicate_defined(Dom, G) :-
+    (   predicate_property(Dom:G, defined)
+    ->  true
+    ;   predicate_property(Dom:G, autoload(_))
+    ->  true
+    ;   functor(G, N, A), '$in_library'(N, A, _)
+    ).
+
+%   check_expr(+E, +Ctx, -Err) is nondet.
+check_expr(E, _, _) :- var(E), !, fail.
+check_expr(E, _, _) :- number(E), !, fail.
+check_expr(E, _, _) :- string(E), !, fail.
+check_expr(E, _, _) :- atom(E), !, fail.
+check_expr(E, Ctx, Err) :- is_list(E), !, member(X, E), check_expr(X, Ctx, Err).
+check_expr(E, Ctx, Err) :-
+    compound(E),
+    functor(E, N, A),
+    Ctx = c(Dom, _, _, _),
+    (   icp_domain:dom_fluent_kind(Dom, E, _)
+    ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+    ;   icp_domain:dom_is_def(Dom, E)
+    ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+    ;   icp_domain:dom_is_data(Dom, E)
+    ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+    ;   E = pproj(C, P)
+    ->  ( check_cond(C, Ctx, Err) ; check_program(P, Ctx, Err) )
+    ;   expr_function(N, A)
+    ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+    ;   other_arities(Dom, N, A, [fluent(_), def, data], Decl)
+    ->  err(Ctx, wrong_arity(N/A, Decl), E, Err)
+    ;   err(Ctx, undeclared(fluent_or_function, N/A), E, Err)
+    ).
+
+%!  icp_subst(+X, +Y, +T0, -T) is det.
+%
+%   Replace every occurrence of X (compared with ==) in T0 by Y.
+icp_subst(X, Y, T0, T) :-
+    (   T0 == X
+    ->  T = Y
+    ;   var(T0)
+    ->  T = T0
+    ;   atomic(T0)
+    ->  T = T0
+    ;   T0 =.. [F|As0],
+        maplist(icp_subst(X, Y), As0, As),
+        T =.. [F|As]
+    ).
+
+%!  load_errors(+Errors)// is det.
+:- public load_errors//1.
+load_errors([]) --> [].
+load_errors([E|Es]) --> [nl], load_error(E), load_errors(Es).
+
+load_error(load_error(File, Line, Where, Problem, Term)) -->
+    [ '  ~w:~w: in ~p: '-[File, Line, Where] ],
+    problem(Problem),
+    [ ' in term ~q'-[Term] ].
+
+problem(undeclared(What, N/A)) --> [ 'undeclared ~w ~q'-[What, N/A] ].
+problem(wrong_arity(N/A, Decl)) -->
+    { findall(D, member(D-_, Decl), Ds) },
+    [ 'wrong arity: ~q used, declared as ~q'-[N/A, Ds] ].
+problem(malformed(C, Why)) --> [ 'malformed construct ~q (~w)'-[C, Why] ].
+problem(not_a_program(N/A, K)) --> [ '~q is a ~w, not an action or procedure'-[N/A, K] ].
+problem(not_a_condition(N/A, K)) --> [ '~q is a ~w, not a fluent or condition'-[N/A, K] ].
+problem(no_poss(N/A)) --> [ 'primitive action ~q has no poss/2 precondition'-[N/A] ].
+problem(conflict(N/A, K1, K2)) --> [ '~q declared both as ~w and as ~w'-[N/A, K1, K2] ].
+problem(duplicate(proc, N/A)) --> [ 'procedure ~q defined more than once'-[N/A] ].
+problem(undefined_prolog(N/A)) --> [ 'undefined Prolog predicate ~q in prolog/1 escape'-[N/A] ].
+problem(not_continuous(F)) --> [ 'initial_ll/2 for ~q, which is not a cont_fluent'-[F] ].
+problem(unknown_model(N/A)) --> [ 'unknown low-level model ~q (no ll_value/3 in the domain)'-[N/A] ].
+problem(P) --> [ '~q'-[P] ].

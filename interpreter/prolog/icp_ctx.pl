@@ -1,0 +1,94 @@
+:- module(icp_ctx,
+          [ icp_context/3,      % +Dom, +Options, -Ctx
+            ctx_dom/2,          % +Ctx, -Dom
+            ctx_mode/2,         % +Ctx, -online|offline
+            ctx_with_mode/3,    % +Ctx0, +Mode, -Ctx
+            ctx_opt/3,          % +Ctx, +Key, -Value
+            ctx_sink/2,         % +Ctx, -Sink
+            ctx_cache_lookup/3, % +Ctx, +Key, -Value
+            ctx_cache_store/3,  % +Ctx, +Key, +Value
+            ctx_cache_reset/1,  % +Ctx
+            ctx_random/2        % +Ctx, -Float
+          ]).
+:- use_module(library(option)).
+:- use_module(library(error)).
+
+/** <module> The run context: domain, mode, options, trace sink, cache
+
+A context is a value `icx(Dom, Mode, Opts, Run)` passed to every predicate
+of the interpreter; nothing is kept in global state. `Opts` is a dict of
+options (see icp_context/3). `Run` is a small mutable record owned by one
+run (the per-decision-step projection cache and the generator used to pick
+`prob` branches on-line); it is changed with nb_setarg/3 and never shared
+between runs.
+*/
+
+%!  icp_context(+Dom, +Options, -Ctx) is det.
+%
+%   Options (all optional):
+%     - horizon(H): how far (time units) projection and waitFor look ahead (1000)
+%     - prune(W): projection drops branches of weight below W (1.0e-6)
+%     - max_steps(N): transitions per projected trace (100000)
+%     - search_step(D): sample spacing of the numeric earliest-time search (0.25)
+%     - evaluator(E): `progression` (default) or `regression`
+%     - agent(A): the agent this interpreter acts for (default none: all actions are own)
+%     - sink(S): the trace sink (icp_trace; default none)
+%     - seed(N): seed of the generator that picks prob branches on-line (42)
+%     - mode(M): online or offline (online)
+
+icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
+    option(mode(Mode), Options, online),
+    option(sink(Sink), Options, none),
+    option(seed(Seed0), Options, 42),
+    Seed is Seed0 mod 2147483647,
+    option(horizon(H), Options, 1000),
+    option(prune(W), Options, 1.0e-6),
+    option(max_steps(MS), Options, 100000),
+    option(search_step(SS), Options, 0.25),
+    option(evaluator(Ev), Options, progression),
+    must_be(oneof([progression, regression]), Ev),
+    option(agent(Ag), Options, none),
+    option(max_idle(MI), Options, 30),
+    option(idle_timeout(IT), Options, 1.0),
+    option(max_actions(MA), Options, 1000000),
+    Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
+             evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
+             max_actions:MA}.
+
+%!  ctx_dom(+Ctx, -Dom) is det.
+ctx_dom(icx(Dom, _, _, _), Dom).
+%!  ctx_mode(+Ctx, -Mode) is det.
+ctx_mode(icx(_, Mode, _, _), Mode).
+%!  ctx_with_mode(+Ctx0, +Mode, -Ctx) is det.
+ctx_with_mode(icx(D, _, O, R), Mode, icx(D, Mode, O, R)).
+%!  ctx_opt(+Ctx, +Key, -Value) is det.
+ctx_opt(icx(_, _, O, _), K, V) :- get_dict(K, O, V).
+%!  ctx_sink(+Ctx, -Sink) is det.
+ctx_sink(icx(_, _, _, run(S, _, _)), S).
+
+%!  ctx_cache_lookup(+Ctx, +Key, -Value) is semidet.
+%
+%   A projection result stored under a variant of Key in this decision step.
+ctx_cache_lookup(icx(_, _, _, run(_, cache(L), _)), Key, V) :-
+    member(K-V0, L), K =@= Key, !, V = V0.
+
+%!  ctx_cache_store(+Ctx, +Key, +Value) is det.
+ctx_cache_store(icx(_, _, _, run(_, C, _)), Key, V) :-
+    C = cache(L),
+    nb_setarg(1, C, [Key-V|L]).
+
+%!  ctx_cache_reset(+Ctx) is det.
+%
+%   Start a new decision step: forget the cached projections.
+ctx_cache_reset(icx(_, _, _, run(_, C, _))) :-
+    nb_setarg(1, C, []).
+
+%!  ctx_random(+Ctx, -X) is det.
+%
+%   The next number in [0,1) of the run's own generator (Park-Miller).
+ctx_random(icx(_, _, _, run(_, _, R)), X) :-
+    R = rng(S0),
+    S1 is (S0 * 48271) mod 2147483647,
+    S is max(1, S1),
+    nb_setarg(1, R, S),
+    X is S / 2147483647.

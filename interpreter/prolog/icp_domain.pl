@@ -1,0 +1,225 @@
+:- module(icp_domain,
+          [ icp_load_domain/2,          % +File, -Dom
+            icp_load_domain/3,          % +File, -Dom, +Options
+            icp_load_domain_string/3,   % +Text, -Dom, +Options
+            dom_kind/3,                 % +Dom, +Term, -Kind
+            dom_decl/4,                 % ?Dom, ?Kind, ?Name, ?Arity
+            dom_fluent_kind/3,          % +Dom, +Fluent, -prim|cont
+            dom_is_action/2,            % +Dom, +Term
+            dom_is_proc/2,              % +Dom, +Term
+            dom_is_def/2,               % +Dom, +Term
+            dom_is_data/2,              % +Dom, +Term
+            dom_fluent_templates/2,     % +Dom, -Templates
+            dom_hook/1                  % ?Name/Arity
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(option)).
+:- use_module(icp_check).
+
+/** <module> Domains: loading a domain file into its own module
+
+A domain is a plain Prolog file of declarations (`prim_fluent/1`,
+`causes_val/4`, `proc/2`, ...; see LANGUAGE.md section 1). It is loaded into
+a module of its own, so several domains live in one process without
+clobbering each other. The module name is the domain value `Dom` that every
+other part of the interpreter receives.
+
+After loading, the declarations are indexed (name/arity of every fluent,
+action, procedure and definition, stored as `'$icp_decl'/3` facts inside the
+domain's module) and the load-time checks of icp_check are run. A domain
+with errors is rejected with `error(icp_domain_invalid(File, Errors), _)`,
+where every error names the file, line, the procedure and the term.
+
+@see icp_check for the checks, LANGUAGE.md for the declarations.
+*/
+
+%!  dom_hook(?PI) is nondet.
+%
+%   The predicates a domain may define. Undefined ones are declared dynamic
+%   (so they simply fail).
+
+dom_hook(prim_fluent/1).
+dom_hook(cont_fluent/1).
+dom_hook(prim_action/1).
+dom_hook(exog_action/1).
+dom_hook(senses/2).
+dom_hook(poss/2).
+dom_hook(causes_val/4).
+dom_hook(initial_val/2).
+dom_hook(initial_ll/2).
+dom_hook(def/2).
+dom_hook(proc/2).
+dom_hook(actor/2).
+dom_hook(ends_when/2).
+dom_hook(player/1).
+dom_hook(data_functor/1).
+dom_hook(path_object/2).
+dom_hook(proj_config/2).
+dom_hook(ll_value/3).
+dom_hook(ll_velocity/3).
+dom_hook(ll_steps/3).
+
+%!  icp_load_domain(+File, -Dom) is det.
+%!  icp_load_domain(+File, -Dom, +Options) is det.
+%
+%   Load the domain File into a fresh module and check it. Options:
+%     - module(M): the module name (default derived from the absolute path)
+%     - check(Bool): run the load-time checks (default `true`)
+
+icp_load_domain(File, Dom) :-
+    icp_load_domain(File, Dom, []).
+
+icp_load_domain(File0, Dom, Options) :-
+    must_be(atom, File0),
+    (   absolute_file_name(File0, File, [access(read), file_errors(fail),
+                                         extensions(['',pl])])
+    ->  true
+    ;   existence_error(domain_file, File0)
+    ),
+    option(module(Dom), Options, File),
+    prepare_module(Dom),
+    load_files(Dom:File, [silent(true), if(true)]),
+    finish_module(Dom, File, Options).
+
+%!  icp_load_domain_string(+Text, -Dom, +Options) is det.
+%
+%   Load a domain from a string (tests, generated domains). Options as
+%   icp_load_domain/3 plus file(Name): the name used in messages and as the
+%   default module name (default `string_domain`).
+
+icp_load_domain_string(Text, Dom, Options) :-
+    option(file(Id), Options, string_domain),
+    option(module(Dom), Options, Id),
+    prepare_module(Dom),
+    setup_call_cleanup(
+        open_string(Text, In),
+        load_files(Dom:Id, [stream(In), silent(true)]),
+        close(In)),
+    finish_module(Dom, Id, Options).
+
+prepare_module(Dom) :-
+    (   current_module(Dom)
+    ->  forall(( current_predicate(Dom:P/N), functor(H, P, N),
+                 \+ predicate_property(Dom:H, imported_from(_)) ),
+               abolish_if_possible(Dom:P/N))
+    ;   true
+    ),
+    set_module(Dom:base(user)),
+    forall(dom_hook(PI), Dom:discontiguous(PI)),
+    Dom:dynamic('$icp_decl'/3).
+
+abolish_if_possible(PI) :-
+    catch(abolish(PI), _, true).
+
+finish_module(Dom, File, Options) :-
+    forall(dom_hook(P/N),
+           (   current_predicate(Dom:P/N) -> true
+           ;   dynamic(Dom:P/N)
+           )),
+    install_val(Dom),
+    retractall(Dom:'$icp_decl'(_, _, _)),
+    index_decls(Dom),
+    (   option(check(false), Options)
+    ->  true
+    ;   icp_check_domain(Dom, File, Errors),
+        (   Errors == []
+        ->  true
+        ;   throw(error(icp_domain_invalid(File, Errors), _))
+        )
+    ).
+
+%   val/2 (and now/1, ll/2) inside prolog/1 escapes and helper predicates
+%   of the domain read the evaluation context of the running escape.
+install_val(Dom) :-
+    (   current_predicate(Dom:val/2) -> true
+    ;   Dom:assertz((val(F, V) :- icp_eval:escape_val(F, V)))
+    ),
+    (   current_predicate(Dom:now/1) -> true
+    ;   Dom:assertz((now(T) :- icp_eval:escape_now(T)))
+    ),
+    (   current_predicate(Dom:ll/2) -> true
+    ;   Dom:assertz((ll(F, M) :- icp_eval:escape_ll(F, M)))
+    ).
+
+index_decls(Dom) :-
+    forall(decl_source(Kind, Goal, T, Dom), index_kind(Dom, Kind, Goal, T)).
+
+decl_source(fluent(prim), prim_fluent(T), T, _).
+decl_source(fluent(cont), cont_fluent(T), T, _).
+decl_source(action(prim), prim_action(T), T, _).
+decl_source(action(exog), exog_action(T), T, _).
+decl_source(proc, proc(T, _), T, _).
+decl_source(def, def(T, _), T, _).
+
+index_kind(Dom, Kind, Goal, T) :-
+    forall(catch(Dom:Goal, _, fail),
+           (   callable(T)
+           ->  functor(T, N, A),
+               (   Dom:'$icp_decl'(Kind, N, A) -> true
+               ;   assertz(Dom:'$icp_decl'(Kind, N, A))
+               )
+           ;   true
+           )),
+    forall(catch(Dom:data_functor(N/A), _, fail),
+           (   Dom:'$icp_decl'(data, N, A) -> true
+           ;   assertz(Dom:'$icp_decl'(data, N, A))
+           )).
+
+%!  dom_decl(?Dom, ?Kind, ?Name, ?Arity) is nondet.
+%
+%   Kind is fluent(prim), fluent(cont), action(prim), action(exog), proc,
+%   def or data.
+
+dom_decl(Dom, Kind, N, A) :-
+    Dom:'$icp_decl'(Kind, N, A).
+
+%!  dom_kind(+Dom, +Term, -Kind) is semidet.
+%
+%   The declared kind of Term by its name and arity.
+
+dom_kind(Dom, T, Kind) :-
+    callable(T),
+    functor(T, N, A),
+    Dom:'$icp_decl'(Kind, N, A),
+    !.
+
+%!  dom_fluent_kind(+Dom, +F, -Kind) is semidet.
+dom_fluent_kind(Dom, F, Kind) :-
+    callable(F), functor(F, N, A),
+    Dom:'$icp_decl'(fluent(Kind), N, A), !.
+
+%!  dom_is_action(+Dom, +T) is semidet.
+dom_is_action(Dom, T) :-
+    callable(T), functor(T, N, A),
+    Dom:'$icp_decl'(action(_), N, A), !.
+
+%!  dom_is_proc(+Dom, +T) is semidet.
+dom_is_proc(Dom, T) :-
+    callable(T), functor(T, N, A),
+    Dom:'$icp_decl'(proc, N, A), !.
+
+%!  dom_is_def(+Dom, +T) is semidet.
+dom_is_def(Dom, T) :-
+    callable(T), functor(T, N, A),
+    Dom:'$icp_decl'(def, N, A), !.
+
+%!  dom_is_data(+Dom, +T) is semidet.
+dom_is_data(Dom, T) :-
+    callable(T), functor(T, N, A),
+    Dom:'$icp_decl'(data, N, A), !.
+
+%!  dom_fluent_templates(+Dom, -Fs) is det.
+%
+%   Every fluent term the domain declares (ground ones are enumerated from
+%   declarations with bodies such as `prim_fluent(on(N)) :- member(N, ...)`).
+
+dom_fluent_templates(Dom, Fs) :-
+    findall(F, ( Dom:prim_fluent(F) ; Dom:cont_fluent(F) ), Fs).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(icp_domain_invalid(File, Errors), _)) -->
+    { length(Errors, N) },
+    [ 'ICPGolog domain ~w rejected: ~d error(s)'-[File, N] ],
+    icp_check:load_errors(Errors).

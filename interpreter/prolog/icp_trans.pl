@@ -1,0 +1,361 @@
+:- module(icp_trans,
+          [ trans/6,            % +Ctx, +Prog, +State, -Prog1, -State1, -Step
+            final/3,            % +Ctx, +Prog, +State
+            wait_conditions/4,  % +Ctx, +Prog, +State, -Conds
+            advance/5,          % +Ctx, +Prog, +State, -State1, -Time
+            offline_step/6,     % +Ctx, +Prog, +State, -Prog1, -State1, -Step
+            possible/3          % +Ctx, +Action, +State
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+:- use_module(icp_ctx).
+:- use_module(icp_domain).
+:- use_module(icp_state).
+:- use_module(icp_eval).
+:- use_module(icp_wait).
+:- use_module(icp_check, [icp_subst/4]).
+
+/** <module> The transition semantics of every construct (LANGUAGE.md section 3)
+
+One single-step semantics in the style of ConGolog's Trans and Final,
+shared by on-line execution (icp_online) and off-line projection
+(icp_project) and lookahead (`search/1`).
+
+    trans(+Ctx, +P, +S, -P1, -S1, -Step)
+
+Step labels what happened: `act(A)` (a primitive or exogenous action A,
+ground, with its expected effects already applied by progression in S1),
+`test(C)` (a test or a satisfied waitFor), `print(T)`, and `prob(Pr, Sel)`:
+a probabilistic choice whose continuation P1 contains `'$sel'(Sel, P1, P2)`;
+the caller binds Sel to `left` (probability Pr) or `right`.
+
+trans/6 never lets time pass: a `waitFor(C)` whose condition is false is
+blocked. When a whole program is blocked, advance/5 moves the clock to the
+earliest time at which one of the conditions that could unblock it
+(wait_conditions/4: waiting conditions, the condition of a blocked
+`withCtrl`, interrupt conditions, preconditions of blocked actions, a
+flipping `if`/`while` condition) holds; this is how concurrent waits race
+and how a withCtrl branch is cut off at the first time its condition
+fails. On-line, the environment's clock plays that role.
+
+`if` and `while` conditions are not steps of their own (ConGolog); `?(C)`
+is. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
+when both are. Procedure arguments are passed by name (IndiGolog); action
+arguments are evaluated when the action is executed.
+*/
+
+%!  trans(+Ctx, +P, +S, -P1, -S1, -Step) is nondet.
+
+trans(_, P, _, _, _, _) :- var(P), !, instantiation_error(P).
+trans(_, [], _, _, _, _) :- !, fail.
+trans(Ctx, [P|Ps], S, P1, S1, St) :- !,
+    (   trans(Ctx, P, S, Q, S1, St), seq(Q, Ps, P1)
+    ;   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
+    ).
+trans(Ctx, ?(C), S, [], S, test(C)) :- !, holds(Ctx, C, S).
+trans(Ctx, waitFor(C), S, [], S, test(C)) :- !, once(holds(Ctx, C, S)).
+trans(Ctx, if(C, A, B), S, P1, S1, St) :- !,
+    (   once(holds(Ctx, C, S)) -> trans(Ctx, A, S, P1, S1, St)
+    ;   trans(Ctx, B, S, P1, S1, St)
+    ).
+trans(Ctx, if(C, A), S, P1, S1, St) :- !, trans(Ctx, if(C, A, []), S, P1, S1, St).
+trans(Ctx, while(C, P), S, P1, S1, St) :- !,
+    once(holds(Ctx, C, S)),
+    trans(Ctx, P, S, Q, S1, St),
+    seq(Q, [while(C, P)], P1).
+trans(Ctx, ndet(A, B), S, P1, S1, St) :- !,
+    (   trans(Ctx, A, S, P1, S1, St) ; trans(Ctx, B, S, P1, S1, St) ).
+trans(Ctx, pi(V, P), S, P1, S1, St) :- !,
+    icp_subst(V, _, P, P0),
+    trans(Ctx, P0, S, P1, S1, St).
+trans(Ctx, pi(V, D, P), S, P1, S1, St) :- !,
+    domain_values(Ctx, S, D, Vs),
+    member(X, Vs),
+    icp_subst(V, X, P, P0),
+    trans(Ctx, P0, S, P1, S1, St).
+trans(Ctx, star(P), S, P1, S1, St) :- !,
+    trans(Ctx, P, S, Q, S1, St),
+    seq(Q, [star(P)], P1).
+trans(Ctx, withCtrl(C, P), S, withCtrl(C, P1), S1, St) :- !,
+    once(holds(Ctx, C, S)),
+    trans(Ctx, P, S, P1, S1, St).
+trans(Ctx, pconc(L), S, P1, S1, St) :- !,
+    nest(pconc, L, P), trans(Ctx, P, S, P1, S1, St).
+trans(Ctx, conc(L), S, P1, S1, St) :- !,
+    nest(conc, L, P), trans(Ctx, P, S, P1, S1, St).
+trans(Ctx, pconc(A, B), S, P1, S1, St) :- !,
+    (   trans(Ctx, A, S, A1, S1, St)
+    *-> P1 = pconc(A1, B)
+    ;   trans(Ctx, B, S, B1, S1, St),
+        P1 = pconc(A, B1)
+    ).
+trans(Ctx, conc(A, B), S, P1, S1, St) :- !,
+    (   trans(Ctx, A, S, A1, S1, St), P1 = conc(A1, B)
+    ;   trans(Ctx, B, S, B1, S1, St), P1 = conc(A, B1)
+    ).
+trans(Ctx, prioritized_interrupts(L), S, P1, S1, St) :- !,
+    must_be(list, L),
+    maplist([I, idle(I)]>>true, L, Cs),
+    trans(Ctx, '$pi'(Cs), S, P1, S1, St).
+trans(Ctx, '$pi'(Cs), S, '$pi'(Cs1), S1, St) :- !,
+    trans_comps(Cs, Ctx, S, Cs1, S1, St).
+trans(Ctx, prob(Pr0, A, B), S, '$sel'(Sel, A, B), S, prob(Pr, Sel)) :- !,
+    once(eval_value(Ctx, S, Pr0, Pr)),
+    (   number(Pr), Pr >= 0, Pr =< 1 -> true
+    ;   throw(error(domain_error(probability, Pr), context(prob/3, Pr0)))
+    ).
+trans(Ctx, '$sel'(Sel, A, B), S, P1, S1, St) :- !,
+    (   Sel == left -> trans(Ctx, A, S, P1, S1, St)
+    ;   Sel == right -> trans(Ctx, B, S, P1, S1, St)
+    ;   instantiation_error(Sel)
+    ).
+trans(Ctx, search(P), S, search(P1), S1, St) :- !,
+    ctx_with_mode(Ctx, offline, Off),
+    trans(Off, P, S, Q, S1, St0),
+    bind_prob(St0, Q),
+    completes(Off, Q, S1, 0),
+    !,
+    St = St0, P1 = Q.
+trans(_, print(T), S, [], S, print(T)) :- !.
+trans(Ctx, A, S, P1, S1, St) :-
+    ctx_dom(Ctx, Dom),
+    (   dom_is_action(Dom, A)
+    ->  trans_action(Ctx, A, S, P1, S1, St)
+    ;   dom_is_proc(Dom, A)
+    ->  proc_body(Dom, A, Body),
+        trans(Ctx, Body, S, P1, S1, St)
+    ;   unknown_program(Dom, A)
+    ).
+
+unknown_program(_, A) :-
+    (   callable(A) -> functor(A, N, Ar), existence_error(icp_program, N/Ar)
+    ;   type_error(icp_program, A)
+    ).
+
+seq(Q, Ps, P) :- ( Q == [] -> P = Ps ; P = [Q|Ps] ).
+
+nest(_, [], []) :- !.
+nest(_, [P], P) :- !.
+nest(K, [P|Ps], T) :- !, nest(K, Ps, R), T =.. [K, P, R].
+nest(K, L, _) :- type_error(list, K-L).
+
+domain_values(Ctx, S, D, Vs) :-
+    once(eval_value(Ctx, S, D, Vs)),
+    must_be(list, Vs).
+
+proc_body(Dom, A, Body) :-
+    (   Dom:proc(A, Body) -> true
+    ;   functor(A, N, Ar), existence_error(icp_procedure_instance, N/Ar)
+    ).
+
+trans_action(Ctx, A0, S, P1, S1, act(A)) :-
+    eval_action(Ctx, S, A0, A),
+    possible(Ctx, A, S),
+    progress(Ctx, S, A, S1),
+    ctx_dom(Ctx, Dom),
+    (   Dom:ends_when(A, C) -> P1 = waitFor(C) ; P1 = [] ).
+
+%!  possible(+Ctx, +A, +S) is semidet.
+%
+%   The ground action A is possible in S (an exogenous action without a
+%   poss/2 clause is always possible).
+possible(Ctx, A, S) :-
+    ctx_dom(Ctx, Dom),
+    (   clause(Dom:poss(A, _), _)
+    ->  Dom:poss(A, C), once(holds(Ctx, C, S)), !
+    ;   dom_kind(Dom, A, action(exog))
+    ).
+
+trans_comps([C|Cs], Ctx, S, Out, S1, St) :-
+    (   trans_comp(C, Ctx, S, C1, S1, St)
+    *-> Out = [C1|Cs]
+    ;   trans_comps(Cs, Ctx, S, Out1, S1, St),
+        Out = [C|Out1]
+    ).
+
+trans_comp(idle(I), Ctx, S, run(Q, I), S1, St) :-
+    interrupt_parts(I, C, P),
+    holds(Ctx, C, S),
+    trans(Ctx, P, S, Q, S1, St).
+trans_comp(run(B, I), Ctx, S, C1, S1, St) :-
+    (   trans(Ctx, B, S, B1, S1, St)
+    *-> C1 = run(B1, I)
+    ;   final(Ctx, B, S),
+        trans_comp(idle(I), Ctx, S, C1, S1, St)
+    ).
+
+interrupt_parts(interrupt(C, P), C, P) :- !.
+interrupt_parts(interrupt(V, C0, P0), C, P) :- !,
+    icp_subst(V, X, C0-P0, C-P), var(X).
+interrupt_parts(I, _, _) :- type_error(icp_interrupt, I).
+
+interrupt_cond(interrupt(C, _), C) :- !.
+interrupt_cond(interrupt(V, C, _), some(V, C)).
+
+bind_prob(prob(_, Sel), _) :- !, ( Sel = left ; Sel = right ).
+bind_prob(_, _).
+
+completes(Ctx, P, S, N) :-
+    ctx_opt(Ctx, max_steps, Max),
+    N < Max,
+    (   final(Ctx, P, S)
+    ->  true
+    ;   offline_step(Ctx, P, S, P1, S1, St),
+        bind_prob(St, P1),
+        N1 is N + 1,
+        completes(Ctx, P1, S1, N1)
+    ).
+
+%!  offline_step(+Ctx, +P, +S, -P1, -S1, -Step) is nondet.
+%
+%   A transition, or, if there is none, the passage of time to the
+%   earliest moment something can happen (`Step = time(T)`).
+offline_step(Ctx, P, S, P1, S1, St) :-
+    (   trans(Ctx, P, S, P1, S1, St)
+    *-> true
+    ;   advance(Ctx, P, S, S1, T),
+        P1 = P, St = time(T)
+    ).
+
+%!  final(+Ctx, +P, +S) is semidet.
+
+final(_, P, _) :- var(P), !, instantiation_error(P).
+final(_, [], _) :- !.
+final(Ctx, [P|Ps], S) :- !, final(Ctx, P, S), final(Ctx, Ps, S).
+final(_, ?(_), _) :- !, fail.
+final(_, waitFor(_), _) :- !, fail.
+final(Ctx, if(C, A, B), S) :- !,
+    (   once(holds(Ctx, C, S)) -> final(Ctx, A, S) ; final(Ctx, B, S) ).
+final(Ctx, if(C, A), S) :- !, final(Ctx, if(C, A, []), S).
+final(Ctx, while(C, P), S) :- !,
+    (   \+ holds(Ctx, C, S) -> true ; final(Ctx, P, S) ).
+final(Ctx, ndet(A, B), S) :- !, ( final(Ctx, A, S) -> true ; final(Ctx, B, S) ).
+final(Ctx, pi(V, P), S) :- !, icp_subst(V, _, P, P0), final(Ctx, P0, S), !.
+final(Ctx, pi(V, D, P), S) :- !,
+    domain_values(Ctx, S, D, Vs),
+    member(X, Vs), icp_subst(V, X, P, P0), final(Ctx, P0, S), !.
+final(_, star(_), _) :- !.
+final(Ctx, withCtrl(_, P), S) :- !, final(Ctx, P, S).
+final(Ctx, pconc(L), S) :- !, nest(pconc, L, P), final(Ctx, P, S).
+final(Ctx, conc(L), S) :- !, nest(conc, L, P), final(Ctx, P, S).
+final(Ctx, pconc(A, B), S) :- !, final(Ctx, A, S), final(Ctx, B, S).
+final(Ctx, conc(A, B), S) :- !, final(Ctx, A, S), final(Ctx, B, S).
+final(Ctx, prioritized_interrupts(L), S) :- !,
+    maplist([I, idle(I)]>>true, L, Cs),
+    final(Ctx, '$pi'(Cs), S).
+final(Ctx, '$pi'(Cs), S) :- !,
+    forall(member(C, Cs), comp_final(C, Ctx, S)).
+final(_, prob(_, _, _), _) :- !, fail.
+final(Ctx, '$sel'(Sel, A, B), S) :- !,
+    (   Sel == left -> final(Ctx, A, S) ; final(Ctx, B, S) ).
+final(Ctx, search(P), S) :- !, final(Ctx, P, S).
+final(_, print(_), _) :- !, fail.
+final(Ctx, A, S) :-
+    ctx_dom(Ctx, Dom),
+    (   dom_is_action(Dom, A)
+    ->  fail
+    ;   dom_is_proc(Dom, A)
+    ->  proc_body(Dom, A, Body),
+        final(Ctx, Body, S)
+    ;   unknown_program(Dom, A)
+    ).
+
+comp_final(idle(I), Ctx, S) :-
+    interrupt_cond(I, C),
+    \+ holds(Ctx, C, S).
+comp_final(run(B, I), Ctx, S) :-
+    final(Ctx, B, S),
+    comp_final(idle(I), Ctx, S).
+
+%!  wait_conditions(+Ctx, +P, +S, -Conds) is det.
+%
+%   The conditions whose becoming true could unblock P.
+wait_conditions(Ctx, P, S, Conds) :-
+    findall(C, wait_cond(P, Ctx, S, 0, C), Conds0),
+    list_to_set_variant(Conds0, Conds).
+
+list_to_set_variant([], []).
+list_to_set_variant([C|Cs], [C|R]) :-
+    exclude(=@=(C), Cs, Cs1),
+    list_to_set_variant(Cs1, R).
+
+wait_cond(P, _, _, _, _) :- var(P), !, fail.
+wait_cond(_, _, _, D, _) :- D > 60, !, fail.
+wait_cond([], _, _, _, _) :- !, fail.
+wait_cond([P|Ps], Ctx, S, D, C) :- !,
+    (   wait_cond(P, Ctx, S, D, C)
+    ;   final(Ctx, P, S), wait_cond(Ps, Ctx, S, D, C)
+    ).
+wait_cond(waitFor(C), _, _, _, C) :- !.
+wait_cond(?(_), _, _, _, _) :- !, fail.
+wait_cond(print(_), _, _, _, _) :- !, fail.
+wait_cond(prob(_, _, _), _, _, _, _) :- !, fail.
+wait_cond(if(C, A, B), Ctx, S, D, W) :- !,
+    (   once(holds(Ctx, C, S))
+    ->  ( wait_cond(A, Ctx, S, D, W) ; W = neg(C) )
+    ;   ( wait_cond(B, Ctx, S, D, W) ; W = C )
+    ).
+wait_cond(if(C, A), Ctx, S, D, W) :- !, wait_cond(if(C, A, []), Ctx, S, D, W).
+wait_cond(while(C, P), Ctx, S, D, W) :- !,
+    once(holds(Ctx, C, S)),
+    ( wait_cond(P, Ctx, S, D, W) ; W = neg(C) ).
+wait_cond(withCtrl(C, P), Ctx, S, D, W) :- !,
+    (   once(holds(Ctx, C, S))
+    ->  wait_cond(P, Ctx, S, D, W0), W = and(C, W0)
+    ;   W = C
+    ).
+wait_cond(ndet(A, B), Ctx, S, D, W) :- !,
+    ( wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
+wait_cond(conc(A, B), Ctx, S, D, W) :- !,
+    ( wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
+wait_cond(pconc(A, B), Ctx, S, D, W) :- !,
+    ( wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
+wait_cond(pconc(L), Ctx, S, D, W) :- !, nest(pconc, L, P), wait_cond(P, Ctx, S, D, W).
+wait_cond(conc(L), Ctx, S, D, W) :- !, nest(conc, L, P), wait_cond(P, Ctx, S, D, W).
+wait_cond(pi(V, P), Ctx, S, D, W) :- !, icp_subst(V, _, P, P0), wait_cond(P0, Ctx, S, D, W).
+wait_cond(pi(V, Dm, P), Ctx, S, D, W) :- !,
+    domain_values(Ctx, S, Dm, Vs), member(X, Vs),
+    icp_subst(V, X, P, P0), wait_cond(P0, Ctx, S, D, W).
+wait_cond(star(P), Ctx, S, D, W) :- !, wait_cond(P, Ctx, S, D, W).
+wait_cond(search(P), Ctx, S, D, W) :- !, wait_cond(P, Ctx, S, D, W).
+wait_cond('$sel'(Sel, A, B), Ctx, S, D, W) :- !,
+    (   Sel == left -> wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
+wait_cond(prioritized_interrupts(L), Ctx, S, D, W) :- !,
+    maplist([I, idle(I)]>>true, L, Cs),
+    wait_cond('$pi'(Cs), Ctx, S, D, W).
+wait_cond('$pi'(Cs), Ctx, S, D, W) :- !,
+    member(C, Cs),
+    (   C = idle(I) -> interrupt_cond(I, W)
+    ;   C = run(B, I),
+        (   wait_cond(B, Ctx, S, D, W)
+        ;   final(Ctx, B, S), interrupt_cond(I, W)
+        )
+    ).
+wait_cond(A, Ctx, S, D, W) :-
+    ctx_dom(Ctx, Dom),
+    (   dom_is_action(Dom, A)
+    ->  catch(eval_action(Ctx, S, A, Ag), _, fail),
+        clause(Dom:poss(Ag, _), _),
+        Dom:poss(Ag, W), !
+    ;   dom_is_proc(Dom, A)
+    ->  proc_body(Dom, A, Body),
+        D1 is D + 1,
+        wait_cond(Body, Ctx, S, D1, W)
+    ).
+
+%!  advance(+Ctx, +P, +S, -S1, -T) is semidet.
+%
+%   Let time pass to the earliest T > now at which a currently false
+%   condition of wait_conditions/4 holds. Fails if there is none within
+%   the horizon (the program is blocked for good).
+advance(Ctx, P, S, S1, T) :-
+    wait_conditions(Ctx, P, S, Conds0),
+    exclude(holds_now(Ctx, S), Conds0, Conds),
+    Conds \== [],
+    earliest_any(Ctx, Conds, S, T, _),
+    state_now(S, Now),
+    T > Now,
+    state_set_now(S, T, S1).
+
+holds_now(Ctx, S, C) :- once(holds(Ctx, C, S)).

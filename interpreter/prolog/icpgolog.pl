@@ -1,0 +1,103 @@
+:- module(icpgolog,
+          [ icp_load_domain/2,       % +File, -Dom
+            icp_load_domain/3,       % +File, -Dom, +Options
+            icp_load_domain_string/3,% +Text, -Dom, +Options
+            icp_context/3,           % +Dom, +Options, -Ctx
+            icp_initial_state/2,     % +Ctx, -State
+            icp_holds/3,             % +Ctx, +Cond, +State
+            icp_eval/4,              % +Ctx, +State, +Expr, -Value
+            icp_progress/4,          % +Ctx, +State0, +Action, -State
+            icp_pproj/5,             % +Ctx, +State, +Cond, +Prog, -Prob
+            icp_pproj_stats/6,       % +Ctx, +State, +Cond, +Prog, -Prob, -Stats
+            icp_run/5,               % +Ctx, +Prog, +Env, -Status, -State
+            icp_run/6,               % +Ctx, +Prog, +Env, +State0, -Status, -State
+            icp_offline/4,           % +Ctx, +Prog, +State, -Run
+            icp_run_sim/4,           % +Dom, +Prog, +Options, -Result
+            trace_sink/2,            % +Options, -Sink
+            trace_event/3,           % +Sink, +Time, +Event
+            trace_close/1            % +Sink
+          ]).
+:- use_module(icp_ctx).
+:- use_module(icp_domain).
+:- use_module(icp_check).
+:- use_module(icp_models).
+:- use_module(icp_state).
+:- use_module(icp_eval).
+:- use_module(icp_regress).
+:- use_module(icp_wait).
+:- use_module(icp_trans).
+:- use_module(icp_project).
+:- use_module(icp_trace).
+:- use_module(icp_online).
+:- use_module(icp_simenv, []).
+:- use_module(library(lists)).
+:- use_module(library(option)).
+
+/** <module> ICPGolog: the interpreter's public interface
+
+Load this module to use the interpreter from Prolog:
+
+    ?- icp_load_domain('domain/examples/elevator.pl', Dom),
+       icp_run_sim(Dom, control, [human(user_output)], R).
+
+@see docs/INTERPRETER.md for the user's guide.
+*/
+
+%!  icp_initial_state(+Ctx, -S) is det.
+icp_initial_state(Ctx, S) :- state_initial(Ctx, S).
+
+%!  icp_holds(+Ctx, +C, +S) is semidet.
+icp_holds(Ctx, C, S) :- once(holds(Ctx, C, S)).
+
+%!  icp_eval(+Ctx, +S, +E, -V) is det.
+icp_eval(Ctx, S, E, V) :- once(eval_value(Ctx, S, E, V)).
+
+%!  icp_progress(+Ctx, +S0, +A, -S) is det.
+icp_progress(Ctx, S0, A, S) :- progress(Ctx, S0, A, S).
+
+%!  icp_pproj(+Ctx, +S, +C, +P, -Prob) is det.
+icp_pproj(Ctx, S, C, P, Prob) :- pproj_value(Ctx, S, C, P, Prob).
+
+%!  icp_pproj_stats(+Ctx, +S, +C, +P, -Prob, -Stats) is det.
+%
+%   Stats is `stats(Configs, Traces, Pruned)`.
+icp_pproj_stats(Ctx, S, C, P, Prob, Stats) :-
+    initial_configs(Ctx, S, Configs),
+    pproj(Ctx, Configs, C, P, Prob, Stats).
+
+%!  icp_offline(+Ctx, +P, +S, -Run) is nondet.
+%
+%   An off-line execution of P from S to a final configuration (time
+%   passes with waitFor; prob branches are alternatives here). Run is
+%   `run(Steps, FinalState)`, Steps the list of `act(A)`/`time(T)`/...
+%   labels in order.
+icp_offline(Ctx0, P, S, run(Steps, SF)) :-
+    ctx_with_mode(Ctx0, offline, Ctx),
+    ctx_opt(Ctx, max_steps, Max),
+    offline(Ctx, P, S, 0, Max, Steps, SF).
+
+offline(Ctx, P, S, N, Max, Steps, SF) :-
+    N < Max,
+    (   final(Ctx, P, S), Steps = [], SF = S
+    ;   offline_step(Ctx, P, S, P1, S1, St),
+        (   St = prob(_, Sel) -> ( Sel = left ; Sel = right ) ; true ),
+        N1 is N + 1,
+        (   St = test(_) -> Steps = Steps1 ; Steps = [St|Steps1] ),
+        offline(Ctx, P1, S1, N1, Max, Steps1, SF)
+    ).
+
+%!  icp_run_sim(+Dom, +P, +Options, -Result) is det.
+%
+%   Run P on-line against the simulated environment. Options: those of
+%   icp_context/3, `script(Terms)` for the simulated world, `human(Stream)`
+%   and `json(Stream)` for the trace. Result is
+%   `result(Status, State, Executed)`, Executed the actions sent.
+icp_run_sim(Dom, P, Options, result(Status, S, Executed)) :-
+    option(agent(Ag), Options, none),
+    trace_sink([agent(Ag)|Options], Sink),
+    icp_context(Dom, [sink(Sink)|Options], Ctx),
+    option(script(Script), Options, []),
+    icp_simenv:env_open([script(Script)], H),
+    icp_run(Ctx, P, env(icp_simenv, H), Status, S),
+    icp_simenv:sim_executed(H, Executed),
+    trace_close(Sink).

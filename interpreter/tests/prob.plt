@@ -1,0 +1,141 @@
+% Probabilistic projection (LANGUAGE.md section 5): exact enumeration of
+% prob branches, the paper's Figure 7 opponent models, pruning, weighted
+% initial configurations, the cache and the statistics in the trace.
+:- use_module('../prolog/icpgolog').
+:- use_module('../prolog/icp_project').
+:- use_module(icp_test_util).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+:- begin_tests(prob).
+
+text("
+player(2). player(3).
+cont_fluent(ballPos). cont_fluent(oppPos).
+prim_fluent(intercepted). prim_fluent(owner). prim_fluent(x).
+prim_action(directPass(_, _)). prim_action(receivePass(_)).
+prim_action(oppRun(_)). prim_action(opp_intercepts). prim_action(opp_misses).
+prim_action(setx(_)).
+poss(directPass(P, _), owner = P). poss(receivePass(_), true).
+poss(oppRun(_), true). poss(opp_intercepts, true). poss(opp_misses, true).
+poss(setx(_), true).
+causes_val(directPass(_, _), ballPos, decay(ballPos, [2, 0], now, 0.94), true).
+causes_val(directPass(_, _), owner, nobody, true).
+causes_val(oppRun(V), oppPos, linear(oppPos, V, now), true).
+causes_val(opp_intercepts, intercepted, true, true).
+causes_val(opp_intercepts, ballPos, constant(ballPos), true).
+causes_val(receivePass(P), owner, P, true).
+causes_val(setx(V), x, V, true).
+initial_val(intercepted, false). initial_val(owner, 2). initial_val(x, 0).
+initial_ll(ballPos, constant([0, 0])).
+initial_ll(oppPos, constant([10, 3])).
+def(receiverPos, [20, 0]).
+def(ball_near_receiver, dist(ballPos, receiverPos) < 1).
+def(ball_near_opp, dist(ballPos, oppPos) < 1).
+
+% discrete opponent models
+proc(ip1, prob(0.8, opp_intercepts, opp_misses)).
+proc(ip2, prob(0.2, opp_intercepts, opp_misses)).
+proc(prob_ip, prob(0.7, ip1, ip2)).
+
+% Figure 7: a direct pass raced against an opponent running to the pass-way
+proc(intercept_direct_pass(V),
+     [ oppRun(V),
+       waitFor(or(ball_near_opp, ball_near_receiver)),
+       if(ball_near_opp, opp_intercepts) ]).
+proc(fast, intercept_direct_pass([0, -0.5])).
+proc(slow, intercept_direct_pass([0, -0.1])).
+proc(model1, prob(0.9, fast, slow)).
+proc(model2, prob(0.25, fast, slow)).
+proc(prob_intercept_direct_pass, prob(0.7, model1, model2)).
+proc(try_direct_pass(Own, Target),
+     [ directPass(Own, Target),
+       pconc(prob_intercept_direct_pass,
+             [ waitFor(or(ball_near_receiver, intercepted)),
+               if(neg(intercepted), receivePass(Target)) ]) ]).
+").
+
+ctx(Ctx) :- ctx([], Ctx).
+ctx(Opts, Ctx) :-
+    text(T), test_domain(prob_dom, T, D), icp_context(D, Opts, Ctx).
+
+pp(C, P, Prob, Stats) :-
+    ctx(Ctx), icp_initial_state(Ctx, S), icp_pproj_stats(Ctx, S, C, P, Prob, Stats).
+
+test(nested_discrete_models_exact) :-
+    pp(neg(intercepted), prob_ip, Prob, stats(1, 4, Pruned)),
+    assertion(abs(Prob - (0.7*0.2 + 0.3*0.8)) < 1.0e-12),
+    assertion(Pruned =:= 0).
+
+test(trace_probabilities_sum_to_one) :-
+    ctx(Ctx), icp_initial_state(Ctx, S),
+    project_outcomes(Ctx, [1.0-S], [prob_ip, prob(0.1, setx(1), prob(0.5, setx(2), setx(3)))],
+                     Outs, Pruned),
+    length(Outs, N), assertion(N =:= 12),
+    foldl([out(_, W, _, _), A0, A]>>(A is A0 + W), Outs, 0.0, Sum),
+    assertion(abs(Sum + Pruned - 1) < 1.0e-9).
+
+test(figure7_direct_pass_against_opponent_models) :-
+    % fast opponent intercepts at cycle 6, slow one is too late: the ball
+    % reaches the receiver at cycle 14; P(slow) = 0.7*0.1 + 0.3*0.75
+    pp(owner = 3, try_direct_pass(2, 3), Prob, stats(1, 4, _)),
+    assertion(abs(Prob - 0.295) < 1.0e-9).
+
+test(figure7_intercept_time) :-
+    ctx(Ctx), icp_initial_state(Ctx, S),
+    project_outcomes(Ctx, [1.0-S], [directPass(2, 3), fast], [out(final, 1.0, SF, _)], 0.0),
+    icp_eval(Ctx, SF, now, T),
+    assertion(abs(T - 6) < 1.0e-6),
+    assertion(icp_holds(Ctx, intercepted = true, SF)).
+
+test(pruning_reports_mass) :-
+    ctx([prune(1.0e-3)], Ctx), icp_initial_state(Ctx, S),
+    icp_pproj_stats(Ctx, S, x = 2, prob(1.0e-4, setx(1), setx(2)), Prob, stats(1, 1, Pruned)),
+    assertion(abs(Prob - (1 - 1.0e-4)) < 1.0e-12),
+    assertion(abs(Pruned - 1.0e-4) < 1.0e-15).
+
+test(blocked_trace_does_not_satisfy) :-
+    pp(true, prob(0.4, [?(false)], setx(1)), Prob, stats(1, 2, _)),
+    assertion(abs(Prob - 0.6) < 1.0e-12).
+
+test(ndet_first_alternative_that_completes) :-
+    pp(x = 2, ndet([setx(1), ?(x = 5)], setx(2)), Prob, _),
+    assertion(Prob =:= 1.0).
+
+test(weighted_initial_configurations) :-
+    text(T0),
+    string_concat(T0, "proj_config(1, [x = 1]). proj_config(3, [x = 2]).", T),
+    test_domain(prob_cfg_dom, T, D), icp_context(D, [], Ctx),
+    icp_initial_state(Ctx, S),
+    icp_pproj_stats(Ctx, S, x = 2, [], Prob, stats(NC, NT, _)),
+    assertion(NC =:= 2), assertion(NT =:= 2),
+    assertion(abs(Prob - 0.75) < 1.0e-12).
+
+test(pproj_as_expression_and_cache_in_trace) :-
+    ctx(Ctx), icp_ctx:ctx_dom(Ctx, D),
+    Test = pproj(neg(intercepted), prob_ip),
+    run_json(D, [if(Test > 0.3, if(Test > 0.3, setx(1))), if(Test > 0.3, setx(2))],
+             [], result(done, _, Ex), Evs),
+    assertion(Ex == [setx(1), setx(2)]),
+    include([E]>>get_dict(kind, E, "project"), Evs, Ps),
+    maplist([E, C]>>get_dict(cached, E, C), Ps, Cached),
+    % the same test twice in one decision step: the second is cached; the
+    % next step projects again
+    assertion(Cached == [false, true, false]),
+    Ps = [P1|_],
+    assertion(P1.configs == 1), assertion(P1.traces == 4),
+    assertion(abs(P1.prob - 0.38) < 1.0e-12).
+
+test(human_trace_lines) :-
+    ctx(Ctx), icp_ctx:ctx_dom(Ctx, D),
+    Test = pproj(neg(intercepted), prob_ip),
+    with_output_to(string(Out),
+                   icp_run_sim(D, [if(Test > 0.3, if(Test > 0.3, setx(1)))],
+                               [human(current_output)], _)),
+    split_string(Out, "\n", "", Lines),
+    assertion(Lines = ["Prob. Proj. Test (# of initial configs: 1, # of traces: 4) = 0.3800",
+                       "Prob. Proj. Test (cached result) = 0.3800",
+                       "send(setx(1))", "END(done)", ""]).
+
+:- end_tests(prob).

@@ -1,0 +1,128 @@
+% Time and continuous change (LANGUAGE.md section 4): exact earliest times
+% for linear and per-cycle decaying motion, numeric search for user
+% models, racing waits, withCtrl interruption at the exact time.
+:- use_module('../prolog/icpgolog').
+:- use_module('../prolog/icp_wait').
+:- use_module(icp_test_util).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+
+:- begin_tests(time).
+
+text("
+cont_fluent(pos(a)). cont_fluent(pos(b)). cont_fluent(ball). cont_fluent(player).
+cont_fluent(osc).
+prim_fluent(count).
+prim_action(mark(_)). prim_action(kick(_)). prim_action(tick).
+poss(mark(_), true). poss(kick(_), true). poss(tick, true).
+causes_val(kick(V), ball, decay(ball, V, now, 0.94), true).
+causes_val(tick, count, count + 1, true).
+initial_val(count, 0).
+% a moves along x at speed 1, b from [10,3] to the left at speed 1
+initial_ll(pos(a), linear([0, 0], [1, 0], 0)).
+initial_ll(pos(b), linear([10, 3], [-1, 0], 0)).
+% the soccer server's ball: 2 m/cycle, decay 0.94; a player dashing: 1 m/cycle, decay 0.4
+initial_ll(ball, decay([0, 0], [2, 0], 0, 0.94)).
+initial_ll(player, decay([0, 0], [1, 0], 0, 0.4)).
+% a user model: x = 5 sin(t/3)
+initial_ll(osc, wave(5, 3)).
+ll_value(wave(A, P), T, V) :- V is A * sin(T / P).
+").
+
+ctx(Ctx) :- text(T), test_domain(time_dom, T, D), icp_context(D, [horizon(100)], Ctx).
+
+earliest_of(C, T) :-
+    ctx(Ctx), icp_initial_state(Ctx, S), earliest(Ctx, C, S, T).
+
+test(linear_meeting_time_exact) :-
+    % |[10-2t, 3]| =< 4  <=>  t >= (10 - sqrt 7)/2
+    earliest_of(dist(pos(a), pos(b)) =< 4, T),
+    Exp is (10 - sqrt(7)) / 2,
+    assertion(abs(T - Exp) < 1.0e-6).
+
+test(linear_meeting_in_program) :-
+    ctx(Ctx),
+    timed_steps(Ctx, [waitFor(dist(pos(a), pos(b)) < 4), mark(met)], [T-mark(met)], final(_)),
+    Exp is (10 - sqrt(7)) / 2,
+    assertion(abs(T - Exp) < 1.0e-6).
+
+test(linear_crossing_time) :-
+    earliest_of(x_of(pos(a)) >= x_of(pos(b)), T),
+    assertion(abs(T - 5) < 1.0e-9).
+
+test(clock_condition) :-
+    earliest_of(now >= 7.25, T), assertion(abs(T - 7.25) < 1.0e-9).
+
+test(decaying_ball_reaches_distance_at_computed_cycle) :-
+    % x_k = 2 (1 - 0.94^k) / 0.06 >= 20  <=>  k >= ln 0.4 / ln 0.94 = 14.8
+    earliest_of(dist(ball, [0, 0]) >= 20, T),
+    K is ceiling(log(0.4) / log(0.94)),
+    assertion(K =:= 15),
+    assertion(T =:= K).
+
+test(decaying_ball_never_reaches, [fail]) :-
+    % the ball stops at 2/0.06 = 33.3 m
+    earliest_of(dist(ball, [0, 0]) >= 34, _).
+
+test(decaying_player_cycle) :-
+    % player: 1 + 0.4 + 0.16 + 0.064 = 1.624 after 4 cycles
+    earliest_of(x_of(player) >= 1.6, T), assertion(T =:= 4).
+
+test(kick_starts_new_decay_motion) :-
+    ctx(Ctx),
+    timed_steps(Ctx, [waitFor(now >= 3), kick([0, 1]), waitFor(y_of(ball) >= 1.9), mark(y)],
+                Steps, final(_)),
+    % the ball was at x = 2(1-0.94^3)/0.06 when kicked at t=3; y = 1, 1.94 after 2 cycles
+    assertion(Steps = [3-kick([0, 1]), 5-mark(y)]).
+
+test(user_model_numeric_search) :-
+    % 5 sin(t/3) >= 2.5  <=>  t >= 3 asin(0.5) = pi/2
+    earliest_of(osc >= 2.5, T),
+    assertion(abs(T - pi/2) < 1.0e-6).
+
+test(concurrent_waits_race_earliest_wins) :-
+    ctx(Ctx),
+    timed_steps(Ctx, conc([waitFor(x_of(pos(a)) >= 7), mark(a)],
+                          [waitFor(x_of(pos(b)) =< 4), mark(b)]),
+                Steps, final(_)),
+    Steps = [T1-mark(b), T2-mark(a)],
+    assertion(abs(T1 - 6) < 1.0e-9), assertion(abs(T2 - 7) < 1.0e-9).
+
+test(withctrl_interrupted_at_exact_time) :-
+    ctx(Ctx),
+    Cond = (x_of(pos(a)) < 5),
+    timed_steps(Ctx,
+                pconc(withCtrl(Cond, [waitFor(x_of(pos(a)) >= 3), mark(inside),
+                                      waitFor(x_of(pos(a)) >= 8), mark(too_late)]),
+                      [waitFor(neg(Cond)), mark(interrupted)]),
+                Steps, End),
+    Steps = [T1-mark(inside), T2-mark(interrupted)],
+    assertion(abs(T1 - 3) < 1.0e-9),
+    assertion(abs(T2 - 5) < 1.0e-9),
+    assertion(End = blocked(_)).
+
+test(withctrl_blocks_actions_when_false) :-
+    ctx(Ctx),
+    timed_steps(Ctx, withCtrl(count > 0, tick), [], blocked(_)).
+
+test(withctrl_resumes_when_true_again) :-
+    ctx(Ctx),
+    % osc > 0 on (0, 3pi), false on (3pi, 6pi), true again after 6pi
+    timed_steps(Ctx, [waitFor(now >= 10), withCtrl(osc > 0, tick)], Steps, final(_)),
+    Steps = [T-tick],
+    assertion(abs(T - 6*pi) < 1.0e-6).
+
+test(wait_beyond_horizon_blocks) :-
+    ctx(Ctx),
+    timed_steps(Ctx, [waitFor(now >= 500), tick], [], blocked(_)).
+
+test(poly_roots_quadratic) :-
+    poly_roots([2, -3, 1], 0, 10, R),   % (x-1)(x-2)
+    assertion(R = [1.0, 1.5, 2.0]).
+
+test(poly_roots_cubic) :-
+    poly_roots([-6, 11, -6, 1], 0, 10, R0),   % (x-1)(x-2)(x-3)
+    include([X]>>( abs(X - 1) < 1.0e-9 ; abs(X - 2) < 1.0e-9 ; abs(X - 3) < 1.0e-9 ), R0, R),
+    length(R, 3).
+
+:- end_tests(time).
