@@ -70,8 +70,7 @@ loop(Ctx, P, Env, S0, NA, Idle, Waiting, Status, S) :-
     ->  Status = Stop, S = S1
     ;   NA >= MaxA
     ->  Status = limit(NA), S = S1
-    ;   ctx_with_mode(Ctx, online_silent, Quiet),
-        final(Quiet, P, S1)
+    ;   final(Ctx, P, S1)
     ->  Status = done, S = S1
     ;   once(trans(Ctx, P, S1, P1, S2, Step))
     ->  step(Step, Ctx, Env, S1, S2, S3, NA, NA1, Stop2),

@@ -120,9 +120,11 @@ test(pproj_as_expression_and_cache_in_trace) :-
     assertion(Ex == [setx(1), setx(2)]),
     include([E]>>get_dict(kind, E, "project"), Evs, Ps),
     maplist([E, C]>>get_dict(cached, E, C), Ps, Cached),
-    % the same test twice in one decision step: the second is cached; the
-    % next step projects again
-    assertion(Cached == [false, true, false]),
+    % every evaluation is reported; within one decision step (the final
+    % check, then the transition, of two identical tests) only the first
+    % one projects, the others come from the cache; the next step projects
+    % again
+    assertion(Cached == [false, true, true, true, false, true]),
     Ps = [P1|_],
     assertion(P1.configs == 1), assertion(P1.traces == 4),
     assertion(abs(P1.prob - 0.38) < 1.0e-12).
@@ -135,6 +137,8 @@ test(human_trace_lines) :-
                                [human(current_output)], _)),
     split_string(Out, "\n", "", Lines),
     assertion(Lines = ["Prob. Proj. Test (# of initial configs: 1, # of traces: 4) = 0.3800",
+                       "Prob. Proj. Test (cached result) = 0.3800",
+                       "Prob. Proj. Test (cached result) = 0.3800",
                        "Prob. Proj. Test (cached result) = 0.3800",
                        "send(setx(1))", "END(done)", ""]).
 
