@@ -15,6 +15,29 @@ add_library(icp_blackboard_core STATIC
 target_include_directories(icp_blackboard_core PUBLIC include)
 target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt)
 
+add_library(icp_agent_core STATIC
+  src/sexp.cpp
+  src/server_params.cpp
+  src/messages.cpp
+  src/commands.cpp
+  src/body_command.cpp
+  src/world_model.cpp
+  src/motion.cpp
+  src/abilities/fine.cpp
+  src/abilities/medium.cpp
+  src/abilities/ball_sender.cpp
+  src/abilities/coarse.cpp
+  src/ability_factory.cpp
+  src/udp_socket.cpp
+  src/log.cpp
+  src/basic_agent.cpp
+)
+target_include_directories(icp_agent_core PUBLIC include)
+target_link_libraries(icp_agent_core PUBLIC icp_blackboard_core Eigen3::Eigen fmt::fmt)
+
+add_executable(icp_agent app/main.cpp)
+target_link_libraries(icp_agent PRIVATE icp_agent_core CLI11::CLI11)
+
 # The foreign library: loaded into swipl, which provides the PL_* symbols.
 add_library(icp_blackboard SHARED
   prolog/icp_blackboard.cpp
@@ -33,3 +56,11 @@ add_executable(icp_blackboard_tests
 )
 target_link_libraries(icp_blackboard_tests PRIVATE icp_blackboard_core GTest::gtest_main)
 gtest_discover_tests(icp_blackboard_tests)
+
+add_executable(icp_agent_tests
+  tests/protocol_test.cpp
+  tests/world_model_test.cpp
+  tests/abilities_test.cpp
+)
+target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main)
+gtest_discover_tests(icp_agent_tests)

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "icp/agent/ability.hpp"
+#include "icp/agent/blackboard/body_blackboard.hpp"
+#include "icp/agent/log.hpp"
+#include "icp/agent/udp_socket.hpp"
+#include "icp/agent/world_model.hpp"
+
+namespace icp::agent {
+
+/// Everything needed to start one basic agent.
+struct AgentConfig {
+  std::string team = "icp";
+  int unum = 1;                 ///< expected uniform number (the server assigns it; also names the blackboard)
+  bool goalie = false;
+  bool reconnect = false;       ///< take over player `unum` with (reconnect TEAM UNUM) instead of (init ...)
+  std::string host = "127.0.0.1";
+  int port = 6000;
+  std::string blackboard;       ///< default /icp_bb_<team>_<unum>
+  bool sync = false;            ///< act on (think) only; also switched on by the first (think)
+  int version = 15;
+  double server_timeout_s = 10.0;  ///< give up when the server is silent this long
+  double ball_filter = 1.0;        ///< 1: full state as is; < 1: blend with prediction
+};
+
+/// The body of one player: connects to the soccer server, keeps the world
+/// model, publishes it on the blackboard every cycle, runs the ability the
+/// controller asked for, and reports its events.
+class BasicAgent {
+ public:
+  /// Creates the blackboard (throws bb::BlackboardError) and the socket.
+  BasicAgent(AgentConfig config, Logger& log);
+
+  /// Sends init and waits for the server's answer; throws std::runtime_error.
+  void connect();
+  /// Runs until `stop` is set or the server falls silent; returns an exit
+  /// code (0 after time_over or stop, 3 when the server went silent first).
+  int run(const std::atomic<bool>& stop);
+
+  const WorldModel& world() const { return wm_; }
+  const std::string& blackboard_name() const { return bb_.name(); }
+  /// Called after each full state is taken in (tests and tracing).
+  void set_cycle_hook(std::function<void(const WorldModel&)> hook) { hook_ = std::move(hook); }
+
+  static std::string default_blackboard_name(const std::string& team, int unum);
+
+ private:
+  void on_fullstate(const msg::FullState& fs);
+  void act();
+  void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {}, int player = 0);
+  void end_current(bool ok, const std::string& reason);
+
+  AgentConfig config_;
+  Logger& log_;
+  bb::BodyBlackboard bb_;
+  UdpSocket socket_;
+  WorldModel wm_;
+  std::unique_ptr<Ability> current_;
+  std::uint64_t current_id_ = 0;
+  std::uint32_t current_generation_ = 0;
+  bb::PeerState controller_state_ = bb::PeerState::kAbsent;
+  bool sync_ = false;
+  int acted_cycle_ = -1;
+  std::function<void(const WorldModel&)> hook_;
+};
+
+}  // namespace icp::agent

@@ -1,0 +1,10 @@
+#include "icp/agent/abilities/fine.hpp"
+
+namespace icp::agent {
+
+AbilityStep Kick::step(const WorldModel& wm) {
+  if (!wm.self_kickable()) return AbilityStep::failed("not_kickable");
+  return AbilityStep::done(BodyCommand::kick(power_, dir_));
+}
+
+}  // namespace icp::agent

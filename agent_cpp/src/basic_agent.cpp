@@ -1,0 +1,177 @@
+#include "icp/agent/basic_agent.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "icp/agent/ability_factory.hpp"
+#include "icp/agent/commands.hpp"
+
+namespace icp::agent {
+
+std::string BasicAgent::default_blackboard_name(const std::string& team, int unum) {
+  return "/icp_bb_" + team + "_" + std::to_string(unum);
+}
+
+BasicAgent::BasicAgent(AgentConfig config, Logger& log)
+    : config_(std::move(config)),
+      log_(log),
+      bb_(config_.blackboard.empty() ? default_blackboard_name(config_.team, config_.unum) : config_.blackboard),
+      socket_(config_.host, config_.port),
+      sync_(config_.sync) {
+  wm_.set_ball_filter(config_.ball_filter);
+  log_.log(Logger::kInfo, "blackboard {} (generation {})", bb_.name(), bb_.generation());
+}
+
+void BasicAgent::connect() {
+  const std::string hello = config_.reconnect
+                                ? "(reconnect " + config_.team + " " + std::to_string(config_.unum) + ")"
+                                : cmd::init(config_.team, config_.version, config_.goalie);
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    socket_.send(hello);
+    for (int waited = 0; waited < 1000; waited += 100) {
+      auto text = socket_.receive(100, true);
+      if (!text) continue;
+      std::string error;
+      auto m = msg::parse(*text, &error);
+      if (!m) continue;
+      if (const auto* init = std::get_if<msg::Init>(&*m)) {
+        wm_.set_identity(init->side, init->unum);
+        if (init->unum != config_.unum)
+          log_.log(Logger::kWarn, "server assigned uniform number {} (asked for {})", init->unum, config_.unum);
+        log_.log(Logger::kInfo, "connected as {} {} ({})", init->side, init->unum, init->playmode);
+        return;
+      }
+      if (text->rfind("(reconnect ", 0) == 0 && text->size() > 11) {
+        wm_.set_identity((*text)[11], config_.unum);
+        log_.log(Logger::kInfo, "reconnected as {} {}", (*text)[11], config_.unum);
+        return;
+      }
+      if (const auto* err = std::get_if<msg::Error>(&*m))
+        throw std::runtime_error("server refused " + hello + ": " + err->what);
+    }
+  }
+  throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" + std::to_string(config_.port));
+}
+
+void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason, int player) {
+  bb::Event e;
+  e.kind = kind;
+  e.id = id;
+  e.cycle = wm_.cycle();
+  e.player = player;
+  if (text) std::snprintf(e.text, sizeof e.text, "%s", text);
+  std::snprintf(e.reason, sizeof e.reason, "%s", reason.c_str());
+  if (!bb_.push_event(e)) log_.log(Logger::kWarn, "event queue full: event {} dropped (reported)", kind);
+}
+
+void BasicAgent::on_fullstate(const msg::FullState& fs) {
+  const auto events = wm_.update(fs);
+  bb_.publish(wm_.snapshot());
+  for (const auto& e : events) {
+    switch (e.kind) {
+      case WorldEvent::kPlaymode:
+        log_.log(Logger::kDebug, "cycle {}: play mode {}", wm_.cycle(), e.playmode);
+        push(bb::Event::kPlaymode, 0, e.playmode.c_str());
+        break;
+      case WorldEvent::kBallKicked: push(bb::Event::kBallKicked, 0, nullptr, {}, e.player); break;
+      case WorldEvent::kPassReceived: push(bb::Event::kPassReceived, 0, nullptr, {}, e.player); break;
+    }
+  }
+  push(bb::Event::kCycle, 0, nullptr);
+  if (hook_) hook_(wm_);
+}
+
+void BasicAgent::end_current(bool ok, const std::string& reason) {
+  if (!current_) return;
+  log_.log(Logger::kDebug, "cycle {}: {} {} {}", wm_.cycle(), current_->name(), ok ? "done" : "failed", reason);
+  push(ok ? bb::Event::kDone : bb::Event::kFailed, current_id_, current_->name(), reason);
+  current_.reset();
+}
+
+void BasicAgent::act() {
+  if (acted_cycle_ == wm_.cycle()) return;  // one command a cycle
+  acted_cycle_ = wm_.cycle();
+  const bb::PeerStatus ctl = bb_.controller();
+  if (ctl.state != controller_state_) {
+    log_.log(ctl.state == bb::PeerState::kDied ? Logger::kWarn : Logger::kInfo, "controller {} (pid {})",
+             bb::to_string(ctl.state), ctl.pid);
+    controller_state_ = ctl.state;
+  }
+  if (current_ && (ctl.state != bb::PeerState::kAttached || ctl.generation != current_generation_)) {
+    log_.log(Logger::kInfo, "stopping {}: its controller is gone", current_->name());
+    current_.reset();  // nobody to tell: a new controller discards old events
+  }
+  while (auto c = bb_.pop_command()) {
+    if (current_) end_current(false, "preempted");
+    std::string reason;
+    auto ability = make_ability(*c, reason);
+    const std::string name(c->ability, strnlen(c->ability, sizeof c->ability));
+    if (!ability) {
+      log_.log(Logger::kWarn, "command {} {}: {}", c->id, name, reason);
+      push(bb::Event::kFailed, c->id, name.c_str(), reason);
+      continue;
+    }
+    current_ = std::move(ability);
+    current_id_ = c->id;
+    current_generation_ = c->controller_generation;
+    log_.log(Logger::kDebug, "cycle {}: start {} (id {})", wm_.cycle(), name, c->id);
+    push(bb::Event::kStarted, c->id, name.c_str());
+  }
+  if (!current_) return;
+  const AbilityStep step = current_->step(wm_);
+  const std::string text = step.command.to_protocol();
+  if (!text.empty()) socket_.send(text);
+  if (step.status == AbilityStep::kDone) end_current(true, {});
+  if (step.status == AbilityStep::kFailed) end_current(false, step.reason);
+}
+
+int BasicAgent::run(const std::atomic<bool>& stop) {
+  using clock = std::chrono::steady_clock;
+  auto last_heard = clock::now();
+  while (!stop.load()) {
+    auto text = socket_.receive(10);
+    if (!text) {
+      // Keep watching the controller even when the server is quiet.
+      const auto ctl = bb_.controller();
+      if (current_ && ctl.state != bb::PeerState::kAttached) {
+        log_.log(Logger::kInfo, "stopping {}: its controller is gone", current_->name());
+        current_.reset();
+      }
+      const double silent = std::chrono::duration<double>(clock::now() - last_heard).count();
+      if (silent > config_.server_timeout_s) {
+        log_.log(Logger::kWarn, "the server was silent for {:.1f} s", silent);
+        return wm_.playmode() == "time_over" ? 0 : 3;
+      }
+      continue;
+    }
+    last_heard = clock::now();
+    std::string error;
+    auto m = msg::parse(*text, &error);
+    if (!m) {
+      log_.log(Logger::kWarn, "unparsable message ({}): {:.80}", error, *text);
+      continue;
+    }
+    if (const auto* fs = std::get_if<msg::FullState>(&*m)) {
+      on_fullstate(*fs);
+      if (!sync_) act();
+    } else if (std::holds_alternative<msg::Think>(*m)) {
+      if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
+      sync_ = true;
+      act();
+      socket_.send(cmd::done());
+    } else if (const auto* sp = std::get_if<msg::ServerParam>(&*m)) {
+      ServerParams p = wm_.params();
+      const int used = p.apply(sp->body);
+      wm_.set_params(p);
+      log_.log(Logger::kDebug, "server_param: {} parameters taken", used);
+    } else if (const auto* err = std::get_if<msg::Error>(&*m)) {
+      log_.log(Logger::kWarn, "server error: {}", err->what);
+    }
+  }
+  socket_.send(cmd::bye());
+  return 0;
+}
+
+}  // namespace icp::agent

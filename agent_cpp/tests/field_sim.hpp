@@ -1,0 +1,62 @@
+#pragma once
+
+// A test-only integrator of the rcssserver motion model (no noise, no
+// collisions) that produces full-state messages, so abilities can be run
+// for many cycles without a server.
+#include <cmath>
+
+#include "icp/agent/body_command.hpp"
+#include "icp/agent/messages.hpp"
+#include "icp/agent/motion.hpp"
+#include "icp/agent/world_model.hpp"
+
+namespace icp::agent::testing {
+
+struct FieldSim {
+  ServerParams sp;
+  msg::FullState fs;
+  std::size_t self = 0;  ///< index of the controlled player in fs.players
+
+  FieldSim() { fs.playmode = "play_on"; }
+
+  msg::FullStatePlayer& add_player(char side, int unum, Vec2 pos, double body = 0) {
+    msg::FullStatePlayer p;
+    p.side = side;
+    p.unum = unum;
+    p.pos = pos;
+    p.body = body;
+    fs.players.push_back(p);
+    return fs.players.back();
+  }
+
+  /// One server cycle with `c` executed by the controlled player.
+  void step(const BodyCommand& c) {
+    auto& me = fs.players[self];
+    for (auto& p : fs.players) p.kicked = false;
+    if (c.kind == BodyCommand::kKick) {
+      BodySim s{me.pos, me.vel, me.body, me.effort};
+      if ((fs.ball_pos - me.pos).norm() <= sp.kickable_distance()) {
+        const double power = std::clamp(c.a, 0.0, sp.max_power);
+        Vec2 accel = polar(power * kick_rate(s, fs.ball_pos, sp), me.body + c.b);
+        if (accel.norm() > sp.ball_accel_max) accel *= sp.ball_accel_max / accel.norm();
+        fs.ball_vel += accel;
+        me.kicked = true;
+      }
+    }
+    if (c.kind == BodyCommand::kMove) me.pos = {c.a, c.b};
+    for (std::size_t i = 0; i < fs.players.size(); ++i) {
+      auto& p = fs.players[i];
+      BodySim s{p.pos, p.vel, p.body, p.effort};
+      simulate(s, i == self && (c.kind == BodyCommand::kDash || c.kind == BodyCommand::kTurn) ? c : BodyCommand::none(), sp);
+      p.pos = s.pos;
+      p.vel = s.vel;
+      p.body = s.body;
+    }
+    if (fs.ball_vel.norm() > sp.ball_speed_max) fs.ball_vel *= sp.ball_speed_max / fs.ball_vel.norm();
+    fs.ball_pos += fs.ball_vel;
+    fs.ball_vel *= sp.ball_decay;
+    ++fs.time;
+  }
+};
+
+}  // namespace icp::agent::testing
