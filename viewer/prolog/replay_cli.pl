@@ -86,6 +86,10 @@ view_spec([ [opt(out), type(atom), default(''), shortflags([o]), longflags([outp
              help('snapshot: the whole page (score, controls, agent panel), not only the field')],
             [opt(hide), type(atom), default(''), longflags([hide]),
              help('agents whose overlays are hidden (comma-separated, or all)')],
+            [opt(zoom), type(atom), default('1'), longflags([zoom]),
+             help('zoom factor (1: the whole field)')],
+            [opt(center), type(atom), default(''), longflags([center]),
+             help('with --zoom: the field point X,Y (metres) at the centre; default: follow the ball')],
             [opt(keys), type(atom), default(''), longflags([keys]),
              help('state: keys pressed after loading (comma-separated key names)')] ]).
 
@@ -95,7 +99,7 @@ help :-
     format("icp_replay: replay viewer for soccer game logs (rcg v4-v6) and ICPGolog agent traces~n~n"),
     format("usage:~n"),
     format("  icp_replay LOG.rcg [--trace FILE.jsonl]... -o OUT.html~n"),
-    format("  icp_replay snapshot OUT.html --cycle N -o OUT.png [--width W --height H] [--full]~n"),
+    format("  icp_replay snapshot OUT.html --cycle N -o OUT.png [--width W --height H] [--full] [--zoom Z [--center X,Y]]~n"),
     format("  icp_replay state OUT.html [--cycle N] [--keys K1,K2]~n~n"),
     format("writing a replay:~n~w~n", [GH]),
     format("snapshot and state:~n~w~n", [VH]),
@@ -201,8 +205,16 @@ fragment(Opts, View, Fragment) :-
     option(cycle(C), Opts, -1),
     option(hide(Hide), Opts, ''),
     option(keys(Keys), Opts, ''),
+    option(zoom(Zoom0), Opts, 1),
+    (   number(Zoom0) -> Zoom = Zoom0
+    ;   atom_number(Zoom0, Zoom), Zoom >= 1 -> true
+    ;   throw(usage('--zoom needs a number >= 1'))
+    ),
+    option(center(Center), Opts, ''),
     findall(P,
             (   C >= 0, format(atom(P), 'cycle=~d', [C])
+            ;   Zoom =\= 1.0, format(atom(P), 'zoom=~w', [Zoom])
+            ;   Center \== '', format(atom(P), 'center=~w', [Center])
             ;   Hide \== '', format(atom(P), 'hide=~w', [Hide])
             ;   View == field, P = 'view=field'
             ;   Keys \== '', format(atom(P), 'keys=~w', [Keys])
@@ -224,6 +236,7 @@ snapshot_cmd(Argv) :-
 %   Writes a PNG screenshot of the replay page HtmlFile at option
 %   cycle(N) to PngFile.  Options: cycle(N), width(W), height(H),
 %   full(Bool) (the whole page rather than the field), hide(Agents),
+%   zoom(Z) and center('X,Y') (default: centred on the ball),
 %   quiet(true).  Throws if the screenshot is blank (one colour covering
 %   more than 99% of it).
 

@@ -79,10 +79,12 @@ near(A, B, Tol) :- abs(A - B) =< Tol.
 drawn_where_it_is(State, Obj) :-
     Scale = State.scale,
     W = State.canvas.w, H = State.canvas.h,
-    EPX is W / 2 + Obj.x * Scale,
-    EPY is H / 2 + Obj.y * Scale,
-    assertion(near(Obj.px, EPX, 0.2)),
-    assertion(near(Obj.py, EPY, 0.2)).
+    State.view.center = [CX, CY],
+    EPX is W / 2 + (Obj.x - CX) * Scale,
+    EPY is H / 2 + (Obj.y - CY) * Scale,
+    Tol is 0.1 + 0.006 * Scale,          % px rounded to 0.1, centre to 0.01 m
+    assertion(near(Obj.px, EPX, Tol)),
+    assertion(near(Obj.py, EPY, Tol)).
 
 :- begin_tests(browser, [setup(setup_page), cleanup(cleanup_page)]).
 
@@ -152,7 +154,7 @@ test(before_any_projection) :-
     assertion(S.overlays.p3.visible == false).
 
 test(goal_and_score) :-
-    open_at('cycle=36', S, Dom),
+    open_at('cycle=36&zoom=3', S, Dom),
     assertion(S.playmode == "goal_l"),
     assertion(S.score == [1, 0]),
     element_text(Dom, playmode, PMText), assertion(PMText == "goal_l"),
@@ -174,6 +176,21 @@ test(cycle_beyond_the_log_then_end_and_back) :-
     open_at('cycle=500&keys=End,ArrowLeft,j', S, _),
     assertion(S.cycle == 38),
     assertion(S.frame == 38).
+
+test(zoom_follows_the_ball) :-
+    open_at('cycle=12', S1, _),
+    open_at('cycle=36&zoom=3', S, _),
+    assertion(S.view.zoom =:= 3),
+    assertion(S.view.follow == true),
+    assertion(near(S.scale, 3 * S1.scale, 0.001)),
+    assertion(near(S.ball.px, S.canvas.w / 2, 0.2)),
+    assertion(near(S.ball.py, S.canvas.h / 2, 0.2)),
+    fixture_ball(36, BX, BY),
+    S.view.center = [CX, CY],
+    assertion(near(CX, BX, 0.01)),
+    assertion(near(CY, BY, 0.01)),
+    player(S, "l", 2, P),
+    drawn_where_it_is(S, P).
 
 % Playing: one cycle per 100 ms of (virtual) time at speed 1, four at 4.
 test(play_advances_one_cycle_per_100ms) :-

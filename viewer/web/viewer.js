@@ -9,12 +9,14 @@
  * JSON (cycle, play mode, score, ball and players as drawn, the overlays),
  * so tests and tools can read what is shown without decoding pixels.
  *
- * URL fragment: #cycle=N&hide=A,B&view=field&play=1&speed=2&keys=K1,K2
+ * URL fragment: #cycle=N&hide=A,B&view=field&play=1&speed=2&zoom=3&center=X,Y&keys=K1,K2
  *   cycle  show the first frame of cycle N (or the last one before it)
  *   hide   agents whose overlays start hidden ("all" for every agent)
  *   view   "field": the field alone, for snapshots
  *   play   1: start playing
  *   speed  playback speed factor
+ *   zoom   zoom factor (1: the whole field); with it, center=X,Y (metres),
+ *          otherwise the view follows the ball
  *   keys   key names dispatched as keydown events after start (tests the shortcuts)
  */
 (function () {
@@ -38,8 +40,10 @@
 
   var view = {
     frame: 0, playing: false, speed: 1, timer: null,
-    hidden: {}, scale: 1, ox: 0, oy: 0, cssW: 0, cssH: 0
+    hidden: {}, scale: 1, ox: 0, oy: 0, cssW: 0, cssH: 0,
+    zoom: 1, cx: 0, cy: 0, follow: false   // zoom factor, field point at the centre, follow the ball
   };
+  var TRAIL = 10;   // cycles of ball trail drawn behind the ball
 
   var el = function (id) { return document.getElementById(id); };
   var canvas = el('field');
@@ -134,14 +138,18 @@
     canvas.height = Math.round(h * dpr);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     var fw = field.length + 2 * MARGIN, fh = field.width + 2 * MARGIN;
-    view.scale = Math.min(w / fw, h / fh);
+    view.scale = Math.min(w / fw, h / fh) * view.zoom;
     view.ox = w / 2;
     view.oy = h / 2;
+    if (view.zoom === 1) { view.cx = 0; view.cy = 0; }
+    else if (view.follow && frames.length) { view.cx = frames[view.frame].ball[0]; view.cy = frames[view.frame].ball[1]; }
     view.cssW = w; view.cssH = h;
   }
 
-  function px(x) { return view.ox + x * view.scale; }
-  function py(y) { return view.oy + y * view.scale; }
+  function px(x) { return view.ox + (x - view.cx) * view.scale; }
+  function py(y) { return view.oy + (y - view.cy) * view.scale; }
+  function fieldX(cssX) { return view.cx + (cssX - view.ox) / view.scale; }
+  function fieldY(cssY) { return view.cy + (cssY - view.oy) / view.scale; }
   function round1(v) { return Math.round(v * 10) / 10; }
 
   // ---------------------------------------------------------------- drawing
@@ -216,7 +224,7 @@
   function playerRadiusPx(p) {
     var type = data.player_types[p[2]];
     var size = (type && type.player_size) || field.player_size;
-    return Math.max(size * view.scale * 3, 8);
+    return Math.max(size * view.scale, 8);
   }
 
   function drawPlayers(fr, shown) {
@@ -226,6 +234,15 @@
       var x = px(p[4]), y = py(p[5]), r = playerRadiusPx(p);
       var goalie = (state & 0x8) !== 0, kicking = (state & 0x2) !== 0;
       var body = p[8] * Math.PI / 180;
+      // the kickable area, at true size, once it is larger than the drawn body
+      var type = data.player_types[p[2]];
+      var kr = (((type && type.player_size) || field.player_size) +
+                ((type && type.kickable_margin) || field.kickable_margin)) * view.scale;
+      if (kr > r + 3) {
+        ctx.strokeStyle = 'rgba(255,255,255,0.35)';
+        ctx.lineWidth = 1;
+        ctx.beginPath(); ctx.arc(x, y, kr, 0, 2 * Math.PI); ctx.stroke();
+      }
       ctx.fillStyle = COLOURS[side + (goalie ? 'Goalie' : '')];
       ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fill();
       ctx.lineWidth = kicking ? 3 : 1.5;
@@ -245,6 +262,21 @@
       shown.push({ side: side, unum: unum, x: p[4], y: p[5], body: p[8], neck: p[9],
                    goalie: goalie, px: round1(x), py: round1(y), r: round1(r) });
     });
+  }
+
+  function drawTrail() {
+    var from = Math.max(0, view.frame - TRAIL);
+    if (from >= view.frame) return;
+    ctx.save();
+    ctx.strokeStyle = 'rgba(255,255,255,0.55)';
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    for (var i = from; i <= view.frame; i++) {
+      var b = frames[i].ball;
+      if (i === from) ctx.moveTo(px(b[0]), py(b[1])); else ctx.lineTo(px(b[0]), py(b[1]));
+    }
+    ctx.stroke();
+    ctx.restore();
   }
 
   function drawBall(fr) {
@@ -450,6 +482,7 @@
         end: o.end ? text(o.end.status) : null
       };
     });
+    drawTrail();
     var shown = [];
     drawPlayers(fr, shown);
     var ball = drawBall(fr);
@@ -473,6 +506,7 @@
       playmode: fr.pm, score: fr.score, teams: fr.teams,
       playing: view.playing, speed: view.speed,
       scale: Math.round(view.scale * 10000) / 10000,
+      view: { zoom: view.zoom, center: [Math.round(view.cx * 1000) / 1000, Math.round(view.cy * 1000) / 1000], follow: view.follow },
       canvas: { w: view.cssW, h: view.cssH },
       ball: ball, players: shown, overlays: overlays
     });
@@ -541,6 +575,24 @@
     render();
   }
 
+  function setZoom(z, atX, atY) {
+    var old = view.zoom;
+    z = Math.max(1, Math.min(12, z));
+    if (atX !== undefined && z !== old) {
+      // keep the field point under (atX, atY) where it is
+      var fx = fieldX(atX), fy = fieldY(atY);
+      view.cx = fx - (fx - view.cx) * old / z;
+      view.cy = fy - (fy - view.cy) * old / z;
+    }
+    view.zoom = z;
+    render();
+  }
+  function toggleFollow() {
+    view.follow = !view.follow;
+    if (view.follow && view.zoom === 1) view.zoom = 3;
+    render();
+  }
+
   function toggleHelp(show) {
     var h = el('help');
     h.hidden = show === undefined ? !h.hidden : !show;
@@ -559,6 +611,10 @@
     else if (k === '+' || k === '=') changeSpeed(1);
     else if (k === '-' || k === '_') changeSpeed(-1);
     else if (k === 'o') toggleAll();
+    else if (k === 'z') setZoom(view.zoom * 1.5);
+    else if (k === 'Z' || k === 'x') setZoom(view.zoom / 1.5);
+    else if (k === '0') { view.follow = false; setZoom(1); }
+    else if (k === 'f') toggleFollow();
     else if (k === '?') toggleHelp();
     else if (k === 'Escape') toggleHelp(false);
     else if (/^[1-9]$/.test(k) && agents[+k - 1]) {
@@ -588,6 +644,12 @@
     }
     document.body.classList.toggle('field-only', h.view === 'field');
     if (h.speed && !isNaN(+h.speed) && +h.speed > 0) view.speed = +h.speed;
+    if (h.zoom && !isNaN(+h.zoom)) view.zoom = Math.max(1, Math.min(12, +h.zoom));
+    if (h.center) {
+      var c = h.center.split(',');
+      if (c.length === 2 && !isNaN(+c[0]) && !isNaN(+c[1])) { view.cx = +c[0]; view.cy = +c[1]; view.follow = false; }
+    } else if (h.zoom && view.zoom > 1) view.follow = true;
+    if (h.follow !== undefined) view.follow = h.follow === '1';
     if (h.cycle !== undefined && h.cycle !== '' && !isNaN(+h.cycle)) {
       pause();
       view.frame = frameOfCycle(+h.cycle);
@@ -620,6 +682,25 @@
     b.addEventListener('click', function () { b.blur(); });
   });
   document.addEventListener('keydown', onKey);
+  // wheel zooms at the pointer, dragging pans, double click resets
+  canvas.addEventListener('wheel', function (e) {
+    e.preventDefault();
+    var r = canvas.getBoundingClientRect();
+    view.follow = false;
+    setZoom(view.zoom * (e.deltaY < 0 ? 1.25 : 0.8), e.clientX - r.left, e.clientY - r.top);
+  }, { passive: false });
+  var drag = null;
+  canvas.addEventListener('mousedown', function (e) { drag = { x: e.clientX, y: e.clientY }; });
+  window.addEventListener('mouseup', function () { drag = null; });
+  window.addEventListener('mousemove', function (e) {
+    if (!drag || view.zoom === 1) return;
+    view.follow = false;
+    view.cx -= (e.clientX - drag.x) / view.scale;
+    view.cy -= (e.clientY - drag.y) / view.scale;
+    drag = { x: e.clientX, y: e.clientY };
+    render();
+  });
+  canvas.addEventListener('dblclick', function () { view.follow = false; setZoom(1); });
   window.addEventListener('resize', render);
   window.addEventListener('hashchange', applyHash);
   applyHash();
