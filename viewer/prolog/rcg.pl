@@ -110,9 +110,9 @@ rcg_parse_string(Text, Game) :-
 rcg_read_stream(In, Game) :-
     header(In, Version),
     State0 = st(before_kick_off, ["", ""], [0, 0]),
-    Acc0 = acc([], [], _{}, _{}, [], 1, 0, 0, 0, []),
+    Acc0 = acc([], [], _{}, _{}, [], 0, 0, 0, []),
     lines(In, 2, State0, Acc0, Acc, Lines),
-    Acc = acc(FramesR, TypesR, Params, PlayerParam, MsgsR, _, Shows, Skipped, Ignored, ExR),
+    Acc = acc(FramesR, TypesR, Params, PlayerParam, MsgsR, Shows, Skipped, Ignored, ExR),
     reverse(FramesR, Frames),
     reverse(TypesR, Types),
     reverse(MsgsR, Msgs),
@@ -144,6 +144,8 @@ strip_blanks(Codes, Stripped) :-
     atom_codes(A, Codes),
     normalize_space(codes(Stripped), A).
 
+% The accumulator: acc(FramesRev, TypesRev, ServerParams, PlayerParam,
+% MessagesRev, Shows, Skipped, Ignored, SkipExamplesRev).
 % lines(+In, +LineNo, +State, +Acc0, -Acc, -LineCount)
 lines(In, N, State0, Acc0, Acc, Count) :-
     read_line_to_string(In, Codes),
@@ -168,8 +170,8 @@ line(Codes, N, State0, State, Acc0, Acc) :-
         )
     ).
 
-skip(N, Why, acc(F, T, P, PP, M, L, S, Sk0, I, Ex0),
-             acc(F, T, P, PP, M, L, S, Sk, I, Ex)) :-
+skip(N, Why, acc(F, T, P, PP, M, S, Sk0, I, Ex0),
+             acc(F, T, P, PP, M, S, Sk, I, Ex)) :-
     Sk is Sk0 + 1,
     length(Ex0, K),
     (   K < 10
@@ -193,9 +195,9 @@ item([show, T|Items], State0, State, Acc0, Acc) :-
     State = st(PM, Teams, Score),
     atom_string(PM, PMS),
     Frame = frame{t:T, pm:PMS, teams:Teams, score:Score, ball:Ball, players:Players},
-    Acc0 = acc(F, Ty, P, PP, M, L, S0, Sk, I, Ex),
+    Acc0 = acc(F, Ty, P, PP, M, S0, Sk, I, Ex),
     S is S0 + 1,
-    Acc = acc([Frame|F], Ty, P, PP, M, L, S, Sk, I, Ex).
+    Acc = acc([Frame|F], Ty, P, PP, M, S, Sk, I, Ex).
 item([playmode, T, Mode], st(_, Teams, Score), st(Mode, Teams, Score), Acc, Acc) :-
     !,
     must_number(T, playmode_time),
@@ -205,25 +207,25 @@ item([team, T, L, R, SL, SR|_], st(PM, _, _), st(PM, Teams, [SL, SR]), Acc, Acc)
     must_number(T, team_time),
     must_number(SL, score), must_number(SR, score),
     team_names(L, R, Teams).
-item([server_param|Pairs], S, S, acc(F, T, P0, PP, M, L, Sh, Sk, I, Ex),
-                                 acc(F, T, P, PP, M, L, Sh, Sk, I, Ex)) :-
+item([server_param|Pairs], S, S, acc(F, T, P0, PP, M, Sh, Sk, I, Ex),
+                                 acc(F, T, P, PP, M, Sh, Sk, I, Ex)) :-
     !,
     pairs_dict(Pairs, P0, P).
-item([player_param|Pairs], S, S, acc(F, T, P, PP0, M, L, Sh, Sk, I, Ex),
-                                  acc(F, T, P, PP, M, L, Sh, Sk, I, Ex)) :-
+item([player_param|Pairs], S, S, acc(F, T, P, PP0, M, Sh, Sk, I, Ex),
+                                  acc(F, T, P, PP, M, Sh, Sk, I, Ex)) :-
     !,
     pairs_dict(Pairs, PP0, PP).
-item([player_type|Pairs], S, S, acc(F, T0, P, PP, M, L, Sh, Sk, I, Ex),
-                                 acc(F, [Type|T0], P, PP, M, L, Sh, Sk, I, Ex)) :-
+item([player_type|Pairs], S, S, acc(F, T0, P, PP, M, Sh, Sk, I, Ex),
+                                 acc(F, [Type|T0], P, PP, M, Sh, Sk, I, Ex)) :-
     !,
     pairs_dict(Pairs, _{}, Type).
-item([msg, T, _Board, str(Text)|_], S, S, acc(F, Ty, P, PP, M0, L, Sh, Sk, I, Ex),
-                                           acc(F, Ty, P, PP, [Msg|M0], L, Sh, Sk, I, Ex)) :-
+item([msg, T, _Board, str(Text)|_], S, S, acc(F, Ty, P, PP, M0, Sh, Sk, I, Ex),
+                                           acc(F, Ty, P, PP, [Msg|M0], Sh, Sk, I, Ex)) :-
     !,
     must_number(T, msg_time),
     Msg = _{t:T, text:Text}.
-item([Head|_], S, S, acc(F, T, P, PP, M, L, Sh, Sk, I0, Ex),
-                     acc(F, T, P, PP, M, L, Sh, Sk, I, Ex)) :-
+item([Head|_], S, S, acc(F, T, P, PP, M, Sh, Sk, I0, Ex),
+                     acc(F, T, P, PP, M, Sh, Sk, I, Ex)) :-
     ignored_head(Head),
     !,
     I is I0 + 1.
