@@ -1,6 +1,7 @@
 :- module(agent_trace,
           [ trace_read_file/2,          % +File, -Trace
             trace_parse_string/2,       % +Text, -Trace
+            trace_parse_string/3,       % +Text, +DefaultAgent, -Trace
             trace_merge/2,              % +Traces, -ByAgent
             trace_kind/1                % ?Kind
           ]).
