@@ -64,3 +64,14 @@ add_executable(icp_agent_tests
 )
 target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main)
 gtest_discover_tests(icp_agent_tests)
+
+# Abilities in the project's soccer server (started as a child process).
+if(TARGET icp_server)
+  add_executable(icp_agent_server_tests tests/server_test.cpp)
+  target_link_libraries(icp_agent_server_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
+  target_compile_definitions(icp_agent_server_tests PRIVATE
+    ICP_SERVER_EXE="$<TARGET_FILE:icp_server>"
+    ICP_AGENT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios")
+  add_dependencies(icp_agent_server_tests icp_server)
+  gtest_discover_tests(icp_agent_server_tests PROPERTIES TIMEOUT 60)
+endif()
