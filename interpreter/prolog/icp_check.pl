@@ -442,7 +442,20 @@ check_cond_op(prolog(G), Ctx, E) :-
 check_cond_op(C, Ctx, E) :-
     C =.. [Op, L, R],
     memberchk(Op, [=, \=, <, =<, >, >=]),
-    ( check_expr(L, Ctx, E) ; check_expr(R, Ctx, E) ).
+    (   check_expr(L, Ctx, E)
+    ;   check_expr(R, Ctx, E)
+    ;   memberchk(Op, [<, =<, >, >=]),
+        member(X, [L, R]),
+        numeric_operand_error(X, Ctx, E)
+    ).
+
+%   An atom where a number is needed must be a fluent, a definition or now.
+numeric_operand_error(X, Ctx, E) :-
+    atom(X), X \== now,
+    Ctx = c(Dom, _, _, _),
+    \+ icp_domain:dom_fluent_kind(Dom, X, _),
+    \+ icp_domain:dom_is_def(Dom, X),
+    err(Ctx, not_a_number(X), X, E).
 
 check_cond_list(Name, L, Ctx, E) :-
     (   is_list(L) -> member(X, L), check_cond(X, Ctx, E)
@@ -504,8 +517,18 @@ check_expr(E, Ctx, Err) :-
     ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
     ;   E = pproj(C, P)
     ->  ( check_cond(C, Ctx, Err) ; check_program(P, Ctx, Err) )
+    ;   E = velocity(F)
+    ->  (   callable(F), icp_domain:dom_fluent_kind(Dom, F, cont)
+        ->  F =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+        ;   var(F) -> fail
+        ;   err(Ctx, not_continuous(F), E, Err)
+        )
     ;   expr_function(N, A)
-    ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
+    ->  E =.. [_|Args],
+        member(X, Args),
+        (   check_expr(X, Ctx, Err)
+        ;   numeric_operand_error(X, Ctx, Err)
+        )
     ;   other_arities(Dom, N, A, [fluent(_), def, data], Decl)
     ->  err(Ctx, wrong_arity(N/A, Decl), E, Err)
     ;   err(Ctx, undeclared(fluent_or_function, N/A), E, Err)
@@ -547,6 +570,7 @@ problem(no_poss(N/A)) --> [ 'primitive action ~q has no poss/2 precondition'-[N/
 problem(conflict(N/A, K1, K2)) --> [ '~q declared both as ~w and as ~w'-[N/A, K1, K2] ].
 problem(duplicate(proc, N/A)) --> [ 'procedure ~q defined more than once'-[N/A] ].
 problem(undefined_prolog(N/A)) --> [ 'undefined Prolog predicate ~q in prolog/1 escape'-[N/A] ].
-problem(not_continuous(F)) --> [ 'initial_ll/2 for ~q, which is not a cont_fluent'-[F] ].
+problem(not_continuous(F)) --> [ '~q is not a cont_fluent'-[F] ].
+problem(not_a_number(X)) --> [ 'undeclared fluent ~q (an atom used where a number is needed)'-[X] ].
 problem(unknown_model(N/A)) --> [ 'unknown low-level model ~q (no ll_value/3 in the domain)'-[N/A] ].
 problem(P) --> [ '~q'-[P] ].

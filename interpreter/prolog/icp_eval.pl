@@ -323,6 +323,7 @@ effect_raw(Ctx, Dom, S, F, V0, Raw) :-
 effect_value(Ctx, A, F, S, Raw) :-
     ctx_dom(Ctx, Dom),
     Dom:causes_val(A, F0, V0, C),
+    \+ F0 \= F,
     holds(Ctx, C, S),
     eval_args(Ctx, S, F0, F1),
     F1 == F, !,

@@ -40,7 +40,9 @@ to wait that long (otherwise the option `idle_timeout`); after `max_idle`
 consecutive empty waits it stops with status `blocked`.
 
 Status: `done` (the program is final), `blocked`, `failed(A, Reason)`,
-`lost(Reason)`, `limit(N)` (option `max_actions`).
+`lost(Reason)`, `limit(N)` (option `max_actions`), or `error(E)` for a
+run-time error (printed with print_message/2; the returned state is then
+the state the run started from).
 */
 
 %!  icp_run(+Ctx, +P, +Env, -Status, -State) is det.
@@ -55,7 +57,8 @@ icp_run(Ctx, P, Env, Status, S) :-
 state_at0(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
 icp_run(Ctx, P, Env, S0, Status, S) :-
-    loop(Ctx, P, Env, S0, 0, 0, false, Status, S),
+    catch(loop(Ctx, P, Env, S0, 0, 0, false, Status, S), E,
+          ( print_message(error, E), Status = error(E), S = S0 )),
     state_now(S, T),
     ctx_sink(Ctx, Sink),
     trace_event(Sink, T, end(Status)).

@@ -1,0 +1,95 @@
+% The trace: Figure 9 style human-readable lines and the JSON-lines format
+% the replay viewer reads (docs/INTERPRETER.md).
+:- use_module('../prolog/icpgolog').
+:- use_module(icp_test_util).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+text("
+player(2). player(3).
+cont_fluent(ball).
+prim_fluent(owner).
+prim_action(kick(_)). prim_action(directPass(_, _, _)). prim_action(intercept(_)).
+poss(kick(_), true). poss(directPass(_, _, _), true). poss(intercept(_), true).
+exog_action(changePlaymode(_)).
+causes_val(kick(_), ball, decay(ball, [2, 0], now, 0.94), true).
+causes_val(directPass(_, R, _), owner, R, true).
+initial_ll(ball, constant([0, 0])).
+initial_val(owner, 2).
+path_object(ball, ball).
+proc(plan(Own), [kick(Own), waitFor(dist(ball, [0, 0]) >= 10)]).
+proc(main(Own),
+     [ intercept(Own),
+       if(pproj(true, plan(Own)) > 0.5,
+          [print('PLANNED PASS.'), directPass(Own, 3, pass_NORMAL)]) ]).
+").
+
+dom(D) :- text(T), test_domain(trace_dom, T, D).
+
+test_lines(Opts, Lines) :-
+    dom(D),
+    with_output_to(string(Out), icp_run_sim(D, main(2), [human(current_output)|Opts], _)),
+    split_string(Out, "\n", "", Lines).
+
+:- begin_tests(trace).
+
+test(figure9_human_lines) :-
+    test_lines([agent(2)], Lines),
+    assertion(Lines == ["send(nextSkill(2), intercept)",
+                        "Prob. Proj. Test (# of initial configs: 1, # of traces: 1) = 1.0000",
+                        "setBallProj([10.34,0.00],...)",
+                        "Prob. Proj. Test (cached result) = 1.0000",
+                        "write(PLANNED PASS.)",
+                        "send(nextSkill(2), [directPass,[3,pass_NORMAL]])",
+                        "END(done)", ""]).
+
+test(json_lines_common_fields) :-
+    dom(D),
+    run_json(D, main(2), [agent(2), script([at(0, exog(changePlaymode(play_on)))])], _, Evs),
+    forall(member(E, Evs),
+           ( assertion(get_dict(agent, E, "2")),
+             get_dict(time, E, T), assertion(number(T)),
+             get_dict(kind, E, K), assertion(string(K)) )),
+    maplist([E, K]>>get_dict(kind, E, K), Evs, Kinds),
+    assertion(Kinds == ["exog", "send", "project", "path", "project", "print", "send", "end"]).
+
+test(json_agent_null_without_agent) :-
+    dom(D),
+    run_json(D, main(2), [], _, [E|_]),
+    assertion(get_dict(agent, E, null)).
+
+test(json_per_kind_fields) :-
+    dom(D),
+    run_json(D, main(2), [agent(2)], _, Evs),
+    Evs = [Send, Proj, Path, Cached, Print, Pass, End],
+    assertion(Send.action == "intercept(2)"), assertion(Send.own == true),
+    assertion(Send.actor == "2"),
+    assertion(Proj.cond == "true"), assertion(Proj.prob =:= 1.0),
+    assertion(Proj.cached == false), assertion(Proj.configs == 1),
+    assertion(Proj.traces == 1), assertion(Proj.pruned =:= 0),
+    assertion(Cached.cached == true),
+    assertion(Print.text == "PLANNED PASS."),
+    assertion(Pass.action == "directPass(2,3,pass_NORMAL)"),
+    assertion(End.status == "done"),
+    assertion(Path.object == "ball"),
+    Points = Path.points,
+    % one point per cycle of the projected ball motion, until the wait ends at cycle 6
+    length(Points, 7),
+    Points = [[T0, X0, Y0]|_], assertion(T0+abs(X0)+abs(Y0) =:= 0),
+    last(Points, [T6, X6, _]),
+    assertion(T6 =:= 6),
+    assertion(abs(X6 - 2*(1 - 0.94**6)/0.06) < 1.0e-9).
+
+test(wait_and_exog_events) :-
+    dom(D),
+    run_json(D, [waitFor(owner = 3), kick(2)],
+             [script([at(2, exog(changePlaymode(play_on))), at(4, set(owner, 3))])],
+             result(done, _, _), Evs),
+    maplist([E, K-T]>>(get_dict(kind, E, K), get_dict(time, E, T)), Evs, KT),
+    assertion(KT == ["wait"-0, "exog"-2, "send"-4, "end"-4]),
+    Evs = [W, X|_],
+    assertion(W.cond == "[owner=3]"),
+    assertion(X.action == "changePlaymode(play_on)").
+
+:- end_tests(trace).
