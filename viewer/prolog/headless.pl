@@ -3,7 +3,8 @@
             chromium_dump_dom/3,        % +Url, +Options, -Dom
             chromium_screenshot/3,      % +Url, +PngFile, +Options
             file_url/3,                 % +File, +Fragment, -Url
-            page_state/2                % +Dom, -State
+            page_state/2,               % +Dom, -State
+            page_probes/2               % +Dom, -States
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -36,8 +37,8 @@ prolog:message(error(headless(failed(Exe, Status, Tail)), _)) -->
     [ '~w exited with ~q; its last output:~n~s'-[Exe, Status, Tail] ].
 prolog:message(error(headless(timeout(Exe, Secs)), _)) -->
     [ '~w did not finish within ~w s and was stopped'-[Exe, Secs] ].
-prolog:message(error(headless(no_state), _)) -->
-    [ 'the page has no <pre id="state">: not a replay page, or its script failed' ].
+prolog:message(error(headless(no_state(Id)), _)) -->
+    [ 'the page has no <pre id="~w"> with JSON: not a replay page, or its script failed'-[Id] ].
 
 %!  chromium_executable(-Path) is semidet.
 %
@@ -157,17 +158,30 @@ tail_lines(Text, N, Tail) :-
 %   `<pre id="state">` element, read from a dumped DOM.
 
 page_state(Dom, State) :-
-    (   sub_string(Dom, B0, _, _, "<pre id=\"state\""),
+    page_json(Dom, state, State).
+
+%!  page_probes(+Dom, -States) is det.
+%
+%   States is the list of states the page kept in `<pre id="probes">`
+%   for the cycles of its `#probe=C1,C2,...` fragment.
+
+page_probes(Dom, States) :-
+    page_json(Dom, probes, States).
+
+page_json(Dom, Id, Value) :-
+    format(string(Open), "<pre id=\"~w\"", [Id]),
+    (   once(sub_string(Dom, B0, _, _, Open)),
         sub_string(Dom, B0, _, 0, From),
-        sub_string(From, G, 1, _, ">"),
+        once(sub_string(From, G, 1, _, ">")),
         S is G + 1,
-        sub_string(From, E, _, _, "</pre>"),
-        E > S
-    ->  Len is E - S,
+        once(sub_string(From, E, _, _, "</pre>")),
+        E > S,
+        Len is E - S,
         sub_string(From, S, Len, _, Escaped),
         unescape_html(Escaped, Json),
-        atom_json_dict(Json, State, [value_string_as(string)])
-    ;   throw(error(headless(no_state), _))
+        catch(atom_json_dict(Json, Value0, [value_string_as(string)]), _, fail)
+    ->  Value = Value0
+    ;   throw(error(headless(no_state(Id)), _))
     ).
 
 unescape_html(In, Out) :-

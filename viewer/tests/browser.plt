@@ -58,6 +58,18 @@ open_at(Fragment, State, Dom) :-
     page_state(Dom, State),
     assertz(dumped(Fragment, State, Dom)).
 
+% The first page: cycle 12 shown, the cycles 3, 15, 36 and 500 probed
+% (drawn in turn by the page, their states kept) in the same browser run.
+main_page(State, Dom) :-
+    open_at('cycle=12&probe=3,15,36,500', State, Dom).
+
+probed(Cycle, State) :-
+    main_page(_, Dom),
+    page_probes(Dom, States),
+    member(State, States),
+    State.probe =:= Cycle,
+    !.
+
 % element_text(+Dom, +Id, -Text): text of the element with that id.
 element_text(Dom, Id, Text) :-
     format(string(Open), "id=\"~w\"", [Id]),
@@ -92,7 +104,7 @@ test(chromium_is_installed) :-
     assertion(chromium_executable(_)).
 
 test(state_at_cycle_12) :-
-    open_at('cycle=12', S, Dom),
+    main_page(S, Dom),
     assertion(S.cycle == 12),
     assertion(S.frames == 41),
     assertion(S.playmode == "play_on"),
@@ -121,7 +133,7 @@ test(state_at_cycle_12) :-
     element_text(Dom, 'score-l', SL), assertion(SL == "0").
 
 test(overlays_at_cycle_12) :-
-    open_at('cycle=12', S, Dom),
+    main_page(S, Dom),
     O = S.overlays.p2,
     assertion(O.visible == true),
     assertion(O.player == "l2"),
@@ -134,6 +146,11 @@ test(overlays_at_cycle_12) :-
     maplist([P, Ob]>>get_dict(object, P, Ob), O.paths, Objects),
     msort(Objects, Sorted),
     assertion(Sorted == ["2", "ball"]),
+    % projected against actual: the fixture's ball path is 1 m off at cycle 10
+    member(BP, O.paths), BP.object == "ball", !,
+    assertion(BP.error =:= 1.0),
+    member(PP, O.paths), PP.object == "2", !,
+    assertion(PP.error =:= 0),
     assertion(O.projection.program == "[directPass(2,3,normal),receivePass(3)]"),
     O3 = S.overlays.p3,
     O3.sends = [L3, P3|_],
@@ -145,41 +162,58 @@ test(overlays_at_cycle_12) :-
     assertion(sub_string(Dom, _, _, _, "P(passSucceeds(2,3)) = 0.900")).
 
 test(before_any_projection) :-
-    open_at('cycle=3&hide=p3', S, _),
+    probed(3, S),
+    assertion(S.cycle == 3),
+    fixture_ball(3, BX, _),
+    assertion(near(S.ball.x, BX, 1e-6)),
     O = S.overlays.p2,
     assertion(O.projection == null),
     assertion(O.plan == null),
+    assertion(O.paths == []),
     O.sends = [Only],
-    assertion(Only.action == "intercept(2)"),
-    assertion(S.overlays.p3.visible == false).
+    assertion(Only.action == "intercept(2)").
+
+test(waiting_until_the_exogenous_action) :-
+    probed(15, S15),
+    assertion(S15.overlays.p2.waiting == "passReceived(2)"),
+    probed(36, S36),
+    assertion(S36.overlays.p2.waiting == null),
+    assertion(S36.overlays.p2.end == "succeeded").
+
+test(probes_leave_the_requested_cycle_shown) :-
+    main_page(S, _),
+    assertion(S.cycle == 12),
+    probed(36, S36),
+    assertion(S36.playmode == "goal_l"),
+    assertion(S36.score == [1, 0]),
+    probed(500, S500),                       % beyond the log: its last cycle
+    assertion(S500.cycle == 40).
 
 test(goal_and_score) :-
-    open_at('cycle=36&zoom=3', S, Dom),
+    open_at('cycle=36&zoom=3&hide=p3', S, Dom),
     assertion(S.playmode == "goal_l"),
     assertion(S.score == [1, 0]),
     element_text(Dom, playmode, PMText), assertion(PMText == "goal_l"),
     element_text(Dom, 'score-l', SL), assertion(SL == "1"),
-    assertion(S.overlays.p2.end == "succeeded").
+    assertion(S.overlays.p2.end == "succeeded"),
+    assertion(S.overlays.p2.visible == true),
+    assertion(S.overlays.p3.visible == false).
 
+% Keys pressed after opening at cycle 10; the page records the cycle
+% after each key.
 test(keyboard_steps_toggles_and_speed) :-
-    open_at('cycle=10&keys=ArrowRight,ArrowRight,Shift+ArrowRight,1,%2B', S, _),
-    assertion(S.cycle == 22),
-    fixture_ball(22, BX, _),
+    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-', S, _),
+    assertion(S.keys_trace == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0]),
+    assertion(S.cycle == 0),
+    fixture_ball(0, BX, _),
     assertion(near(S.ball.x, BX, 1e-6)),
     assertion(S.overlays.p2.visible == false),
     assertion(S.overlays.p3.visible == true),
     assertion(S.speed =:= 2).
 
-% cycle 500 is beyond the log: its last cycle (40) is shown; End stays
-% there, two steps back reach 38.
-test(cycle_beyond_the_log_then_end_and_back) :-
-    open_at('cycle=500&keys=End,ArrowLeft,j', S, _),
-    assertion(S.cycle == 38),
-    assertion(S.frame == 38).
-
 test(zoom_follows_the_ball) :-
     open_at('cycle=12', S1, _),
-    open_at('cycle=36&zoom=3', S, _),
+    open_at('cycle=36&zoom=3&hide=p3', S, _),
     assertion(S.view.zoom =:= 3),
     assertion(S.view.follow == true),
     assertion(near(S.scale, 3 * S1.scale, 0.001)),

@@ -123,7 +123,7 @@ trace_line(A, L) :-
 trace_line(p2, '{"agent":"p2","time":5,"kind":"send","action":"directPass(2,3,normal)","actor":"2","own":true}').
 trace_line(p3, '{"agent":"p3","time":5,"kind":"send","action":"directPass(2,3,normal)","actor":"2","own":false}').
 trace_line(A, L) :-
-    format(atom(L), '{"agent":"~w","time":5,"kind":"path","object":"ball","points":[[5,-26.25,-3.5],[10,-22.5,-3.0],[15,-18.75,-2.5]]}', [A]).
+    format(atom(L), '{"agent":"~w","time":5,"kind":"path","object":"ball","points":[[5,-26.25,-3.5],[10,-22.5,-2.0],[15,-18.75,-2.5]]}', [A]).
 trace_line(p2, '{"agent":"p2","time":12,"kind":"send","action":"moveToPos(2,[-18.71,-1.88])"}').
 trace_line(p2, '{"agent":"p2","time":12,"kind":"path","object":"2","points":[[12,-25.0,-4.5],[20,-18.71,-1.88]]}').
 trace_line(p3, '{"agent":"p3","time":12,"kind":"send","action":"kickTo(3,[-18.71,-1.88],0.4)"}').

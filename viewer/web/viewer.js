@@ -17,7 +17,9 @@
  *   speed  playback speed factor
  *   zoom   zoom factor (1: the whole field); with it, center=X,Y (metres),
  *          otherwise the view follows the ball
- *   keys   key names dispatched as keydown events after start (tests the shortcuts)
+ *   keys   key names dispatched as keydown events after start (tests the shortcuts);
+ *          the cycle after each key is kept in the state as keys_trace
+ *   probe  cycles drawn in turn, their states kept in <pre id="probes"> (tests)
  */
 (function () {
   'use strict';
@@ -27,6 +29,8 @@
   var field = data.field;
   var traces = data.traces || {};
   var agentNames = Object.keys(traces).sort();
+  var frameOfTime = {};   // cycle -> index of its first frame
+  frames.forEach(function (f, i) { if (!(f.t in frameOfTime)) frameOfTime[f.t] = i; });
 
   var COLOURS = {
     l: '#ffd21f', r: '#3d9bff', lGoalie: '#9be22d', rGoalie: '#c77dff',
@@ -39,6 +43,7 @@
   var MARGIN = 5;  // metres of surround drawn around the pitch
 
   var view = {
+    keyTrace: null,
     frame: 0, playing: false, speed: 1, timer: null,
     hidden: {}, scale: 1, ox: 0, oy: 0, cssW: 0, cssH: 0,
     zoom: 1, cx: 0, cy: 0, follow: false   // zoom factor, field point at the centre, follow the ball
@@ -99,7 +104,11 @@
     var last = lastAtOrBefore(agent.times, t);
     var o = { plan: null, projection: null, sends: [], paths: {}, wait: null,
               exog: null, sense: null, end: null, lastKind: null };
-    var sendsFound = 0;
+    var sendsFound = 0, lastDone = -1;   // index of the latest send / exog / end
+    for (var j = last; j >= 0; j--) {
+      var kj = agent.events[j].kind;
+      if (kj === 'send' || kj === 'exog' || kj === 'end') { lastDone = j; break; }
+    }
     for (var i = last; i >= 0; i--) {
       var e = agent.events[i];
       if (o.lastKind === null) o.lastKind = e.kind;
@@ -113,7 +122,7 @@
             sendsFound++;
           }
           break;
-        case 'wait': if (o.wait === null) o.wait = e; break;
+        case 'wait': if (o.wait === null && i > lastDone) o.wait = e; break;
         case 'exog': if (o.exog === null) o.exog = e; break;
         case 'sense': if (o.sense === null) o.sense = e; break;
         case 'end': if (o.end === null) o.end = e; break;
@@ -123,8 +132,7 @@
           break;
       }
     }
-    // a wait is current only if nothing was sent after it
-    if (o.wait && o.sends.length && o.sends[0].time > o.wait.time) o.wait = null;
+    // (a wait is shown only while nothing was sent or arrived after it)
     return o;
   }
 
@@ -297,6 +305,35 @@
     return null;
   }
 
+  /* Where the projected object really was at cycle tc: the ball, or the
+     player named by the path (a uniform number, "l3"/"r5", "opp(5)" for
+     the other team than the agent's), null if unknown or not yet shown. */
+  function actualAt(agent, obj, tc) {
+    var i = frameOfTime[tc];
+    if (i === undefined || i > view.frame) return null;
+    var fr = frames[i];
+    if (obj === 'ball') return fr.ball;
+    var own = agent.player ? agent.player.side : 'l', other = own === 'l' ? 'r' : 'l', m, who = null;
+    if ((m = /^(\d+)$/.exec(obj))) who = { side: own, unum: +m[1] };
+    else if ((m = /^([lr])[_-]?(\d+)$/i.exec(obj))) who = { side: m[1].toLowerCase(), unum: +m[2] };
+    else if ((m = /^opp\((\d+)\)$/.exec(obj))) who = { side: other, unum: +m[1] };
+    var p = findPlayer(fr, who);
+    return p ? [p[4], p[5]] : null;
+  }
+
+  /* The largest distance (m) between a projected path and what happened,
+     over its cycles already shown; null if none can be compared yet. */
+  function pathError(agent, obj, path) {
+    var worst = null;
+    path.points.forEach(function (q) {
+      var a = actualAt(agent, obj, q[0]);
+      if (!a) return;
+      var d = Math.sqrt((a[0] - q[1]) * (a[0] - q[1]) + (a[1] - q[2]) * (a[1] - q[2]));
+      if (worst === null || d > worst) worst = d;
+    });
+    return worst === null ? null : Math.round(worst * 100) / 100;
+  }
+
   // [x, y] pairs written in an action, e.g. kickTo(3,[-18.71,-1.88],0.4)
   function targetsOf(action) {
     var re = /\[\s*(-?\d+(?:\.\d+)?(?:e-?\d+)?)\s*,\s*(-?\d+(?:\.\d+)?(?:e-?\d+)?)\s*\]/gi, m, out = [];
@@ -321,6 +358,12 @@
       pts.forEach(function (q) {
         ctx.globalAlpha = q[0] < t ? 0.45 : 1;
         ctx.beginPath(); ctx.arc(px(q[1]), py(q[2]), 2.5, 0, 2 * Math.PI); ctx.fill();
+        // projected against actual, once that cycle has been shown
+        var a = actualAt(agent, obj, q[0]);
+        if (a) {
+          ctx.lineWidth = 1;
+          ctx.beginPath(); ctx.moveTo(px(q[1]), py(q[2])); ctx.lineTo(px(a[0]), py(a[1])); ctx.stroke();
+        }
       });
       ctx.globalAlpha = 1;
       var end = pts[pts.length - 1];
@@ -423,8 +466,12 @@
     if (o.wait) b.appendChild(row('waiting for', text(o.wait.cond) + ' @' + o.wait.time));
     if (o.exog) b.appendChild(row('exogenous', text(o.exog.action) + ' @' + o.exog.time));
     if (o.sense) b.appendChild(row('sensed', text(o.sense.action) + ' = ' + text(o.sense.value) + ' @' + o.sense.time));
-    var np = Object.keys(o.paths).length;
-    if (np) b.appendChild(row('projected paths', Object.keys(o.paths).join(', ')));
+    Object.keys(o.paths).forEach(function (k) {
+      var e = o.paths[k], err = pathError(a, k, e), last = e.points[e.points.length - 1];
+      var v = k + ' @' + e.time + (last ? ' \u2192 [' + last[1].toFixed(2) + ', ' + last[2].toFixed(2) + '] @' + last[0] : '') +
+              (err === null ? '' : ', off by \u2264 ' + err.toFixed(2) + ' m so far');
+      b.appendChild(row('projected', v));
+    });
     if (o.end) b.appendChild(row('ended', text(o.end.status) + ' @' + o.end.time));
     if (o.sends.length) {
       b.appendChild(row('abilities sent', ''));
@@ -476,7 +523,7 @@
         sends: o.sends.map(function (s) { return { time: s.time, action: s.action, own: s.own, actor: s.actor }; }),
         paths: Object.keys(o.paths).map(function (k) {
           var e = o.paths[k];
-          return { object: k, made: e.time, points: e.points.length };
+          return { object: k, made: e.time, points: e.points.length, error: pathError(a, k, e) };
         }),
         waiting: o.wait ? text(o.wait.cond) : null,
         end: o.end ? text(o.end.status) : null
@@ -513,7 +560,26 @@
   }
 
   function writeState(s) {
+    if (view.keyTrace) s.keys_trace = view.keyTrace;
     el('state').textContent = JSON.stringify(s);
+  }
+
+  /* #probe=C1,C2,...: draw each of these cycles in turn (as a step to it
+     would) and keep every state in <pre id="probes">, then go back to the
+     cycle shown before; lets a test check several cycles in one page load. */
+  function probe(cycles) {
+    var keep = view.frame, out = [];
+    cycles.forEach(function (c) {
+      if (c === '' || isNaN(+c) || !frames.length) return;
+      view.frame = frameOfCycle(+c);
+      render();
+      var st = JSON.parse(el('state').textContent);
+      st.probe = +c;
+      out.push(st);
+    });
+    view.frame = keep;
+    render();
+    el('probes').textContent = JSON.stringify(out);
   }
 
   // ---------------------------------------------------------------- control
@@ -656,13 +722,17 @@
     }
     render();
     if (h.keys) {
+      view.keyTrace = [];
       h.keys.split(',').forEach(function (key) {
         var shift = /^Shift\+/.test(key);
         key = key.replace(/^Shift\+/, '');
         if (key === 'Space') key = ' ';
         document.dispatchEvent(new KeyboardEvent('keydown', { key: key, shiftKey: shift, bubbles: true }));
+        view.keyTrace.push(frames.length ? frames[view.frame].t : null);
       });
+      render();
     }
+    if (h.probe) probe(h.probe.split(','));
     if (h.play === '1') play();
   }
 
