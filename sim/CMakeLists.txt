@@ -30,6 +30,13 @@ target_link_libraries(icp_server PRIVATE icp_sim CLI11::CLI11)
 
 add_executable(icp_sim_tests
   tests/motion_model_test.cpp
+  tests/physics_test.cpp
+  tests/referee_test.cpp
+  tests/protocol_test.cpp
+  tests/scenario_test.cpp
+  tests/udp_sync_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main)
+target_compile_definitions(icp_sim_tests PRIVATE
+  ICP_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(icp_sim_tests)

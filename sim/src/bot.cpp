@@ -29,17 +29,25 @@ std::optional<PlayerCommand> face(const ServerParams& sp, const PlayerState& p,
 std::optional<PlayerCommand> stop_ball(const ServerParams& sp, const PlayerState& p,
                                        const BallState& ball) {
   if (ball.vel.norm() < 0.05) return std::nullopt;
+  if (auto k = kick_for_velocity(sp, p, ball, Eigen::Vector2d::Zero())) return *k;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerState& p,
+                                         const BallState& ball, const Eigen::Vector2d& desired) {
+  if (!is_kickable(sp, p, ball)) return std::nullopt;
   const Eigen::Vector2d rel = ball.pos - p.pos;
   const double dir_diff = std::fabs(normalize_angle(angle_of(rel) - p.body));
   const double gap = std::max(0.0, rel.norm() - sp.player_size - sp.ball_size);
   const double rate = sp.kick_power_rate *
                       (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * gap / sp.kickable_margin);
   if (rate <= 0.0) return std::nullopt;
-  const double power = std::min(sp.max_power, ball.vel.norm() / rate);
-  return KickCmd{power, normalize_angle(angle_of(-ball.vel) - p.body)};
+  const Eigen::Vector2d accel = desired - ball.vel;
+  const double power = std::min(sp.max_power, accel.norm() / rate);
+  return KickCmd{power, normalize_angle(angle_of(accel) - p.body)};
 }
-
-}  // namespace
 
 std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,
                                          const Eigen::Vector2d& target, double tolerance) {
@@ -84,6 +92,19 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
       mode == PlayMode::TimeOver || mode == PlayMode::FirstHalfOver) {
     return face(sp, p, ball.pos);
   }
+  // Any bot with the ball at its feet that may kick (a restart of its side,
+  // a goalie after a catch, or a non-intercepting bot in play) clears it
+  // towards the opponent goal; interceptors follow their own kick_to below.
+  if (may_kick && is_kickable(sp, p, ball) &&
+      (spec.kind != BotSpec::Kind::Intercept || !spec.kick_to)) {
+    const bool restart = is_restart(mode) && play_mode_side(mode) == p.side;
+    if (restart || spec.kind != BotSpec::Kind::Intercept) {
+      const Eigen::Vector2d goal(p.side_sign() * sp.half_length(), 0.0);
+      if (auto k = kick_for_velocity(sp, p, ball, (goal - ball.pos).normalized() * sp.ball_speed_max)) {
+        return *k;
+      }
+    }
+  }
   // A goalie catches whatever it can reach in its own penalty area.
   if (p.goalie && mode == PlayMode::PlayOn && p.catch_ban == 0) {
     const Eigen::Vector2d rel = ball.pos - p.pos;
@@ -105,7 +126,10 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
       if (is_kickable(sp, p, ball)) {
         if (!may_kick) return std::nullopt;
         if (spec.kick_to) {
-          return KickCmd{spec.kick_power, normalize_angle(angle_of(*spec.kick_to - ball.pos) - p.body)};
+          const Eigen::Vector2d d = (*spec.kick_to - ball.pos).normalized();
+          const double speed = sp.ball_speed_max * spec.kick_power / sp.max_power;
+          if (auto k = kick_for_velocity(sp, p, ball, d * speed)) return *k;
+          return std::nullopt;
         }
         return stop_ball(sp, p, ball);
       }

@@ -236,7 +236,7 @@ void Server::send_cycle_messages() {
     }
     c->socket.send_to(c->peer, format_sense_body(t, me));
     c->socket.send_to(c->peer, format_fullstate(game_, c->player));
-    if (options_.sync) c->socket.send_to(c->peer, format_think());
+    if (options_.sync && !game_.outcome()) c->socket.send_to(c->peer, format_think());
     c->done = false;
   }
   if (trainer_) {
@@ -245,7 +245,7 @@ void Server::send_cycle_messages() {
         trainer_socket_.send_to(trainer_->peer, format_hear_referee(t, call.message));
       }
     }
-    if (options_.sync && trainer_->sync) trainer_socket_.send_to(trainer_->peer, format_think());
+    if (options_.sync && trainer_->sync && !game_.outcome()) trainer_socket_.send_to(trainer_->peer, format_think());
     trainer_->done = false;
   }
   if (log_) log_->write_cycle(game_, calls);

@@ -19,6 +19,11 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
 std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,
                                          const Eigen::Vector2d& target, double tolerance);
 
+/// The kick that changes the ball's velocity to `desired` (m/cycle), as far
+/// as the kick power allows; nullopt when the ball is not kickable.
+std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerState& p,
+                                         const BallState& ball, const Eigen::Vector2d& desired);
+
 /// The point where player `p` can first reach the ball moving freely, with
 /// the number of cycles it takes (rcssserver's decay model, 1 m/cycle).
 std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const PlayerState& p,

@@ -99,9 +99,10 @@ struct ServerParams {
   // noise switch (not an rcssserver parameter): off makes every run exact
   bool noise = true;
 
-  // Box2D integration (not rcssserver): sub-steps per cycle, at least 2 so
-  // that no step moves an object more than Box2D's 2 m limit.
-  int physics_steps_per_cycle = 2;
+  // Box2D integration (not rcssserver): sub-steps per cycle. At least 2 so
+  // that no step moves the ball more than Box2D's 2 m limit; 4 so that two
+  // players meeting head-on (2 m/cycle closing speed) cannot pass through.
+  int physics_steps_per_cycle = 4;
 
   double half_length() const { return pitch_length / 2.0; }
   double half_width() const { return pitch_width / 2.0; }

@@ -1,0 +1,202 @@
+// Physics against rcssserver's closed forms and measured values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "icp/sim/motion_model.hpp"
+#include "icp/sim/player_actions.hpp"
+#include "icp/sim/world.hpp"
+
+namespace icp::sim {
+namespace {
+
+ServerParams exact() {
+  ServerParams p;
+  p.noise = false;
+  return p;
+}
+
+PlayerState player_at(double x, double y, double body) {
+  PlayerState p;
+  p.pos = {x, y};
+  p.body = body;
+  return p;
+}
+
+class KickTravel : public ::testing::TestWithParam<double> {};
+
+TEST_P(KickTravel, BallTravelMatchesClosedFormWithinOnePercent) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t kicker = world.add_player(player_at(0.0, 0.0, 0.0));
+  world.place_ball({0.6, 0.0});
+  const double power = GetParam();
+  const Eigen::Vector2d accel =
+      kick_acceleration(sp, world.player(kicker), world.ball(), power, 0.0, nullptr);
+  // rcssserver: eff = power * 0.027 * (1 - 0.25*0/180 - 0.25*gap/0.7), gap = 0.6 - 0.385.
+  const double gap = 0.6 - sp.player_size - sp.ball_size;
+  const double eff = power * 0.027 * (1.0 - 0.25 * gap / 0.7);
+  ASSERT_NEAR(accel.x(), eff, 1e-12);
+  const double v0 = std::min(eff, sp.ball_accel_max);
+  // Cycle-by-cycle comparison over 50 cycles.
+  World w2(sp, 1);
+  const std::size_t k2 = w2.add_player(player_at(0.0, 0.0, 0.0));
+  w2.place_ball({0.6, 0.0});
+  w2.push_ball(k2, accel);
+  for (int k = 1; k <= 50; ++k) {
+    w2.step();
+    const double expected = decayed_distance(v0, sp.ball_decay, k);
+    const double travelled = w2.ball().pos.x() - 0.6;
+    EXPECT_NEAR(travelled, expected, 0.01 * expected) << "power " << power << " cycle " << k;
+    EXPECT_NEAR(w2.ball().pos.y(), 0.0, 1e-9);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Powers, KickTravel, ::testing::Values(20.0, 50.0, 80.0, 100.0));
+
+TEST(Kick, DirectionAndDistancePenalties) {
+  const ServerParams sp = exact();
+  PlayerState p = player_at(0.0, 0.0, 0.0);
+  BallState b;
+  b.pos = {0.0, 0.385};  // touching, 90 degrees to the side
+  const Eigen::Vector2d a = kick_acceleration(sp, p, b, 100.0, 0.0, nullptr);
+  EXPECT_NEAR(a.norm(), 100.0 * 0.027 * (1.0 - 0.25 * 90.0 / 180.0), 1e-9);
+  b.pos = {1.2, 0.0};  // beyond kickable distance 1.085
+  EXPECT_EQ(kick_acceleration(sp, p, b, 100.0, 0.0, nullptr).norm(), 0.0);
+  b.pos = {1.0, 0.0};
+  const double gap = 1.0 - 0.385;
+  EXPECT_NEAR(kick_acceleration(sp, p, b, 100.0, 45.0, nullptr).norm(),
+              2.7 * (1.0 - 0.25 * gap / 0.7), 1e-9);
+  EXPECT_NEAR(kick_acceleration(sp, p, b, 500.0, 0.0, nullptr).norm(),
+              2.7 * (1.0 - 0.25 * gap / 0.7), 1e-9);  // power clamped to 100
+}
+
+TEST(Kick, BallSpeedIsCappedAtThree) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t k = world.add_player(player_at(0.0, 0.0, 0.0));
+  world.place_ball({0.4, 0.0}, {1.5, 0.0});
+  world.push_ball(k, {2.7, 0.0});
+  world.step();
+  // vel after the move is min(1.5 + 2.7, 3.0) * decay.
+  EXPECT_NEAR(world.ball().vel.x(), 3.0 * 0.94, 1e-9);
+  EXPECT_NEAR(world.ball().pos.x(), 3.4, 1e-6);
+}
+
+TEST(Dash, SteadyStateSpeedIsPointFourAtPowerHundred) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t i = world.add_player(player_at(-30.0, 0.0, 0.0));
+  std::vector<double> speeds;
+  for (int k = 0; k < 30; ++k) {
+    world.push_player(i, dash_acceleration(sp, world.player(i), 100.0, 0.0));
+    world.step();
+    speeds.push_back(world.player(i).vel.norm());
+  }
+  EXPECT_NEAR(speeds[0], 0.24, 1e-9);
+  EXPECT_NEAR(speeds[1], 0.336, 1e-9);
+  EXPECT_NEAR(speeds[2], 0.3744, 1e-9);
+  EXPECT_NEAR(speeds.back(), 0.4, 1e-3);
+  // Moved about 1 m a cycle once settled (speed before decay 0.4 + 0.6).
+  EXPECT_NEAR(world.player(i).pos.x() - (-30.0), 29.0, 0.5);
+  EXPECT_LT(world.player(i).stamina, sp.stamina_max);
+}
+
+TEST(Dash, SideAndBackRates) {
+  const ServerParams sp = exact();
+  PlayerState p = player_at(0.0, 0.0, 0.0);
+  EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 90.0).norm(), 0.6 * 0.4, 1e-9);
+  EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 90.0).y(), 0.6 * 0.4, 1e-9);
+  EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 180.0).norm(), 0.6 * 0.7, 1e-9);
+  EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 180.0).x(), -0.6 * 0.7, 1e-9);
+  PlayerState tired = player_at(0.0, 0.0, 0.0);
+  tired.effort = 0.6;
+  EXPECT_NEAR(dash_acceleration(sp, tired, 100.0, 0.0).x(), 0.36, 1e-9);
+  // Backward dash with negative power costs twice the power in stamina.
+  PlayerState q = player_at(0.0, 0.0, 0.0);
+  const Eigen::Vector2d back = dash_acceleration(sp, q, -50.0, 0.0);
+  EXPECT_NEAR(back.x(), -0.3, 1e-9);
+  EXPECT_NEAR(q.stamina, 8000.0 - 100.0, 1e-9);
+}
+
+TEST(Turn, MomentIsDividedByOnePlusInertiaTimesSpeed) {
+  const ServerParams sp = exact();
+  PlayerState p = player_at(0.0, 0.0, 0.0);
+  EXPECT_NEAR(turn_angle(sp, p, 60.0, nullptr), 60.0, 1e-12);
+  p.vel = {0.4, 0.0};
+  EXPECT_NEAR(turn_angle(sp, p, 60.0, nullptr), 60.0 / 3.0, 1e-12);
+  EXPECT_NEAR(turn_angle(sp, p, 400.0, nullptr), 180.0 / 3.0, 1e-12);
+}
+
+TEST(Stamina, RecoversByIncMaxAndEffortDropsWhenTired) {
+  const ServerParams sp = exact();
+  PlayerState p;
+  p.stamina = 7000.0;
+  update_stamina(sp, p);
+  EXPECT_NEAR(p.stamina, 7045.0, 1e-9);
+  EXPECT_NEAR(p.capacity, 130600.0 - 45.0, 1e-9);
+  p.stamina = 2000.0;  // below 0.3 * 8000
+  update_stamina(sp, p);
+  EXPECT_NEAR(p.effort, 1.0 - 0.005, 1e-12);
+  EXPECT_NEAR(p.recovery, 1.0 - 0.002, 1e-12);
+  EXPECT_NEAR(p.stamina, 2000.0 + 45.0 * 0.998, 1e-9);
+}
+
+TEST(Catch, AreaIsAlongTheCatchDirection) {
+  const ServerParams sp = exact();
+  PlayerState g = player_at(0.0, 0.0, 0.0);
+  BallState b;
+  b.pos = {1.0, 0.3};
+  EXPECT_TRUE(in_catch_area(sp, g, b, 0.0));
+  EXPECT_FALSE(in_catch_area(sp, g, b, 90.0));
+  b.pos = {0.0, 1.0};
+  EXPECT_TRUE(in_catch_area(sp, g, b, 90.0));
+  b.pos = {1.3, 0.0};
+  EXPECT_FALSE(in_catch_area(sp, g, b, 0.0));
+}
+
+TEST(Collision, BallBouncesOffAPlayerInsteadOfPassingThrough) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  world.add_player(player_at(5.0, 0.0, 180.0));
+  world.add_player(player_at(-20.0, 0.0, 0.0));
+  world.place_ball({0.0, 0.0}, {2.0, 0.0});
+  for (int k = 0; k < 10; ++k) world.step();
+  EXPECT_LT(world.ball().pos.x(), 5.0);
+  EXPECT_LT(world.ball().vel.x(), 0.05);
+  EXPECT_EQ(world.last_toucher(), std::optional<std::size_t>(0));
+}
+
+TEST(Collision, PlayersDoNotOverlap) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t a = world.add_player(player_at(0.0, 0.0, 0.0));
+  const std::size_t b = world.add_player(player_at(3.0, 0.0, 180.0));
+  for (int k = 0; k < 10; ++k) {
+    world.push_player(a, dash_acceleration(sp, world.player(a), 100.0, 0.0));
+    world.push_player(b, dash_acceleration(sp, world.player(b), 100.0, 0.0));
+    world.step();
+    // Box2D's soft contacts allow a few centimetres of overlap, never passing.
+    EXPECT_GE((world.player(a).pos - world.player(b).pos).norm(), 2 * sp.player_size - 0.05);
+    EXPECT_LT(world.player(a).pos.x(), world.player(b).pos.x());
+  }
+}
+
+TEST(Noise, SameSeedSameMotionOtherSeedOtherMotion) {
+  ServerParams sp;
+  auto run = [&](std::uint64_t seed) {
+    World w(sp, seed);
+    const std::size_t k = w.add_player(player_at(0.0, 0.0, 0.0));
+    w.place_ball({0.5, 0.0});
+    w.push_ball(k, kick_acceleration(sp, w.player(k), w.ball(), 100.0, 0.0, &w.rng()));
+    for (int i = 0; i < 20; ++i) w.step();
+    return w.ball().pos;
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+  // Noisy travel stays near the noiseless one.
+  EXPECT_NEAR(run(7).norm(), decayed_distance(2.7 * (1 - 0.25 * 0.115 / 0.7), 0.94, 20), 3.0);
+}
+
+}  // namespace
+}  // namespace icp::sim

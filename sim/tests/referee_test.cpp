@@ -1,0 +1,224 @@
+// Referee: goals, kick-offs, out of bounds, restarts and clearance, halves.
+#include <gtest/gtest.h>
+
+#include "icp/sim/game.hpp"
+
+namespace icp::sim {
+namespace {
+
+ServerParams exact() {
+  ServerParams p;
+  p.noise = false;
+  return p;
+}
+
+/// A game from scenario JSON; the left 9 is external and claimed as "T".
+struct Fixture {
+  explicit Fixture(const std::string& json, ServerParams sp = exact())
+      : game(sp, parse_scenario(json, "test"), 1) {
+    if (auto p = game.claim("T", false)) striker = *p;
+  }
+  Game game;
+  std::size_t striker = 0;
+};
+
+std::vector<PlayMode> modes(const std::vector<RefereeCall>& calls) {
+  std::vector<PlayMode> out;
+  for (const auto& c : calls) out.push_back(c.mode);
+  return out;
+}
+
+const char* kTwoPlayers = R"({
+  "play_mode": "play_on",
+  "ball": {"pos": [BX, BY], "vel": [BVX, BVY]},
+  "teams": {
+    "left": {"name": "T", "players": [{"unum": 9, "control": "external", "pos": [PX, PY]}]},
+    "right": {"name": "R", "players": [{"unum": 4, "control": "bot", "bot": {"type": "stand"},
+                                        "pos": [RX, RY], "body": 180}]}
+  }
+})";
+
+std::string scenario(double bx, double by, double bvx, double bvy, double px, double py,
+                     double rx = 40.0, double ry = 30.0) {
+  std::string s = kTwoPlayers;
+  auto rep = [&](const std::string& key, double v) {
+    s.replace(s.find(key), key.size(), std::to_string(v));
+  };
+  rep("BX", bx);
+  rep("BY", by);
+  rep("BVX", bvx);
+  rep("BVY", bvy);
+  rep("PX", px);
+  rep("PY", py);
+  rep("RX", rx);
+  rep("RY", ry);
+  return s;
+}
+
+TEST(Referee, BallOverTheRightGoalLineIsGoalLeftThenKickOffRight) {
+  ServerParams sp = exact();
+  sp.after_goal_cycles = 10;
+  Fixture f(scenario(50.0, 1.0, 2.5, 0.0, 0.0, 0.0), sp);
+  std::vector<RefereeCall> calls;
+  for (int k = 0; k < 3; ++k) {
+    f.game.step();
+    for (auto& c : f.game.take_calls()) calls.push_back(c);
+  }
+  ASSERT_EQ(modes(calls), std::vector<PlayMode>{PlayMode::GoalL});
+  EXPECT_EQ(calls[0].message, "goal_l_1");
+  EXPECT_EQ(f.game.referee().score()[0], 1);
+  EXPECT_EQ(f.game.referee().score()[1], 0);
+  for (int k = 0; k < 12; ++k) {
+    f.game.step();
+    for (auto& c : f.game.take_calls()) calls.push_back(c);
+  }
+  EXPECT_EQ(modes(calls), (std::vector<PlayMode>{PlayMode::GoalL, PlayMode::KickOffR}));
+  EXPECT_EQ(f.game.play_mode(), PlayMode::KickOffR);
+  EXPECT_NEAR(f.game.world().ball().pos.norm(), 0.0, 1e-9);
+}
+
+TEST(Referee, BallIntoTheLeftGoalIsGoalRight) {
+  Fixture f(scenario(-50.0, -2.0, -2.5, 0.0, 0.0, 0.0));
+  for (int k = 0; k < 3; ++k) f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::GoalR);
+  EXPECT_EQ(f.game.referee().score()[1], 1);
+}
+
+TEST(Referee, LeftKickOverTheTouchLineGivesKickInRightWhereItCrossed) {
+  // Left 9 at (10, 31.5) kicks the ball from (10, 32) straight up (+y).
+  Fixture f(scenario(10.0, 32.0, 0.0, 0.0, 10.0, 31.5));
+  f.game.world().player(f.striker).body = 90.0;
+  f.game.submit(f.striker, KickCmd{60.0, 0.0});
+  std::vector<RefereeCall> calls;
+  for (int k = 0; k < 4; ++k) {
+    f.game.step();
+    for (auto& c : f.game.take_calls()) calls.push_back(c);
+  }
+  ASSERT_EQ(modes(calls), std::vector<PlayMode>{PlayMode::KickInR});
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 10.0, 1e-6);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
+  EXPECT_NEAR(f.game.world().ball().vel.norm(), 0.0, 1e-12);
+}
+
+TEST(Referee, DiagonalBallOutIsPlacedAtTheCrossingPoint) {
+  Fixture f(scenario(0.0, 33.0, 1.0, 2.0, -20.0, 0.0));
+  // Last touched by nobody: the kick-in goes to the left team.
+  for (int k = 0; k < 2; ++k) f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), -0.0 + 34.0, 1e-9);
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 0.5, 1e-6);
+}
+
+TEST(Referee, AttackerOverTheGoalLineGivesGoalKick) {
+  Fixture f(scenario(51.0, 20.0, 0.0, 0.0, 50.6, 20.0));
+  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  for (int k = 0; k < 3; ++k) f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::GoalKickR);
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 52.5 - 5.5, 1e-9);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), 18.32 / 2.0, 1e-9);
+}
+
+TEST(Referee, DefenderOverItsGoalLineGivesCornerKick) {
+  // The right bot stands at (50.6, -20) facing +x; the ball hits it... instead
+  // the defender is the external player here: put the left 9 over its own line.
+  Fixture f(scenario(-51.0, -20.0, 0.0, 0.0, -50.6, -20.0));
+  f.game.world().player(f.striker).body = 180.0;
+  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  for (int k = 0; k < 3; ++k) f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::CornerKickR);
+  EXPECT_NEAR(f.game.world().ball().pos.x(), -52.5 + 1.0, 1e-9);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), -34.0 + 1.0, 1e-9);
+}
+
+TEST(Referee, OpponentsAreKeptNineFifteenAwayAtARestart) {
+  // Right 4 stands 2 m from where the ball goes out; after the kick-in for
+  // the left team it must be at least 9.15 m from the ball.
+  Fixture f(scenario(0.0, 33.5, 0.0, 1.0, -20.0, 0.0, 1.0, 32.0));
+  f.game.step();
+  f.game.step();
+  ASSERT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  const PlayerState* r4 = nullptr;
+  for (const auto& p : f.game.world().players()) {
+    if (p.side == 'r') r4 = &p;
+  }
+  ASSERT_NE(r4, nullptr);
+  EXPECT_GE((r4->pos - f.game.world().ball().pos).norm(), 9.15);
+}
+
+TEST(Referee, TheSideWithTheRestartKicksAndPlayGoesOn) {
+  Fixture f(scenario(0.0, 33.5, 0.0, 1.0, 0.0, 30.0));
+  f.game.step();
+  f.game.step();
+  ASSERT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  f.game.world().place_player(f.striker, {0.0, 33.3});
+  f.game.world().player(f.striker).body = -90.0;
+  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::PlayOn);
+  EXPECT_LT(f.game.world().ball().pos.y(), 34.0);
+}
+
+TEST(Referee, NoKickBeforeKickOffAndTrainerStartGivesKickOffLeft) {
+  std::string s = scenario(0.0, 0.0, 0.0, 0.0, -0.5, 0.0);
+  s.replace(s.find("play_on"), 7, "before_kick_off");
+  Fixture f(s);
+  f.game.submit(f.striker, KickCmd{100.0, 0.0});
+  f.game.step();
+  EXPECT_NEAR(f.game.world().ball().pos.norm(), 0.0, 1e-12);
+  f.game.trainer_start();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::KickOffL);
+  f.game.submit(f.striker, KickCmd{100.0, 0.0});
+  f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::PlayOn);
+  EXPECT_GT(f.game.world().ball().pos.x(), 1.0);
+}
+
+TEST(Referee, MoveWorksOnlyBeforeKickOffInOwnCoordinates) {
+  std::string s = scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0);
+  s.replace(s.find("play_on"), 7, "before_kick_off");
+  Fixture f(s);
+  f.game.submit(f.striker, MoveCmd{-10.0, 3.0});
+  f.game.step();
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), -10.0, 1e-9);
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.y(), 3.0, 1e-9);
+  f.game.trainer_change_mode(PlayMode::PlayOn);
+  f.game.submit(f.striker, MoveCmd{-20.0, 3.0});
+  f.game.step();
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), -10.0, 1e-9);
+}
+
+TEST(Referee, HalvesEndWithFirstHalfOverAndTimeOver) {
+  ServerParams sp = exact();
+  sp.half_time_cycles = 20;
+  sp.after_goal_cycles = 5;
+  Fixture f(scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0), sp);
+  std::vector<PlayMode> seen;
+  for (int k = 0; k < 45 && !f.game.outcome(); ++k) {
+    f.game.step();
+    for (auto& c : f.game.take_calls()) seen.push_back(c.mode);
+  }
+  EXPECT_EQ(seen, (std::vector<PlayMode>{PlayMode::FirstHalfOver, PlayMode::KickOffR,
+                                         PlayMode::TimeOver}));
+  ASSERT_TRUE(f.game.outcome());
+  EXPECT_EQ(f.game.outcome()->name, "time_over");
+  EXPECT_EQ(f.game.outcome()->cycle, 40);
+}
+
+TEST(Referee, GoalieCatchGivesGoalieFreeKick) {
+  const char* json = R"({
+    "play_mode": "play_on",
+    "ball": {"pos": [-45.0, 0.0], "vel": [-1.0, 0.0]},
+    "teams": {"left": {"name": "T", "players": [
+      {"unum": 1, "goalie": true, "control": "external", "pos": [-47.0, 0.0], "body": 0}]}}
+  })";
+  Fixture f(json);
+  f.game.step();  // ball at -46, vel -0.94
+  f.game.submit(f.striker, CatchCmd{0.0});
+  f.game.step();
+  EXPECT_EQ(f.game.play_mode(), PlayMode::FreeKickL);
+  ASSERT_TRUE(f.game.referee().ball_catcher());
+  EXPECT_EQ(f.game.world().player(f.striker).counts.catch_, 1);
+}
+
+}  // namespace
+}  // namespace icp::sim
