@@ -1,6 +1,7 @@
 :- module(headless,
           [ chromium_executable/1,      % -Path
             chromium_dump_dom/3,        % +Url, +Options, -Dom
+            chromium_dump_dom/4,        % +Url, +Options, -Dom, -Console
             chromium_screenshot/3,      % +Url, +PngFile, +Options
             file_url/3,                 % +File, +Fragment, -Url
             page_state/2,               % +Dom, -State
@@ -74,7 +75,20 @@ file_url(File, Fragment, Url) :-
 %   the browser's virtual time first (deterministic, not wall-clock).
 
 chromium_dump_dom(Url, Options, Dom) :-
-    run_chromium(['--dump-dom', Url], Options, Dom).
+    chromium_dump_dom(Url, Options, Dom, _).
+
+%!  chromium_dump_dom(+Url, +Options, -Dom, -Console) is det.
+%
+%   As chromium_dump_dom/3; Console is the list of messages the page
+%   wrote to its console (uncaught errors included), as strings.
+
+chromium_dump_dom(Url, Options, Dom, Console) :-
+    run_chromium(['--dump-dom', Url], Options, Dom, ErrText),
+    split_string(ErrText, "\n", "", Lines),
+    include(console_line, Lines, Console).
+
+console_line(Line) :-
+    sub_string(Line, _, _, _, ":CONSOLE").
 
 %!  chromium_screenshot(+Url, +PngFile, +Options) is det.
 %
@@ -85,13 +99,13 @@ chromium_screenshot(Url, Png, Options) :-
     absolute_file_name(Png, Abs),
     (   exists_file(Abs) -> delete_file(Abs) ; true ),
     format(atom(Shot), '--screenshot=~w', [Abs]),
-    run_chromium([Shot, Url], Options, _),
+    run_chromium([Shot, Url], Options, _, _),
     (   exists_file(Abs)
     ->  true
     ;   existence_error(screenshot, Abs)
     ).
 
-run_chromium(Args, Options, Stdout) :-
+run_chromium(Args, Options, Stdout, ErrText) :-
     (   chromium_executable(Exe)
     ->  true
     ;   throw(error(headless(no_chromium), _))
@@ -107,7 +121,8 @@ run_chromium(Args, Options, Stdout) :-
               '--disable-background-networking', '--no-first-run',
               '--disable-extensions', '--disable-sync', '--mute-audio',
               '--hide-scrollbars', '--disable-dev-shm-usage',
-              '--force-device-scale-factor=1', Size, Prof ],
+              '--force-device-scale-factor=1', '--enable-logging=stderr', '--v=0',
+              Size, Prof ],
     (   option(virtual_time(VT), Options)
     ->  format(atom(VTA), '--virtual-time-budget=~d', [VT]),
         Flags1 = [VTA|Flags]

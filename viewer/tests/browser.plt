@@ -54,7 +54,8 @@ open_at(Fragment, State, Dom) :-
     ->  Opts = [virtual_time(1000)]       % 1 s of the page's (virtual) time
     ;   Opts = []
     ),
-    chromium_dump_dom(Url, [window(900, 600)|Opts], Dom),
+    chromium_dump_dom(Url, [window(900, 600)|Opts], Dom, Console),
+    assertion(Console == []),             % no uncaught errors, no console output
     page_state(Dom, State),
     assertz(dumped(Fragment, State, Dom)).
 
