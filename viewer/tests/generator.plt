@@ -188,6 +188,17 @@ test(help) :-
 test(generate) :-
     with_fixture(cli_generate).
 
+test(through_a_symlink) :-
+    with_fixture([Dir, Rcg, _]>>(
+        script(Script),
+        directory_file_path(Dir, 'linked_replay', Link),
+        link_file(Script, Link, symbolic),
+        directory_file_path(Dir, 'l.html', Out),
+        process_create(Link, [Rcg, '-o', Out], [stdout(null), stderr(null), process(Pid)]),
+        process_wait(Pid, S),
+        assertion(S == exit(0)),
+        assertion(exists_file(Out)) )).
+
 test(no_output_is_a_usage_error) :-
     with_fixture([_, Rcg, _]>>(
         run([Rcg], S, _, Err),
