@@ -106,6 +106,7 @@ test(chromium_is_installed) :-
 
 test(state_at_cycle_12) :-
     main_page(S, Dom),
+    assertion(S.timeline_marks == 16),     % send/project/print/wait/exog/end of both agents
     assertion(S.cycle == 12),
     assertion(S.frames == 41),
     assertion(S.playmode == "play_on"),
@@ -203,10 +204,12 @@ test(goal_and_score) :-
 % Keys pressed after opening at cycle 10; the page records the cycle
 % after each key.
 test(keyboard_steps_toggles_and_speed) :-
-    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-', S, _),
-    assertion(S.keys_trace == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0]),
-    assertion(S.cycle == 0),
-    fixture_ball(0, BX, _),
+    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p', S, _),
+    % n / p: next / previous cycle with an event of a visible agent (p3's: 2, 5, 12, 14, 16, 36)
+    assertion(S.keys_trace == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0, 2, 5, 12, 5]),
+    assertion(S.cycle == 5),
+    assertion(S.timeline_marks == 8),
+    fixture_ball(5, BX, _),
     assertion(near(S.ball.x, BX, 1e-6)),
     assertion(S.overlays.p2.visible == false),
     assertion(S.overlays.p3.visible == true),

@@ -402,6 +402,66 @@
     ctx.restore();
   }
 
+  // ---------------------------------------------------------------- timeline
+
+  var tl = el('timeline'), tctx = tl.getContext('2d');
+  var MARK_KINDS = { send: 1, project: 0.7, print: 0.7, exog: 0.45, wait: 0.3, end: 1 };
+
+  /* Cycles with an event of a visible agent, sorted, no duplicates. */
+  function eventCycles() {
+    var seen = {}, out = [];
+    agents.forEach(function (a) {
+      if (view.hidden[a.name]) return;
+      a.events.forEach(function (e) {
+        if (MARK_KINDS[e.kind] !== undefined && !seen[e.time]) { seen[e.time] = true; out.push(e.time); }
+      });
+    });
+    return out.sort(function (x, y) { return x - y; });
+  }
+
+  function timelineX(t, w) {
+    var t0 = frames[0].t, t1 = frames[frames.length - 1].t;
+    return t1 > t0 ? 4 + (t - t0) / (t1 - t0) * (w - 8) : w / 2;
+  }
+
+  function drawTimeline() {
+    if (!agents.length || !frames.length) return 0;
+    var box = tl.getBoundingClientRect(), dpr = window.devicePixelRatio || 1;
+    var w = Math.max(100, Math.floor(box.width)), h = Math.max(8, Math.floor(box.height));
+    tl.width = Math.round(w * dpr); tl.height = Math.round(h * dpr);
+    tctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    tctx.fillStyle = '#111417'; tctx.fillRect(0, 0, w, h);
+    var marks = 0, shownAgents = agents.filter(function (a) { return !view.hidden[a.name]; });
+    var rowH = h / Math.max(1, shownAgents.length);
+    shownAgents.forEach(function (a, row) {
+      var bottom = (row + 1) * rowH;          // one row per agent
+      tctx.strokeStyle = a.colour;
+      a.events.forEach(function (e) {
+        var f = MARK_KINDS[e.kind];
+        if (f === undefined) return;
+        var x = Math.round(timelineX(e.time, w)) + 0.5;
+        tctx.lineWidth = e.kind === 'send' || e.kind === 'end' ? 2 : 1;
+        tctx.beginPath(); tctx.moveTo(x, bottom); tctx.lineTo(x, bottom - f * (rowH - 1)); tctx.stroke();
+        marks++;
+      });
+    });
+    // where we are
+    var cx = Math.round(timelineX(frames[view.frame].t, w)) + 0.5;
+    tctx.strokeStyle = '#ffffff'; tctx.lineWidth = 1;
+    tctx.beginPath(); tctx.moveTo(cx, 0); tctx.lineTo(cx, h); tctx.stroke();
+    return marks;
+  }
+
+  function jumpEvent(dir) {
+    if (!frames.length) return;
+    var t = frames[view.frame].t, cs = eventCycles(), target = null;
+    for (var i = 0; i < cs.length; i++) {
+      if (dir > 0 && cs[i] > t) { target = cs[i]; break; }
+      if (dir < 0 && cs[i] < t) target = cs[i];
+    }
+    if (target !== null) { pause(); setFrame(frameOfCycle(target)); }
+  }
+
   // ---------------------------------------------------------------- panel
 
   function buildPanel() {
@@ -530,6 +590,7 @@
       };
     });
     drawTrail();
+    var marks = drawTimeline();
     var shown = [];
     drawPlayers(fr, shown);
     var ball = drawBall(fr);
@@ -555,7 +616,7 @@
       scale: Math.round(view.scale * 10000) / 10000,
       view: { zoom: view.zoom, center: [Math.round(view.cx * 1000) / 1000, Math.round(view.cy * 1000) / 1000], follow: view.follow },
       canvas: { w: view.cssW, h: view.cssH },
-      ball: ball, players: shown, overlays: overlays
+      ball: ball, players: shown, overlays: overlays, timeline_marks: marks
     });
   }
 
@@ -677,6 +738,8 @@
     else if (k === '+' || k === '=') changeSpeed(1);
     else if (k === '-' || k === '_') changeSpeed(-1);
     else if (k === 'o') toggleAll();
+    else if (k === 'n') jumpEvent(1);
+    else if (k === 'p') jumpEvent(-1);
     else if (k === 'z') setZoom(view.zoom * 1.5);
     else if (k === 'Z' || k === 'x') setZoom(view.zoom / 1.5);
     else if (k === '0') { view.follow = false; setZoom(1); }
@@ -739,6 +802,7 @@
   // ---------------------------------------------------------------- start
 
   buildPanel();
+  if (!agents.length) el('timeline-box').style.display = 'none';
   el('btn-first').addEventListener('click', function () { step(-frames.length); });
   el('btn-back').addEventListener('click', function () { step(-1); });
   el('btn-play').addEventListener('click', toggle);
@@ -769,6 +833,14 @@
     view.cy -= (e.clientY - drag.y) / view.scale;
     drag = { x: e.clientX, y: e.clientY };
     render();
+  });
+  tl.addEventListener('click', function (e) {
+    if (!frames.length) return;
+    var r = tl.getBoundingClientRect(), w = r.width;
+    var t0 = frames[0].t, t1 = frames[frames.length - 1].t;
+    var t = Math.round(t0 + (e.clientX - r.left - 4) / Math.max(1, w - 8) * (t1 - t0));
+    pause();
+    setFrame(frameOfCycle(t));
   });
   canvas.addEventListener('dblclick', function () { view.follow = false; setZoom(1); });
   window.addEventListener('resize', render);
