@@ -28,6 +28,11 @@ target_link_libraries(icp_sim PUBLIC icp_sim_protocol Eigen3::Eigen box2d::box2d
 add_executable(icp_server app/icp_server.cpp)
 target_link_libraries(icp_server PRIVATE icp_sim CLI11::CLI11)
 
+add_executable(icp_sim_bench app/icp_sim_bench.cpp)
+target_link_libraries(icp_sim_bench PRIVATE icp_sim CLI11::CLI11 Threads::Threads)
+target_compile_definitions(icp_sim_bench PRIVATE
+  ICP_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
 add_executable(icp_sim_tests
   tests/motion_model_test.cpp
   tests/physics_test.cpp
@@ -36,7 +41,7 @@ add_executable(icp_sim_tests
   tests/scenario_test.cpp
   tests/udp_sync_test.cpp
 )
-target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main)
+target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE
   ICP_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(icp_sim_tests)
