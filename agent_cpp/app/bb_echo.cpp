@@ -2,7 +2,9 @@
 // tests and the round-trip benchmark. It creates the segment, answers each
 // command with `started` and `done`, except ability "fail" (failed with
 // reason asked_to_fail), "hold" (started only: it keeps running) and
-// "flood" (done, then N = first parameter extra cycle events at once), and
+// "flood" (done, then N = first parameter extra cycle events at once) and
+// "events" (done, then playmode kick_off_own, pass_received 9 and
+// ball_kicked by opponent 5), and
 // publishes a synthetic world every --period-ms (cycle k: ball at (k, 0)
 // rolling with (1, 0.5), self = teammate --unum at (-k, 1), opponent
 // goalie 5 at (10, -3)).
@@ -98,6 +100,19 @@ int main(int argc, char** argv) {
           e.kind = Event::kDone;
         }
         bb.push_event(e);
+        if (std::strcmp(c->ability, "events") == 0) {
+          Event f;
+          f.cycle = cycle;
+          f.kind = Event::kPlaymode;
+          std::snprintf(f.text, sizeof f.text, "%s", "kick_off_own");
+          bb.push_event(f);
+          f.kind = Event::kPassReceived;
+          f.player = 9;
+          bb.push_event(f);
+          f.kind = Event::kBallKicked;
+          f.player = -5;
+          bb.push_event(f);
+        }
         if (std::strcmp(c->ability, "flood") == 0) {
           Event f;
           f.kind = Event::kCycle;

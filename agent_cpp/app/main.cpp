@@ -35,6 +35,12 @@ int main(int argc, char** argv) {
   app.add_option("--ball-filter", cfg.ball_filter, "1 = use full state as is; <1 blends with the prediction")
       ->capture_default_str()
       ->check(CLI::Range(0.05, 1.0));
+  app.add_option("--await-controller", cfg.await_controller_s,
+                 "seconds to wait for a controller to attach before connecting")
+      ->capture_default_str();
+  app.add_option("--wait-controller-ms", cfg.wait_controller_ms,
+                 "sync mode: wait up to N ms each cycle for the controller to go idle (lockstep)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   icp::agent::Logger::Level lv = icp::agent::Logger::kInfo;

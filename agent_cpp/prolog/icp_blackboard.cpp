@@ -76,7 +76,7 @@ int write_blob(IOSTREAM* s, atom_t a, int /*flags*/) {
 PL_blob_t make_blob_type() {
   PL_blob_t t{};
   t.magic = PL_BLOB_MAGIC;
-  t.flags = PL_BLOB_UNIQUE | PL_BLOB_NOCOPY;
+  t.flags = PL_BLOB_NOCOPY;  // one atom per bb_open, never shared
   t.name = "icp_blackboard";
   t.release = release_blob;
   t.write = write_blob;
@@ -210,6 +210,11 @@ int put_world(term_t t, const WorldSnapshot& w, const PeerStatus& body) {
   if (!put_point(ball.add("pos"), w.ball_x, w.ball_y) || !put_point(ball.add("vel"), w.ball_vx, w.ball_vy) ||
       !put_bool(ball.add("valid"), w.ball_valid) || !ball.put(ball_dict))
     return FALSE;
+  DictBuilder params(2);
+  term_t params_dict = PL_new_term_ref();
+  if (!PL_put_float(params.add("ball_decay"), w.ball_decay) ||
+      !PL_put_float(params.add("player_decay"), w.player_decay) || !params.put(params_dict))
+    return FALSE;
   term_t score = PL_new_term_ref();
   term_t own = PL_new_term_ref();
   term_t opp = PL_new_term_ref();
@@ -225,8 +230,8 @@ int put_world(term_t t, const WorldSnapshot& w, const PeerStatus& body) {
   }
   char pm[icp::agent::bb::kNameLen + 1] = {};
   std::memcpy(pm, w.playmode, icp::agent::bb::kNameLen);
-  DictBuilder d(12);
-  return PL_put_int64(d.add("cycle"), w.cycle) &&
+  DictBuilder d(13);
+  return PL_put_int64(d.add("cycle"), w.cycle) && PL_put_term(d.add("params"), params_dict) &&
          PL_put_atom_chars(d.add("side"), w.side > 0 ? "l" : w.side < 0 ? "r" : "unknown") &&
          PL_put_integer(d.add("unum"), w.unum) &&
          PL_put_atom_chars(d.add("playmode"), pm[0] != 0 ? pm : "unknown") &&

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "icp/agent/ability_factory.hpp"
 #include "icp/agent/commands.hpp"
@@ -25,6 +26,12 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
 }
 
 void BasicAgent::connect() {
+  if (config_.await_controller_s > 0) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.await_controller_s);
+    while (bb_.controller().state != bb::PeerState::kAttached && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    log_.log(Logger::kInfo, "controller {}", bb::to_string(bb_.controller().state));
+  }
   const std::string hello = config_.reconnect
                                 ? "(reconnect " + config_.team + " " + std::to_string(config_.unum) + ")"
                                 : cmd::init(config_.team, config_.version, config_.goalie);
@@ -100,7 +107,7 @@ void BasicAgent::act() {
     controller_state_ = ctl.state;
   }
   if (current_ && (ctl.state != bb::PeerState::kAttached || ctl.generation != current_generation_)) {
-    log_.log(Logger::kInfo, "stopping {}: its controller is gone", current_->name());
+    log_.log(Logger::kInfo, "cycle {}: stopping {}: its controller is gone", wm_.cycle(), current_->name());
     current_.reset();  // nobody to tell: a new controller discards old events
   }
   while (auto c = bb_.pop_command()) {
@@ -125,6 +132,18 @@ void BasicAgent::act() {
   if (!text.empty()) socket_.send(text);
   if (step.status == AbilityStep::kDone) end_current(true, {});
   if (step.status == AbilityStep::kFailed) end_current(false, step.reason);
+}
+
+void BasicAgent::wait_for_controller_idle() {
+  if (config_.wait_controller_ms <= 0 || acted_cycle_ == wm_.cycle()) return;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.wait_controller_ms);
+  while (bb_.controller().state == bb::PeerState::kAttached && !bb_.controller_idle()) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      log_.log(Logger::kDebug, "cycle {}: controller busy, acting without it", wm_.cycle());
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
 }
 
 int BasicAgent::run(const std::atomic<bool>& stop) {
@@ -159,6 +178,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
     } else if (std::holds_alternative<msg::Think>(*m)) {
       if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
       sync_ = true;
+      wait_for_controller_idle();
       act();
       socket_.send(cmd::done());
     } else if (const auto* sp = std::get_if<msg::ServerParam>(&*m)) {

@@ -367,8 +367,17 @@ TEST(BlackboardLiveness, BodySeesControllerKilledAndNewOne) {
     auto got = body.pop_command();
     ASSERT_TRUE(got.has_value());
     EXPECT_EQ(got->id, 2u);
-    // Only one controller at a time.
-    EXPECT_THROW(ControllerBlackboard second(name), BlackboardError);
+    // Only one controller at a time: another process is refused.
+    const pid_t other = fork();
+    if (other == 0) {
+      try {
+        ControllerBlackboard second(name);
+      } catch (const BlackboardError& e) {
+        _exit(e.kind() == ErrorKind::kBusy ? 0 : 2);
+      }
+      _exit(1);
+    }
+    EXPECT_EQ(WEXITSTATUS(wait_child(other)), 0);
   }
   EXPECT_EQ(body.controller().state, PeerState::kAbsent);
 }

@@ -1,5 +1,6 @@
 :- module(echo_body,
           [ start_echo/3,       % +Name, +ExtraArgs, -Pid
+            start_echo_later/3, % +Name, +DelaySeconds, -Pid
             kill_echo/2,        % +Pid, +Signal
             unique_bb_name/2    % +Tag, -Name
           ]).
@@ -35,6 +36,15 @@ start_echo(Name, Extra, Pid) :-
     ;   process_wait(Pid, _),
         throw(error(echo_did_not_start(Line), _))
     ).
+
+%!  start_echo_later(+Name, +Delay, -Pid) is det.
+%
+%   Starts icp_bb_echo on Name after Delay seconds, without waiting.
+
+start_echo_later(Name, Delay, Pid) :-
+    echo_exe(Exe),
+    format(atom(Script), 'sleep ~w; exec "$0" --blackboard "$1"', [Delay]),
+    process_create(path(sh), ['-c', Script, Exe, Name], [stdout(null), process(Pid)]).
 
 %!  kill_echo(+Pid, +Signal) is det.
 

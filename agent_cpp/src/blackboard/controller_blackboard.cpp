@@ -43,6 +43,8 @@ ControllerBlackboard::ControllerBlackboard(const std::string& name) {
 
 ControllerBlackboard::~ControllerBlackboard() {
   if (seg_ == nullptr) return;
+  // A newer controller (e.g. opened by the same thread over a leaked handle) owns it now.
+  if (seg_->live.controller_generation.load() != generation_) return;
   seg_->live.controller_pid.store(0);
   pthread_mutex_unlock(&seg_->live.controller_mutex);
 }

@@ -13,6 +13,8 @@ void init_robust(pthread_mutex_t& m) {
   pthread_mutexattr_init(&attr);
   pthread_mutexattr_setpshared(&attr, PTHREAD_PROCESS_SHARED);
   pthread_mutexattr_setrobust(&attr, PTHREAD_MUTEX_ROBUST);
+  // Error checking: a thread locking it again gets EDEADLK instead of hanging.
+  pthread_mutexattr_settype(&attr, PTHREAD_MUTEX_ERRORCHECK);
   const int rc = pthread_mutex_init(&m, &attr);
   pthread_mutexattr_destroy(&attr);
   if (rc != 0)
@@ -29,7 +31,7 @@ LockResult lock_for(pthread_mutex_t& m, int timeout_ms) {
     deadline.tv_nsec -= 1'000'000'000;
   }
   const int rc = pthread_mutex_timedlock(&m, &deadline);
-  if (rc == 0) return LockResult::kLocked;
+  if (rc == 0 || rc == EDEADLK) return LockResult::kLocked;  // EDEADLK: this thread holds it already
   if (rc == EOWNERDEAD) {
     pthread_mutex_consistent(&m);
     return LockResult::kPreviousOwnerDied;
@@ -40,7 +42,7 @@ LockResult lock_for(pthread_mutex_t& m, int timeout_ms) {
 
 ProbeResult probe(pthread_mutex_t& m) {
   const int rc = pthread_mutex_trylock(&m);
-  if (rc == EBUSY) return ProbeResult::kHeld;
+  if (rc == EBUSY || rc == EDEADLK) return ProbeResult::kHeld;  // EDEADLK: held by this thread
   if (rc == 0) {
     pthread_mutex_unlock(&m);
     return ProbeResult::kFree;

@@ -27,6 +27,12 @@ struct AgentConfig {
   int version = 15;
   double server_timeout_s = 10.0;  ///< give up when the server is silent this long
   double ball_filter = 1.0;        ///< 1: full state as is; < 1: blend with prediction
+  /// Before connecting, wait this long for a controller to attach (0: don't).
+  double await_controller_s = 0.0;
+  /// Synchronous mode: on (think), wait at most this long for an attached
+  /// controller to take the cycle's events and block again (0: don't), so
+  /// that it can react to every cycle before the body acts (lockstep).
+  int wait_controller_ms = 0;
 };
 
 /// The body of one player: connects to the soccer server, keeps the world
@@ -53,6 +59,7 @@ class BasicAgent {
  private:
   void on_fullstate(const msg::FullState& fs);
   void act();
+  void wait_for_controller_idle();
   void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {}, int player = 0);
   void end_current(bool ok, const std::string& reason);
 

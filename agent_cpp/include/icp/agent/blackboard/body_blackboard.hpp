@@ -34,6 +34,9 @@ class BodyBlackboard {
   /// False when the event queue is full (counted, the controller reports it).
   bool push_event(const Event& event);
 
+  /// The controller has taken every event and is blocked waiting for more.
+  bool controller_idle() const { return seg_->events.size() == 0 && seg_->events.waiters() > 0; }
+
   /// Probes the controller's liveness mutex (non-blocking, ~100 ns).
   PeerStatus controller() const;
 

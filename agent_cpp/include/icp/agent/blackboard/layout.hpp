@@ -51,6 +51,7 @@ struct WorldSnapshot {
   std::int32_t score_own = 0, score_opp = 0;
   char playmode[kNameLen] = {};      ///< rcssserver name, `_l`/`_r` made `_own`/`_opp`
   double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
+  double ball_decay = 0.94, player_decay = 0.4;  ///< the server's, for the decay models
   std::int32_t ball_valid = 0;
   std::int32_t num_players = 0;
   std::int32_t self_index = -1;      ///< index of self in players, -1 if not seen

@@ -62,6 +62,8 @@ class SpscQueue {
   std::uint32_t size() const {
     return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
   }
+  /// Consumers blocked in wait() right now.
+  std::uint32_t waiters() const { return waiters_.load(std::memory_order_seq_cst); }
   /// Elements refused because the ring was full, since creation.
   std::uint32_t overflows() const { return overflows_.load(std::memory_order_relaxed); }
 
