@@ -424,32 +424,48 @@
     return t1 > t0 ? 4 + (t - t0) / (t1 - t0) * (w - 8) : w / 2;
   }
 
+  var tlCache = { key: null, canvas: null, marks: 0 };
+
+  /* The marks are drawn once per size and set of visible agents into an
+     offscreen canvas; each frame only copies it and draws the cursor. */
   function drawTimeline() {
     if (!agents.length || !frames.length) return 0;
     var box = tl.getBoundingClientRect(), dpr = window.devicePixelRatio || 1;
     var w = Math.max(100, Math.floor(box.width)), h = Math.max(8, Math.floor(box.height));
-    tl.width = Math.round(w * dpr); tl.height = Math.round(h * dpr);
-    tctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    tctx.fillStyle = '#111417'; tctx.fillRect(0, 0, w, h);
-    var marks = 0, shownAgents = agents.filter(function (a) { return !view.hidden[a.name]; });
-    var rowH = h / Math.max(1, shownAgents.length);
-    shownAgents.forEach(function (a, row) {
-      var bottom = (row + 1) * rowH;          // one row per agent
-      tctx.strokeStyle = a.colour;
-      a.events.forEach(function (e) {
-        var f = MARK_KINDS[e.kind];
-        if (f === undefined) return;
-        var x = Math.round(timelineX(e.time, w)) + 0.5;
-        tctx.lineWidth = e.kind === 'send' || e.kind === 'end' ? 2 : 1;
-        tctx.beginPath(); tctx.moveTo(x, bottom); tctx.lineTo(x, bottom - f * (rowH - 1)); tctx.stroke();
-        marks++;
+    var key = w + 'x' + h + '@' + dpr + ':' + agents.map(function (a) { return view.hidden[a.name] ? 0 : 1; }).join('');
+    if (tlCache.key !== key) {
+      var off = document.createElement('canvas');
+      off.width = Math.round(w * dpr); off.height = Math.round(h * dpr);
+      var octx = off.getContext('2d');
+      octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      octx.fillStyle = '#111417'; octx.fillRect(0, 0, w, h);
+      var marks = 0, shownAgents = agents.filter(function (a) { return !view.hidden[a.name]; });
+      var rowH = h / Math.max(1, shownAgents.length);
+      shownAgents.forEach(function (a, row) {
+        var bottom = (row + 1) * rowH;          // one row per agent
+        octx.strokeStyle = a.colour;
+        a.events.forEach(function (e) {
+          var f = MARK_KINDS[e.kind];
+          if (f === undefined) return;
+          var x = Math.round(timelineX(e.time, w)) + 0.5;
+          octx.lineWidth = e.kind === 'send' || e.kind === 'end' ? 2 : 1;
+          octx.beginPath(); octx.moveTo(x, bottom); octx.lineTo(x, bottom - f * (rowH - 1)); octx.stroke();
+          marks++;
+        });
       });
-    });
+      tlCache = { key: key, canvas: off, marks: marks };
+    }
+    if (tl.width !== tlCache.canvas.width || tl.height !== tlCache.canvas.height) {
+      tl.width = tlCache.canvas.width; tl.height = tlCache.canvas.height;
+    }
+    tctx.setTransform(1, 0, 0, 1, 0, 0);
+    tctx.drawImage(tlCache.canvas, 0, 0);
+    tctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     // where we are
     var cx = Math.round(timelineX(frames[view.frame].t, w)) + 0.5;
     tctx.strokeStyle = '#ffffff'; tctx.lineWidth = 1;
     tctx.beginPath(); tctx.moveTo(cx, 0); tctx.lineTo(cx, h); tctx.stroke();
-    return marks;
+    return tlCache.marks;
   }
 
   function jumpEvent(dir) {
@@ -557,6 +573,12 @@
   // ---------------------------------------------------------------- render
 
   function render() {
+    var started = performance.now();
+    renderFrame();
+    view.renderMs = performance.now() - started;
+  }
+
+  function renderFrame() {
     resize();
     var n = frames.length;
     if (!n) {
@@ -622,6 +644,7 @@
 
   function writeState(s) {
     if (view.keyTrace) s.keys_trace = view.keyTrace;
+    if (view.renderMs !== undefined) s.last_render_ms = Math.round(view.renderMs * 10) / 10;
     el('state').textContent = JSON.stringify(s);
   }
 
