@@ -123,3 +123,68 @@ TEST(UdpSync, ClientConnectsMovesDashesAndReadsItsPositionBack) {
 
 }  // namespace
 }  // namespace icp::sim
+
+namespace icp::sim {
+namespace {
+
+TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
+  ServerOptions opt;
+  opt.player_port = 0;
+  opt.trainer_port = 0;
+  opt.sync = true;
+  opt.quiet = true;
+  opt.wait_clients = 1;
+  opt.connect_timeout_ms = 5000;
+  ServerParams sp;
+  sp.noise = false;
+  const char* json = R"({"name": "t", "play_mode": "play_on", "ball": {"pos": [0, 0]},
+    "teams": {"left": {"name": "Ours", "players": [{"unum": 4, "control": "external", "pos": [-5, 0]}]},
+              "right": {"name": "Bots", "players": [{"unum": 1, "control": "bot", "pos": [40, 0]}]}}})";
+  Server server(opt, sp, parse_scenario(json, "t"));
+  std::atomic<bool> stop{false};
+  std::thread loop([&] { server.run(stop); });
+
+  Client c;
+  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.send("(dash 10)");
+  EXPECT_EQ(c.receive(), "(error illegal_command_form)");
+  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.send("(init Bots (version 15))");
+  EXPECT_EQ(c.receive(), "(error no_more_team_or_player_or_goalie)");
+  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.send("(init Ours (version 15))");
+  EXPECT_EQ(c.receive(), "(init l 4 play_on)");
+
+  Client t;
+  t.server = make_endpoint("127.0.0.1", server.trainer_port());
+  t.send("(init (version 15))");
+  EXPECT_EQ(t.receive(), "(init ok)");
+  t.send("(move (ball) 10 -5)(change_mode kick_in_r)(move (player Ours 4) 1 2)(teleport)");
+  EXPECT_EQ(t.receive(), "(error unknown_command)");
+  EXPECT_EQ(t.receive(), "(ok move)");
+  EXPECT_EQ(t.receive(), "(ok change_mode)");
+  EXPECT_EQ(t.receive(), "(ok move)");
+  t.send("(look)");
+  std::string look;
+  for (int k = 0; k < 20 && look.rfind("(ok look", 0) != 0; ++k) look = t.receive().value_or("");
+  EXPECT_NE(look.find("((b) 10 -5 0 0)"), std::string::npos) << look;
+  EXPECT_NE(look.find("((p \"Ours\" 4) 1 2 0 0 0 0)"), std::string::npos) << look;
+  // Garbage on the client's own port: answered, counted, the server goes on.
+  c.send(std::string("\x01\x02(((", 5));
+  bool error_seen = false;
+  for (int k = 0; k < 20; ++k) {
+    if (c.receive().value_or("") == "(error illegal_command_form)") {
+      error_seen = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(error_seen);
+  EXPECT_EQ(server.protocol_errors(), 4);
+  stop = true;
+  loop.join();
+  EXPECT_EQ(server.game().outcome()->name, "interrupted");
+  EXPECT_EQ(server.game().play_mode(), PlayMode::KickInR);
+}
+
+}  // namespace
+}  // namespace icp::sim
