@@ -201,19 +201,30 @@ test(goal_and_score) :-
     assertion(S.overlays.p2.visible == true),
     assertion(S.overlays.p3.visible == false).
 
-% Keys pressed after opening at cycle 10; the page records the cycle
-% after each key.
-test(keyboard_steps_toggles_and_speed) :-
-    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p', S, _),
-    % n / p: next / previous cycle with an event of a visible agent (p3's: 2, 5, 12, 14, 16, 36)
-    assertion(S.keys_trace == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0, 2, 5, 12, 5]),
-    assertion(S.cycle == 5),
-    assertion(S.timeline_marks == 8),
-    fixture_ball(5, BX, _),
+% Keys pressed after opening at cycle 10, then the buttons, the scrub bar
+% and an agent's checkbox clicked; the page records the cycle after each.
+test(keyboard_buttons_scrub_bar_checkbox) :-
+    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p,click:btn-fwd,click:btn-fwd,click:btn-back,click:btn-last,click:btn-first,scrub:25,click:toggle-1,click:btn-help', S, Dom),
+    % n / p: next / previous cycle with an event of a visible agent
+    % (p2 hidden by key 1; p3's events are at 2, 5, 12, 14, 16, 36)
+    S.keys_trace = Trace,
+    length(KeyPart, 17), append(KeyPart, ClickPart, Trace),
+    assertion(KeyPart == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0, 2, 5, 12, 5]),
+    assertion(ClickPart == [6, 7, 6, 40, 0, 25, 25, 25]),
+    assertion(S.cycle == 25),
+    fixture_ball(25, BX, _),
     assertion(near(S.ball.x, BX, 1e-6)),
-    assertion(S.overlays.p2.visible == false),
-    assertion(S.overlays.p3.visible == true),
-    assertion(S.speed =:= 2).
+    assertion(S.overlays.p2.visible == false),      % key 1
+    assertion(S.overlays.p3.visible == false),      % its checkbox
+    assertion(S.timeline_marks == 0),
+    assertion(S.speed =:= 2),                       % +, +, -
+    element_text(Dom, cycle, C), assertion(C == "25"),
+    assertion(\+ sub_string(Dom, _, _, _, "<div id=\"help\" hidden")).
+
+% With p3 hidden, the timeline marks only p2's eight events.
+test(timeline_follows_the_hidden_agents) :-
+    open_at('cycle=36&zoom=3&hide=p3', S, _),
+    assertion(S.timeline_marks == 8).
 
 test(zoom_follows_the_ball) :-
     open_at('cycle=12', S1, _),

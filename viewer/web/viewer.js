@@ -17,7 +17,8 @@
  *   speed  playback speed factor
  *   zoom   zoom factor (1: the whole field); with it, center=X,Y (metres),
  *          otherwise the view follows the ball
- *   keys   key names dispatched as keydown events after start (tests the shortcuts);
+ *   keys   key names dispatched as keydown events after start (tests the shortcuts),
+ *          or click:ID (a click on that element), scrub:N (the scrub bar set to frame N);
  *          the cycle after each key is kept in the state as keys_trace
  *   probe  cycles drawn in turn, their states kept in <pre id="probes"> (tests)
  */
@@ -491,7 +492,7 @@
       var cb = document.createElement('input');
       cb.type = 'checkbox'; cb.checked = !view.hidden[a.name];
       cb.id = 'toggle-' + i;
-      cb.addEventListener('change', function () { setHidden(a.name, !cb.checked); });
+      cb.addEventListener('change', function () { setHidden(a.name, !cb.checked); cb.blur(); });
       var lab = document.createElement('label');
       lab.htmlFor = cb.id;
       lab.textContent = a.name + (a.player ? ' (' + a.player.side + a.player.unum + ')' : '');
@@ -810,10 +811,18 @@
     if (h.keys) {
       view.keyTrace = [];
       h.keys.split(',').forEach(function (key) {
-        var shift = /^Shift\+/.test(key);
-        key = key.replace(/^Shift\+/, '');
-        if (key === 'Space') key = ' ';
-        document.dispatchEvent(new KeyboardEvent('keydown', { key: key, shiftKey: shift, bubbles: true }));
+        var m;
+        if ((m = /^click:(.+)$/.exec(key))) {              // a click on the element with that id
+          if (el(m[1])) el(m[1]).click();
+        } else if ((m = /^scrub:(\d+)$/.exec(key))) {     // the scrub bar dragged to frame N
+          el('scrub').value = m[1];
+          el('scrub').dispatchEvent(new Event('input', { bubbles: true }));
+        } else {
+          var shift = /^Shift\+/.test(key);
+          key = key.replace(/^Shift\+/, '');
+          if (key === 'Space') key = ' ';
+          document.dispatchEvent(new KeyboardEvent('keydown', { key: key, shiftKey: shift, bubbles: true }));
+        }
         view.keyTrace.push(frames.length ? frames[view.frame].t : null);
       });
       render();
@@ -832,7 +841,7 @@
   el('btn-fwd').addEventListener('click', function () { step(1); });
   el('btn-last').addEventListener('click', function () { step(frames.length); });
   el('btn-help').addEventListener('click', function () { toggleHelp(); });
-  el('speed').addEventListener('change', function () { setSpeed(+el('speed').value); });
+  el('speed').addEventListener('change', function () { setSpeed(+el('speed').value); el('speed').blur(); });
   el('scrub').addEventListener('input', function () { pause(); setFrame(+el('scrub').value); });
   // buttons give the focus back, so that space and the arrows stay shortcuts
   Array.prototype.forEach.call(document.querySelectorAll('#controls button'), function (b) {
