@@ -29,7 +29,8 @@ environment).
 
 Several agents: with the option `agent(Me)`, an action whose actor (the
 domain's `actor(A, Agent)`, else the first argument of A when the domain
-declares it a `player/1`) is another agent is not sent: its expected
+declares it a `player/1`) is another agent, or `none` (bookkeeping: the
+domain's `actor(A, none)`), is not sent: its expected
 effects are applied and, if the domain declares `ends_when(A, C)`, the
 program waits until C holds. Own actions are sent with env_execute/3; a
 sensing action's returned value becomes the value of its fluent.
@@ -118,7 +119,9 @@ step(act(A), Ctx, Env, _S1, S2, S3, NA, NA1, Stop) :- !,
     NA1 is NA + 1,
     own_action(Ctx, A, Actor),
     ctx_opt(Ctx, agent, Me),
-    (   ( Me == none ; Actor == Me ), \+ is_exog(Ctx, A)
+    (   \+ is_exog(Ctx, A),
+        \+ bookkeeping(Ctx, A),
+        ( Me == none ; Actor == Me )
     ->  Own = true ; Own = false
     ),
     state_now(S2, T),
@@ -138,6 +141,13 @@ step(prob(Pr, Sel), Ctx, _, _, S2, S2, NA, NA, none) :- !,
     ctx_random(Ctx, X),
     ( X < Pr -> Sel = left ; Sel = right ).
 step(_, _, _, _, S2, S2, NA, NA, none).
+
+%   actor(A, none): nobody's action (the agent's own bookkeeping): its
+%   effects are applied, it is never sent.
+bookkeeping(Ctx, A) :-
+    ctx_dom(Ctx, Dom),
+    catch(Dom:actor(A, Ag), _, fail), !,
+    Ag == none.
 
 is_exog(Ctx, A) :-
     ctx_dom(Ctx, Dom),

@@ -20,6 +20,8 @@ exog_action(passReceived(_)).
 prim_action(move(_)). prim_action(kick(_)).
 prim_action(pass(_, _)). prim_action(receive(_)). prim_action(shoot(_)).
 prim_action(searchPartner(_)).
+prim_action(note). poss(note, true). actor(note, none).
+prim_fluent(notes). initial_val(notes, 0). causes_val(note, notes, notes + 1, true).
 poss(move(_), true). poss(kick(_), true).
 poss(pass(P, _), owner = P). poss(receive(_), true). poss(shoot(P), owner = P).
 poss(searchPartner(_), true).
@@ -126,6 +128,12 @@ test(bad_event_is_ignored_with_warning) :-
                 [script([at(1, exog(noSuchAction)), at(2, set(owner, 3))])],
                 result(done, _, Ex)),
     assertion(Ex == [kick(2)]).
+
+test(bookkeeping_action_never_sent) :-
+    dom(D),
+    icp_run_sim(D, [note, kick(2), note], [], result(done, S, Ex)),
+    assertion(Ex == [kick(2)]),
+    icp_context(D, [], Ctx), icp_eval(Ctx, S, notes, N), assertion(N =:= 2).
 
 test(simenv_interface) :-
     env_open([script([at(2, exog(a)), at(2, exog(a)), at(5, set(f, 1)), end_time(8)])], H),
