@@ -152,7 +152,9 @@ int main(int argc, char** argv) {
     row("icp_server, 22 bots, no client, rcg log", median(s0log));
     row("icp_server, 20 bots + 2 external UDP clients (think/done each cycle), no log",
         median(s2));
-    md << "\nReal time is 10 cycles/s (100 ms per cycle). With clients, every cycle costs a "
+    md << "\nThe first two rows do the same work (the server adds only an empty poll per "
+          "cycle); their difference is the noise of a shared machine. Real time is 10 cycles/s "
+          "(100 ms per cycle). With clients, every cycle costs a "
           "round trip per client through the loopback: sense_body, fullstate and (think) out, "
           "the commands and (done) back.\n\nReproduce: `build/sim/icp_sim_bench --out "
           "docs/bench/sim.md`.\n";
