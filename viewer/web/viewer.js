@@ -511,12 +511,14 @@
 
   function clip(s, n) { return s.length > n ? s.slice(0, n - 1) + '\u2026' : s; }
 
+  // a panel row; long values are cut (the whole text is the row's tooltip)
   function row(k, v, cls) {
     var d = document.createElement('div');
     d.className = 'row' + (cls ? ' ' + cls : '');
     var ks = document.createElement('span'); ks.className = 'k'; ks.textContent = k + ' ';
     d.appendChild(ks);
-    d.appendChild(document.createTextNode(v));
+    d.appendChild(document.createTextNode(clip(v, 300)));
+    if (v.length > 300) d.title = v;
     return d;
   }
 
@@ -558,7 +560,7 @@
         var li = document.createElement('li');
         if (s.time === t) li.className = 'now';
         var ts = document.createElement('span'); ts.className = 't'; ts.textContent = s.time;
-        li.appendChild(ts); li.appendChild(document.createTextNode(s.action));
+        li.appendChild(ts); li.appendChild(document.createTextNode(clip(s.action, 200)));
         if (!s.own) {
           li.classList.add('other');
           li.title = 'planned for ' + (s.actor || 'a teammate') + ', not executed by this agent';
