@@ -23,12 +23,15 @@
     icp_replay snapshot OUT.html --cycle N -o OUT.png [--width W] [--height H]
                         [--full] [--hide AGENTS]
     icp_replay state OUT.html [--cycle N] [--keys K1,K2] [--hide AGENTS]
+    icp_replay dir RUN_DIR [-o OUT.html]
 
 The first form writes the replay page and prints one line:
 `replay: OUT.html (N frames, cycles A-B, K agents, S lines skipped)`.
 `snapshot` writes a PNG of the page at a cycle (the field only, unless
 `--full`) and prints its size and number of colours; `state` prints the
-page's state at a cycle as JSON (what the browser tests read).
+page's state at a cycle as JSON (what the browser tests read).  `dir`
+replays a scenario run's directory: its one `.rcg` with every `.jsonl`
+trace in it, to `RUN_DIR/replay.html` unless `-o` says otherwise.
 Exit status 0 on success, 1 on bad input (with a message), 2 on usage
 errors.
 */
@@ -64,6 +67,8 @@ run(Argv) :-
     ->  snapshot_cmd(Rest)
     ;   Argv = [state|Rest]
     ->  state_cmd(Rest)
+    ;   Argv = [dir|Rest]
+    ->  dir_cmd(Rest)
     ;   generate_cmd(Argv)
     ).
 
@@ -100,7 +105,8 @@ help :-
     format("usage:~n"),
     format("  icp_replay LOG.rcg [--trace FILE.jsonl]... -o OUT.html~n"),
     format("  icp_replay snapshot OUT.html --cycle N -o OUT.png [--width W --height H] [--full] [--zoom Z [--center X,Y]]~n"),
-    format("  icp_replay state OUT.html [--cycle N] [--keys K1,K2]~n~n"),
+    format("  icp_replay state OUT.html [--cycle N] [--keys K1,K2]~n"),
+    format("  icp_replay dir RUN_DIR [-o OUT.html]   (the run's .rcg and all its .jsonl traces; default RUN_DIR/replay.html)~n~n"),
     format("writing a replay:~n~w~n", [GH]),
     format("snapshot and state:~n~w~n", [VH]),
     format("The page: space play/pause, arrows step, shift+arrows 10, +/- speed, 1-9 toggle an agent's overlay, ? help.~n"),
@@ -126,6 +132,36 @@ generate_cmd(Argv) :-
     option(title(Title), Opts),
     (   Title == '' -> TOpts = [] ; TOpts = [title(Title)] ),
     replay_generate(Rcg, Traces, [out(Out)|TOpts]).
+
+dir_cmd(Argv) :-
+    generate_spec(Spec),
+    parse(Spec, Argv, Opts, Pos),
+    (   Pos = [Dir]
+    ->  true
+    ;   throw(usage('one run directory expected'))
+    ),
+    (   exists_directory(Dir)
+    ->  true
+    ;   existence_error(directory, Dir)
+    ),
+    directory_files(Dir, Names0),
+    msort(Names0, Names),
+    include([N]>>file_name_extension(_, rcg, N), Names, Rcgs),
+    include([N]>>file_name_extension(_, jsonl, N), Names, Traces0),
+    (   Rcgs = [Rcg0]
+    ->  true
+    ;   Rcgs == []
+    ->  existence_error(game_log, Dir)
+    ;   domain_error(one_game_log, Rcgs)
+    ),
+    directory_file_path(Dir, Rcg0, Rcg),
+    maplist(directory_file_path(Dir), Traces0, Traces),
+    option(out(Out0), Opts),
+    (   Out0 == ''
+    ->  directory_file_path(Dir, 'replay.html', Out)
+    ;   Out = Out0
+    ),
+    replay_generate(Rcg, Traces, [out(Out)]).
 
 % --trace F / --trace=F / -t F may repeat: collect them before optparse.
 take_traces([], [], []).

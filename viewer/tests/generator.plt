@@ -97,6 +97,17 @@ cli_generate(Dir, Rcg, [T2, T3]) :-
     embedded_data(Html, Data),
     dict_pairs(Data.traces, _, TP), length(TP, 2).
 
+run_directory_check(Dir, _, _) :-
+    run([dir, Dir], S, Out, _),
+    assertion(S == exit(0)),
+    directory_file_path(Dir, 'replay.html', Html),
+    assertion(exists_file(Html)),
+    assertion(sub_string(Out, _, _, _, "2 agents")),
+    read_file_to_string(Html, Text, []),
+    embedded_data(Text, Data),
+    dict_pairs(Data.traces, _, TP), pairs_keys(TP, Agents),
+    assertion(Agents == [p2, p3]).
+
 kind_time(E, K-T) :-
     get_dict(kind, E, K),
     get_dict(time, E, T).
@@ -198,6 +209,17 @@ test(through_a_symlink) :-
         process_wait(Pid, S),
         assertion(S == exit(0)),
         assertion(exists_file(Out)) )).
+
+test(run_directory) :-
+    with_fixture(run_directory_check).
+
+test(run_directory_without_a_log) :-
+    tmp_file(empty_run, Dir),
+    make_directory(Dir),
+    run([dir, Dir], S, _, Err),
+    delete_directory_and_contents(Dir),
+    assertion(S == exit(1)),
+    assertion(sub_string(Err, _, _, _, "game_log")).
 
 test(no_output_is_a_usage_error) :-
     with_fixture([_, Rcg, _]>>(
