@@ -8,6 +8,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(zlib)).
 :- use_module(sexp).
 
 /** <module> Reading rcssserver's text game logs (rcg versions 4, 5 and 6)
@@ -32,6 +33,8 @@ logs of other writers leave them out and rely on the `playmode` and
 `team` lines; a doubly wrapped `((pm N))` is accepted too.)  STATE is a
 bit set written in hex (`0x1` standing, `0x2` kicking, `0x8` goalie;
 `0` a disabled player).  Angles are degrees, positions metres, y down.
+
+A log compressed with gzip (`.rcg.gz`) is read as well.
 
 The reader is tolerant: a line it does not understand is skipped and
 counted (with the first few line numbers and reasons kept), so a log cut
@@ -75,17 +78,32 @@ rcg_read_file(File, Game) :-
     must_be(ground, File),
     binary_header_check(File),
     setup_call_cleanup(
-        open(File, read, In, [encoding(utf8)]),
+        open_log(File, [encoding(utf8)], In),
         catch(rcg_read_stream(In, Game),
               error(domain_error(rcg_header, H), _),
               throw(error(domain_error(rcg_header, H), context(rcg_read_file/2, File)))),
         close(In)).
 
+% open_log(+File, +Options, -Stream): a gzip-compressed log (rcssserver
+% writes them with --server::game_log_compression) is read through zlib.
+open_log(File, Options, In) :-
+    (   gzipped(File)
+    ->  gzopen(File, read, In, Options)
+    ;   open(File, read, In, Options)
+    ).
+
+gzipped(File) :-
+    setup_call_cleanup(
+        open(File, read, In, [type(binary)]),
+        ( get_byte(In, B1), get_byte(In, B2) ),
+        close(In)),
+    B1 == 0x1f, B2 == 0x8b.
+
 % A binary log (versions 1-3) starts with "ULG" and a byte 1..3: say so
 % before reading it as text.
 binary_header_check(File) :-
     setup_call_cleanup(
-        open(File, read, In, [type(binary)]),
+        open_log(File, [type(binary)], In),
         ( length(Bytes, 4), maplist(get_byte(In), Bytes) ),
         close(In)),
     (   Bytes = [0'U, 0'L, 0'G, V], V >= 1, V =< 3

@@ -77,7 +77,11 @@ generate_spec([ [opt(out), type(atom), default(''), shortflags([o]), longflags([
                 [opt(trace), type(atom), default(''), shortflags([t]), longflags([trace]),
                  help('an agent trace (JSON lines); may be given several times')],
                 [opt(title), type(atom), default(''), longflags([title]),
-                 help('the page title (default: the team names)')] ]).
+                 help('the page title (default: the team names)')],
+                [opt(from), type(integer), default(-1), longflags([from]),
+                 help('keep only the cycles from this one on')],
+                [opt(to), type(integer), default(-1), longflags([to]),
+                 help('keep only the cycles up to this one')] ]).
 
 view_spec([ [opt(out), type(atom), default(''), shortflags([o]), longflags([output]),
              help('snapshot: the PNG file to write')],
@@ -131,7 +135,16 @@ generate_cmd(Argv) :-
     ),
     option(title(Title), Opts),
     (   Title == '' -> TOpts = [] ; TOpts = [title(Title)] ),
-    replay_generate(Rcg, Traces, [out(Out)|TOpts]).
+    window_options(Opts, WOpts),
+    append(TOpts, WOpts, GOpts),
+    replay_generate(Rcg, Traces, [out(Out)|GOpts]).
+
+window_options(Opts, WOpts) :-
+    findall(W,
+            (   option(from(F), Opts), F >= 0, W = from(F)
+            ;   option(to(T), Opts), T >= 0, W = to(T)
+            ),
+            WOpts).
 
 dir_cmd(Argv) :-
     generate_spec(Spec),
@@ -161,7 +174,8 @@ dir_cmd(Argv) :-
     ->  directory_file_path(Dir, 'replay.html', Out)
     ;   Out = Out0
     ),
-    replay_generate(Rcg, Traces, [out(Out)]).
+    window_options(Opts, WOpts),
+    replay_generate(Rcg, Traces, [out(Out)|WOpts]).
 
 % --trace F / --trace=F / -t F may repeat: collect them before optparse.
 take_traces([], [], []).
@@ -184,11 +198,14 @@ parse(Spec, Argv, Opts, Pos) :-
 %
 %   Writes the replay page of RcgFile with the traces TraceFiles to
 %   option out(File); prints a one-line summary.  Options: out(File),
-%   title(Text), quiet(true) (no summary).
+%   title(Text), quiet(true) (no summary), from(Cycle) and to(Cycle)
+%   (keep only the frames of those cycles; the traces are kept whole, so
+%   a plan made before the window is still shown in it).
 
 replay_generate(Rcg, TraceFiles, Options) :-
     option(out(Out), Options),
-    rcg_read_file(Rcg, Game),
+    rcg_read_file(Rcg, Game0),
+    window(Game0, Options, Game),
     maplist(trace_read_file, TraceFiles, Traces),
     trace_merge(Traces, ByAgent),
     foldl(trace_counts, Traces, 0-0, TStats),
@@ -200,6 +217,17 @@ replay_generate(Rcg, TraceFiles, Options) :-
     ->  true
     ;   summary(Out, Game, ByAgent, TStats)
     ).
+
+window(Game0, Options, Game) :-
+    option(from(From), Options, -inf),
+    option(to(To), Options, inf),
+    include(in_window(From, To), Game0.frames, Frames),
+    Game = Game0.put(frames, Frames).
+
+in_window(From, To, Frame) :-
+    T = Frame.t,
+    T >= From,
+    T =< To.
 
 trace_counts(T, S0-U0, S-U) :-
     S is S0 + T.skipped,

@@ -97,6 +97,17 @@ cli_generate(Dir, Rcg, [T2, T3]) :-
     embedded_data(Html, Data),
     dict_pairs(Data.traces, _, TP), length(TP, 2).
 
+window_check(Dir, Rcg, Traces) :-
+    directory_file_path(Dir, 'w.html', Out),
+    replay_generate(Rcg, Traces, [out(Out), quiet(true), from(10), to(20)]),
+    read_file_to_string(Out, Html, []),
+    embedded_data(Html, Data),
+    maplist([F, T]>>get_dict(t, F, T), Data.frames, Ts),
+    numlist(10, 20, Expected),
+    assertion(Ts == Expected),
+    length(Data.traces.p2, NE),
+    assertion(NE == 10).                  % the trace is kept whole
+
 run_directory_check(Dir, _, _) :-
     run([dir, Dir], S, Out, _),
     assertion(S == exit(0)),
@@ -209,6 +220,9 @@ test(through_a_symlink) :-
         process_wait(Pid, S),
         assertion(S == exit(0)),
         assertion(exists_file(Out)) )).
+
+test(cycle_window) :-
+    with_fixture(window_check).
 
 test(run_directory) :-
     with_fixture(run_directory_check).

@@ -7,6 +7,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(zlib)).
+:- use_module(library(readutil)).
 
 fixture_game(Options, Game) :-
     tmp_file(fixture, Base),
@@ -156,6 +158,24 @@ test(show_without_ball_is_skipped) :-
     assertion(G.frames == []),
     G.stats.skipped_examples = [skip(2, Why)],
     assertion(Why == show_without_ball).
+
+test(gzip_compressed_log) :-
+    tmp_file(fixture, Base),
+    atom_concat(Base, '.rcg', Plain),
+    atom_concat(Plain, '.gz', Gz),
+    fixture_write_rcg(Plain, []),
+    read_file_to_codes(Plain, Codes, [type(binary)]),
+    setup_call_cleanup(gzopen(Gz, write, Out, [type(binary)]),
+                       maplist(put_byte(Out), Codes),
+                       close(Out)),
+    rcg_read_file(Gz, G),
+    delete_file(Plain), delete_file(Gz),
+    length(G.frames, N),
+    assertion(N == 41),
+    frame_at(G, 20, F),
+    fixture_ball(20, BX, _),
+    F.ball = [X|_],
+    assertion(abs(X - BX) < 1e-4).
 
 test(not_a_text_log, error(domain_error(rcg_header, _))) :-
     rcg_parse_string("(show 1 ((b) 0 0 0 0))\n", _).
