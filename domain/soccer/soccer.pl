@@ -111,6 +111,8 @@ causes_val(passReceived(P), kickable(P), true, true).
 prim_fluent(closestOppToPass(P)) :- teammate(P).
 prim_fluent(closestOppToShot).
 initial_val(closestOppToShot, nil).
+prim_fluent(oppGoalie).
+initial_val(oppGoalie, nil).
 
 %  (10)-(12) The direct pass: possible for the ball holder to a teammate it
 %  sees. The ball starts to roll towards the recipient (the server's
@@ -147,16 +149,20 @@ causes_val(goalShot(P), kickable(P), false, true).
 causes_val(goalShot(P), ballOwner(P), false, true).
 causes_val(goalShot(P), lastKicker, P, true).
 causes_val(goalShot(_), closestOppToShot, O, prolog(closest_opp_to_shot(O))).
+causes_val(goalShot(_), oppGoalie, G, prolog(goalie(G))).
 ends_when(goalShot(P), ball_left(P)).
 
 prim_action(moveToPos(_P, _Pos)).
 poss(moveToPos(_, _), true).
-causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, 1, now), true).
+causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
+           prolog(run_delay(P, Pos, D))).
 ends_when(moveToPos(P, Pos),
           or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), ball_lost])).
 
 prim_action(receivePass(_P)).
 poss(receivePass(_), true).
+causes_val(receivePass(P), playerPos(P), run(playerPos(P), Pos, 1, now),
+           and(neg(lastKicker = P), prolog(own_intercept_point(P, Pos)))).
 ends_when(receivePass(P), or(ball_near_player(P), ball_far(P))).
 
 prim_action(intercept(_P)).
@@ -167,6 +173,10 @@ ends_when(intercept(P), or([kickable(P), dist(ballPos, playerPos(P)) =< 1.0, bal
 
 prim_action(holdBall(_P)).
 poss(holdBall(P), isBallKickable(P)).
+%  holdBall(P, Cycles): keep the ball at the feet (until the next ability).
+prim_action(holdBall(_P, _Cycles)).
+poss(holdBall(P, _), isBallKickable(P)).
+causes_val(holdBall(_, _), ballPos, constant(ballPos), true).
 
 %  look_for_free_space(Own, Partner) sets freePos: a free point behind the
 %  opponent closest to Own, where Own can receive the pass back.
@@ -174,8 +184,8 @@ prim_fluent(freePos).
 initial_val(freePos, nil).
 prim_action(look_for_free_space(_Own, _Partner)).
 poss(look_for_free_space(_, _), true).
-causes_val(look_for_free_space(Own, _), freePos, Pos,
-           prolog(free_position(Own, Pos))).
+causes_val(look_for_free_space(Own, Partner), freePos, Pos,
+           prolog(free_position(Own, Partner, Pos))).
 
 %  Bookkeeping of Figures 4 and 6.
 prim_fluent(trySucceeded).
@@ -215,6 +225,16 @@ exog_action(oppIntercept(_Opp, _Model)).
 poss(oppIntercept(_, _), true).
 causes_val(oppIntercept(O, M), playerPos(O), run(playerPos(O), Pos, D, now),
            prolog(opp_intercept_run(O, M, Pos, D))).
+
+exog_action(oppGuard(_Goalie)).
+poss(oppGuard(_), true).
+causes_val(oppGuard(G), playerPos(G), run(playerPos(G), Pos, 1, now),
+           prolog(goalie_guard_run(Pos))).
+
+exog_action(oppPress(_Opp)).
+poss(oppPress(_), true).
+causes_val(oppPress(O), playerPos(O), run(playerPos(O), Pos, 1, now),
+           prolog(press_run(Pos))).
 
 exog_action(interceptBall(_Opp)).
 poss(interceptBall(_), true).
@@ -257,6 +277,10 @@ def(ball_lost, kickable(opp(_))).
 def(reach(1), 1.085).
 def(reach(2), 0.8).
 def(opp_reaches_ball(O, M), dist(ballPos, playerPos(O)) =< reach(M)).
+def(goalie_reaches_ball(G), dist(ballPos, playerPos(G)) =< 1.14).
+
+%  Figure 8(c): the ball holder is near the free position.
+def(near_free_position(P), dist(playerPos(P), freePos) =< 4.0).
 
 %  The shot: the ball crosses the goal line between the posts.
 def(goal_reached, and(x_of(ballPos) >= 52.5, abs(y_of(ballPos)) =< 7.0)).
@@ -322,10 +346,12 @@ proc(try_double_pass(Own, TargetPlayer),
        pconc([ pconc(receivePass(TargetPlayer),
                      intercept_direct_pass(closestOppToPass(TargetPlayer), TargetPlayer)),
                if(isBallKickable(TargetPlayer),
-                  [ kickTo(TargetPlayer, freePos, 0.8),
-                    intercept_direct_pass(closestOppToPass(Own), Own) ]) ],
-             [ moveToPos(Own, freePos),
-               receivePass(Own) ]) ]).
+                  [ holdBall(TargetPlayer, 100),
+                    waitFor(or(near_free_position(Own), ball_lost)),
+                    kickTo(TargetPlayer, freePos, 0.8),
+                    pconc(receivePass(Own),
+                          intercept_direct_pass(closestOppToPass(Own), Own)) ]) ],
+             moveToPos(Own, freePos)) ]).
 
 %  Figure 6: executing the double pass. Each agent performs only its own
 %  actions and waits (ends_when) for the world to show its teammate's. The
@@ -335,9 +361,11 @@ proc(execute_double_pass(Own, _TargetPlayer),
      [ look_for_free_space(Own, passPartner),
        directPass(Own, passPartner, pass_NORMAL),
        pconc([ receivePass(passPartner),
-               kickTo(passPartner, freePos, 0.8) ],
+               holdBall(passPartner, 100),
+               waitFor(or(near_free_position(Own), ball_lost)),
+               kickTo(passPartner, freePos, 0.8),
+               receivePass(Own) ],
              moveToPos(Own, freePos)),
-       receivePass(Own),
        setPassFinished,
        setTrySucceeded(true) ]).
 
@@ -379,8 +407,18 @@ proc(try_goal_shot(Own),
 
 proc(project_goal_shot(Own),
      [ goalShot(Own),
-       pconc(intercept_direct_pass1(closestOppToShot, Own),
-             waitFor(or(goal_reached, ball_lost))) ]).
+       pconc([ goalie_guards(oppGoalie),
+               intercept_direct_pass1(closestOppToShot, Own),
+               waitFor(or(goal_reached, ball_lost)) ]) ]).
+
+%  The goalie guards its goal: it moves to the point in front of the goal
+%  on the line to the ball and catches what comes within reach.
+proc(goalie_guards(Goalie),
+     if(neg(Goalie = nil),
+        [ oppGuard(Goalie),
+          waitFor(or([goalie_reaches_ball(Goalie), goal_reached, ball_lost])),
+          if(and(goalie_reaches_ball(Goalie), neg(goal_reached)),
+             interceptBall(Goalie)) ])).
 
 %  The opponent models (Figure 7): the opponent runs to where it can first
 %  reach the ball, and takes it if it gets there before the receiver.
@@ -398,9 +436,11 @@ proc(opponent_intercepts(Opp, TargetPlayer, Model),
         [ oppIntercept(Opp, Model),
           waitFor(or([ opp_reaches_ball(Opp, Model),
                        ball_near_player(TargetPlayer),
-                       goal_reached ])),
+                       goal_reached,
+                       ball_lost ])),
           if(and(opp_reaches_ball(Opp, Model), neg(ball_near_player(TargetPlayer))),
-             interceptBall(Opp)) ])).
+             interceptBall(Opp),
+             if(ball_near_player(TargetPlayer), oppPress(Opp))) ])).
 
 % ===========================================================================
 % Prolog helpers of the escapes (val/2, ll/2 and now/1 read the state)
@@ -449,7 +489,7 @@ ball_holder(P) :-
 
 pass_kick(Y, Mode, V, Delay) :-
     val(ballPos, B),
-    known_pos(Y, To),
+    rest_pos(Y, To),
     pass_end_speed(Mode, End),
     pass_velocity(B, To, End, V),
     soccer_param(kick_delay, Delay).
@@ -461,11 +501,7 @@ kick_to(Pos, End, V, Delay) :-
 
 goal_shot_kick(V, Delay) :-
     val(ballPos, B),
-    (   closest_opp_to_point([52.5, 0.0], Goalie), known_pos(Goalie, [_, GY])
-    ->  true
-    ;   GY = 0.0
-    ),
-    goal_target(GY, Target),
+    shot_target(Target),
     soccer_param(shot_speed, S),
     vec_sub(Target, B, D),
     vec_unit(D, U),
@@ -496,23 +532,77 @@ known_dest(P, Pos) :-
     ;   Pos = Pos0
     ).
 
+%   The field opponent (not the goalie) closest to the shot's way.
 closest_opp_to_shot(Opp) :-
     val(ballPos, From),
-    (   closest_opp_to_point([52.5, 0.0], Goalie), known_pos(Goalie, [_, GY])
-    ->  true
-    ;   GY = 0.0
-    ),
-    goal_target(GY, Target),
-    closest_opp_to_segment(From, Target, Opp).
+    shot_target(Target),
+    (   goalie(G) -> true ; G = nil ),
+    findall(D-O, ( opponent(O), O \== G, known_pos(O, OP),
+                   segment_dist(From, Target, OP, D) ), L),
+    (   keysort(L, [_-Opp0|_]) -> Opp = Opp0 ; Opp = nil ).
 
 closest_opp_to_segment(From, To, Opp) :-
     findall(D-O, ( opponent(O), known_pos(O, OP), segment_dist(From, To, OP, D) ), L),
     (   keysort(L, [_-Opp0|_]) -> Opp = Opp0 ; Opp = nil ).
 
-free_position(Own, Pos) :-
+%   The opponents' goalie: the opponent nearest the goal centre, if it is
+%   in its penalty area (the world does not say who the goalie is).
+goalie(G) :-
+    closest_opp_to_point([52.5, 0.0], G0),
+    known_pos(G0, [X, Y]),
+    X >= 36.0, abs(Y) =< 20.16,
+    !,
+    G = G0.
+goalie(nil).
+
+%   The point of the goal the basic agent's goalShot aims at.
+shot_target(Target) :-
+    val(ballPos, B),
+    (   goalie(G) -> true ; G = nil ),
+    findall(P-Gl, ( opponent(O), known_pos(O, P),
+                    ( O == G -> Gl = true ; Gl = false ) ), Opps),
+    goal_target(B, Opps, Target).
+
+press_run(Pos) :-
+    val(ballPos, B),
+    press_point(B, Pos).
+
+goalie_guard_run(Pos) :-
+    val(ballPos, B),
+    shot_target(T),
+    goalie_guard_point(B, T, Pos).
+
+%   The cycles before P starts to run to Pos: the body acts on a command
+%   the cycle after it is sent, and turns first when Pos is not ahead.
+run_delay(P, Pos, D) :-
+    (   known_pos(P, From), catch(val(playerDir(P), Dir), _, fail), number(Dir)
+    ->  vec_sub(Pos, From, [DX, DY]),
+        A is atan2(DY, DX)*180/pi,
+        Diff is abs(A - Dir),
+        Diff1 is min(Diff, 360 - Diff),
+        ( Diff1 > 10 -> D = 2 ; D = 1 )
+    ;   D = 1
+    ).
+
+%   Where P comes to rest if it does nothing (the basic agent passes there).
+rest_pos(P, Pos) :-
+    (   catch(ll(playerPos(P), decay(P0, V0, _, D)), _, fail)
+    ->  K is 1/(1 - D),
+        vec_scale(K, V0, Off),
+        vec_add(P0, Off, Pos)
+    ;   known_pos(P, Pos)
+    ).
+
+%   free_position(+Own, +Partner, -Pos): look_for_free_space.
+free_position(Own, Partner, Pos) :-
     known_pos(Own, OwnPos),
+    val(ballPos, Ball),
     (   closest_opponent(Own, Opp), known_pos(Opp, OppPos)
-    ->  free_space(OwnPos, OppPos, Pos)
+    ->  (   rest_pos(Partner, PPos),
+            free_space(Ball, OwnPos, PPos, OppPos, Pos0)
+        ->  Pos = Pos0
+        ;   free_space(OwnPos, OppPos, Pos)
+        )
     ;   vec_add(OwnPos, [8.0, 0.0], P0), clamp_to_field(P0, Pos)
     ).
 
@@ -520,7 +610,7 @@ own_intercept_point(P, Pos) :-
     known_pos(P, From),
     ll(ballPos, Ball),
     now(Now),
-    (   ball_model(Ball, Model), intercept_point(1, From, Model, Now, _, Pos0)
+    (   ball_model(Ball, Model), intercept_point(own, From, Model, Now, _, Pos0)
     ->  Pos = Pos0
     ;   val(ballPos, Pos)
     ).
@@ -537,3 +627,15 @@ opp_intercept_run(O, M, Pos, Delay) :-
 
 ball_model(decay(P0, V0, T0, D), decay(P0, V0, T0, D)).
 ball_model(constant(P), decay(P, [0.0, 0.0], 0, 0.94)).
+
+%  Executes the double pass without projecting it first (for experiments:
+%  run_scenario --proc force_double_pass).
+proc(force_double_pass,
+     withCtrl(playmode = play_on,
+        pi(Own, [ ?(ball_holder(Own)),
+                  if(neg(has_ball(Own)), intercept(Own)),
+                  initializePassPartner,
+                  search_next_Passpartner(Own),
+                  print('FORCED DOUBLE PASS.'),
+                  execute_double_pass(Own, passPartner),
+                  while(true, wait(1)) ]))).

@@ -17,11 +17,16 @@
             opponent_model/4,           % ?Model, -Reaction, -Reach, -Speed
             intercept_point/6,          % +Model, +OppPos, +BallModel, +Now, -T, -Pos
             segment_dist/4,             % +A, +B, +P, -Dist
-            goal_target/2,              % +GoalieY, -Target
+            goal_target/3,              % +Ball, +Opponents, -Target
+            goalie_guard_point/3,       % +Ball, +Target, -Point
             free_space/3,               % +OwnPos, +OppPos, -Pos
+            free_space/5,               % +Ball, +Own, +Partner, +Opp, -Pos
+            press_point/2,              % +Ball, -Point
             clamp_to_field/2            % +Pos, -Clamped
           ]).
 :- use_module(library(error)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
 
 /** <module> Low-level models of the soccer server's motion
 
@@ -57,9 +62,14 @@ soccer_param(kickable_distance, 1.085).   % player_size + ball_size + kickable_m
 soccer_param(pitch_half_length, 52.5).
 soccer_param(pitch_half_width, 34.0).
 soccer_param(goal_half_width, 7.01).
-soccer_param(max_kick_speed, 2.2).        % what one good kick gives in practice
-soccer_param(shot_speed, 2.4).            % a goal shot's initial speed
-soccer_param(kick_delay, 0).              % cycles from the decision to the kick
+soccer_param(max_kick_speed, 3.0).        % ball_speed_max: the basic agent kicks up to it
+soccer_param(shot_speed, 2.7).            % a goal shot's initial speed (ball_accel_max)
+soccer_param(catch_reach, 1.14).          % a goalie catches within 0.95 catchable_area_l
+soccer_param(goalie_guard_radius, 2.0).   % the goalie guards 2 m in front of its goal
+soccer_param(kick_delay, 1).              % cycles from the decision to the kick
+soccer_param(return_end_speed, 0.8).      % Figure 5: kickTo(..., freePos, 0.8)
+soccer_param(return_lead, 4.0).           % pass back when Own is this near freePos
+soccer_param(press_distance, 5.0).        % an opponent presses the ball holder at 5 m
 
 %   vector helpers ------------------------------------------------------
 
@@ -147,9 +157,9 @@ pass_velocity(From, To, End, Vel) :-
 %   The speed (m/cycle) at which a pass of this mode arrives: the modes of
 %   the basic agent's directPass.
 
-pass_end_speed(pass_NORMAL, 0.8).
-pass_end_speed(pass_FAST, 1.4).
-pass_end_speed(pass_SLOW, 0.4).
+pass_end_speed(pass_NORMAL, 1.0).
+pass_end_speed(pass_FAST, 1.6).
+pass_end_speed(pass_SLOW, 0.6).
 
 %!  ball_arrival(+BallModel, +Now, +Target, +Radius, -T, -Pos) is semidet.
 %
@@ -217,10 +227,13 @@ run_at(run(P0, Target, Delay, T0), T, Pos) :-
 %   pessimistic one: the opponent reacts at once (one cycle to turn), runs
 %   at full speed to the best interception point and controls the ball
 %   within the kickable distance. `2` is the optimistic one: it reacts
-%   three cycles late, runs at 80 % and must come within 0.8 m.
+%   three cycles late, runs at 80 % and must come within 0.8 m. `own` is
+%   a teammate's receivePass (one cycle to react, stops the ball within
+%   1 m).
 
 opponent_model(1, 1, 1.085, 1.0).
 opponent_model(2, 3, 0.8, 0.8).
+opponent_model(own, 1, 1.0, 1.0).           % a teammate receiving a pass
 
 %!  intercept_point(+Model, +OppPos, +BallModel, +Now, -T, -Pos) is semidet.
 %
@@ -241,16 +254,137 @@ intercept_point(Model, OppPos, Ball, Now, T, Pos) :-
     !,
     _ = Vel.
 
-%!  goal_target(+GoalieY, -Target) is det.
+%!  goal_target(+Ball, +Opponents, -Target) is det.
 %
-%   Where a goal shot aims: one metre inside the post farther from the
-%   goalie (the goalie at GoalieY on the goal line's axis).
+%   Where a goal shot from Ball aims: the point of the goal line (0.6 m
+%   inside the posts, every 0.25 m) that leaves the opponents the least
+%   chance to reach the ball, scored as the basic agent's goalShot does.
+%   Opponents is a list of `Pos-Goalie` pairs (Goalie `true`/`false`).
 
-goal_target(GY, [52.5, Y]) :-
+goal_target(Ball, Opps, Target) :-
     soccer_param(goal_half_width, W),
-    (   GY >= 0 -> Y is -(W - 1.0) ; Y is W - 1.0 ).
+    Half is W - 0.6,
+    N is round(2*Half/0.25),
+    findall(S-T, ( between(0, N, I),
+                   Y is -Half + 0.25*I,
+                   T = [52.5, Y],
+                   shot_score(Ball, T, Opps, S0),
+                   S is -S0 ), Scored),
+    keysort(Scored, [Best-_|_]),
+    findall(A-T, ( member(S1-T, Scored), abs(S1 - Best) =< 1.0e-9,
+                   T = [_, Y1], A is abs(Y1) ), ByAbs),
+    keysort(ByAbs, [_-Target|_]).
+
+shot_score(Ball, T, Opps, Score) :-
+    vec_sub(T, Ball, D),
+    vec_norm(D, Len),
+    vec_unit(D, U),
+    foldl(opp_margin(Ball, U, Len), Opps, 1.0e6, Score).
+
+opp_margin(Ball, U, Len, Pos-Goalie, S0, S) :-
+    vec_sub(Pos, Ball, R),
+    R = [RX,RY], U = [UX,UY],
+    Along is max(0.0, min(Len, RX*UX + RY*UY)),
+    vec_scale(Along, U, A),
+    vec_add(Ball, A, Q),
+    vec_dist(Pos, Q, Off),
+    V is 3.0*0.9,
+    Frac is Along*0.06/V,
+    (   Frac < 1.0 -> Cycles is log(1.0 - Frac)/log(0.94) ; Cycles = 1.0e9 ),
+    (   Goalie == true -> R0 = 2.0 ; soccer_param(kickable_distance, R0) ),
+    Reach is R0 + Cycles,
+    S is min(S0, Off - Reach).
+
+%!  goalie_guard_point(+Ball, +Target, -Point) is det.
+%
+%   Where the goalie moves to stop a shot from Ball at Target: its
+%   line-guarding policy (2 m in front of the goal centre, on the line to
+%   the ball) applied to the ball 3 m before it reaches the goal line.
+
+goalie_guard_point(Ball, Target, Point) :-
+    soccer_param(goalie_guard_radius, R),
+    G = [52.5, 0.0],
+    vec_sub(Target, Ball, Path),
+    vec_unit(Path, U),
+    vec_scale(-3.0, U, Back),
+    vec_add(Target, Back, B3),
+    vec_sub(B3, G, D0),
+    vec_unit(D0, D),
+    vec_scale(R, D, Off),
+    vec_add(G, Off, Point).
 
 %   free space --------------------------------------------------------------
+
+%!  free_space(+Ball, +OwnPos, +PartnerPos, +OppPos, -Pos) is semidet.
+%
+%   look_for_free_space for a double pass: the point behind the opponent
+%   where the ball holder at OwnPos should receive the pass back. The
+%   candidates lie 3 to 13 m beyond the opponent, up to 10 m to either
+%   side; each is judged with the models the projection uses: the first
+%   pass (kicked next cycle, arriving with 1.0 m/cycle) is received where
+%   the partner meets the ball; the opponent, unable to intercept it,
+%   presses the partner (press_point/2); the partner holds the ball until
+%   the ball holder, running to the point from the third cycle on, is
+%   within 4 m of it (Figure 8(c)), then passes it back (0.8 m/cycle at
+%   the point). A candidate is safe when the ball holder can get the ball
+%   at least two cycles before the opponent; the safest (margin capped at
+%   4 cycles), then the one farthest forward, wins. Fails when the first
+%   pass is intercepted or no candidate is safe.
+
+free_space(Ball, Own, Partner, Opp, Pos) :-
+    pass_end_speed(pass_NORMAL, E1),
+    soccer_param(kick_delay, KD),
+    pass_velocity(Ball, Partner, E1, V1),
+    M1 = decay(Ball, V1, KD, 0.94),
+    intercept_point(own, Partner, M1, 0, T1, R1),
+    \+ ( intercept_point(1, Opp, M1, 0, TI, _), TI =< T1 ),
+    press_point(R1, O1),
+    Opp = [OX, _], Own = [_, OwnY],
+    findall(S-C, ( between(0, 5, I), X is OX + 3 + 2*I,
+                   between(-5, 5, J), Y is OwnY + 2*J,
+                   clamp_to_field([X, Y], C),
+                   candidate_score(C, R1, T1, Own, O1, S) ), Scored),
+    Scored \== [],
+    keysort(Scored, [_-Pos|_]).
+
+candidate_score(C, R1, T1, Own, O1, Score) :-
+    soccer_param(return_end_speed, E2),
+    soccer_param(kick_delay, KD),
+    soccer_param(return_lead, Lead),
+    Run = run(Own, C, 3, 0),
+    near_time(Run, C, Lead, T1, TNear),
+    T2 is max(T1 + 2, TNear) + KD,
+    pass_velocity(R1, C, E2, V2),
+    M2 = decay(R1, V2, T2, 0.94),
+    run_at(Run, T2, OwnAt),
+    intercept_point(own, OwnAt, M2, T2, TOwn, _),
+    (   intercept_point(1, O1, M2, T2, TOpp, _) -> true ; TOpp = 1000 ),
+    Margin is min(4, TOpp - TOwn),
+    Margin >= 2,
+    C = [X, _],
+    Score is -(Margin * 100 + X).
+
+%   The first cycle from T0 on at which the runner is within Lead of C.
+near_time(Run, C, Lead, T0, T) :-
+    Tmax is T0 + 60,
+    between(T0, Tmax, T),
+    run_at(Run, T, P),
+    vec_dist(P, C, D),
+    D =< Lead,
+    !.
+
+%!  press_point(+Ball, -Point) is det.
+%
+%   Where an opponent that cannot win the ball waits for the ball holder:
+%   press_distance (5 m) in front of the ball towards the goal it defends
+%   (x = +52.5), as the server's intercepting bot does.
+
+press_point(Ball, Point) :-
+    soccer_param(press_distance, R),
+    vec_sub([52.5, 0.0], Ball, D),
+    vec_unit(D, U),
+    vec_scale(R, U, Off),
+    vec_add(Ball, Off, Point).
 
 %!  free_space(+OwnPos, +OppPos, -Pos) is det.
 %

@@ -90,10 +90,10 @@ test(double_pass_figure8, [true(Prob =:= 1.0)]) :-
 test(direct_pass_figure8, [true(Prob =:= 1.0)]) :-
     proj(figure8, has_ball(3), try_direct_pass(2, 3), Prob, stats(1, 2, _)).
 
-%   An opponent 4 m beside the pass way: the sophisticated model (0.7)
+%   An opponent 2 m beside the pass way: the sophisticated model (0.7)
 %   intercepts, the slow one (0.3) does not.
 test(opponent_models_07_03, [true(abs(Prob - 0.3) < 1.0e-9)]) :-
-    proj(side_opponent(4.0), has_ball(3), try_direct_pass(2, 3), Prob, stats(1, 2, _)).
+    proj(side_opponent(2.0), has_ball(3), try_direct_pass(2, 3), Prob, stats(1, 2, _)).
 
 test(opponent_models_both_intercept, [true(Prob =:= 0.0)]) :-
     proj(side_opponent(0.0), has_ball(3), try_direct_pass(2, 3), Prob, _).
@@ -105,15 +105,21 @@ test(opponent_models_none_intercepts, [true(Prob =:= 1.0)]) :-
 test(double_pass_blocked, [true(Prob =:= 0.0)]) :-
     proj(figure8_blocked, has_ball(2), try_double_pass(2, 3), Prob, _).
 
-test(projected_arrival_times, [nondet]) :-
+%   The first pass reaches Player 3 at cycle 6; it holds the ball until
+%   Player 2 is near the free position and passes back at 18; Player 2 has
+%   it at 27.
+test(projected_arrival_times) :-
     world_updates(figure8, Ups),
     state_of(Ups, Ctx, S),
     once(icp_offline(Ctx, try_double_pass(2, 3), S, run(Steps, SF))),
-    nth1(I1, Steps, act(kickTo(3, _, _))), I0 is I1 - 1,
+    once(nth1(I1, Steps, act(holdBall(3, _)))), I0 is I1 - 2,
     nth1(I0, Steps, time(TFirst)),
+    once(nth1(I2, Steps, act(kickTo(3, _, _)))), I3 is I2 - 1,
+    nth1(I3, Steps, time(TBack)),
     icp_eval(Ctx, SF, now, TEnd),
-    assertion(TFirst =:= 8),
-    assertion(TEnd =:= 16),
+    assertion(TFirst =:= 6),
+    assertion(TBack =:= 18),
+    assertion(TEnd =:= 27),
     icp_eval(Ctx, SF, dist(ballPos, playerPos(2)), D),
     assertion(D =< 1.0).
 
@@ -133,7 +139,7 @@ test(partner_plans_same_double_pass) :-
     online(2, figure8, [], play_soccer, _, Ex2, L2),
     online(3, figure8, [], play_soccer, Status, Ex3, L3),
     assertion(Status == done),
-    assertion(Ex3 = [receivePass(3), kickTo(3, Free, 0.8)]),
+    assertion(Ex3 = [receivePass(3), holdBall(3, 100), kickTo(3, Free, 0.8)]),
     assertion(memberchk(moveToPos(2, Free), Ex2)),
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L2, S2),
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),

@@ -1,0 +1,148 @@
+:- module(soccer_env,
+          [ env_open/2,         % +Options, -Handle
+            env_close/1,        % +Handle
+            env_time/2,         % +Handle, -Now
+            env_execute/3,      % +Handle, +Action, -Result
+            env_wait/3          % +Handle, +Timeout, -Events
+          ]).
+:- use_module(library(option)).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(socket)).
+
+/** <module> The soccer agent's environment: the blackboard, as the domain speaks it
+
+An environment (docs/ENVIRONMENT.md) that wraps another one, by default the
+blackboard environment of agent_cpp/ (`blackboard_env`), and adapts it to
+the soccer domain (`soccer.pl`):
+
+  - the paper's pass modes (`pass_NORMAL`, `pass_SLOW`, `pass_FAST`) are
+    given to the basic agent's directPass by its own names (`normal`,
+    `slow`, `fast`);
+  - the world the body already had when the controller attached (its
+    events of those cycles went to no controller) is reported once, on the
+    first wait: `time(C)`, `exog(changePlaymode(PM))` and the world updates
+    of the latest snapshot;
+  - with the option `gate(Port)`, every time the interpreter blocks (waits
+    with a timeout > 0) the environment tells the cycle gate on that UDP
+    port of loopback that this agent is idle at the current cycle
+    (`idle(Agent, Cycle).`), so that in synchronous mode the server starts
+    the next cycle only when both ICPGolog agents have decided (see
+    cycle_gate.pl).
+
+  - a player that keeps the ball kicks it every cycle: `exog(ballKicked(P))`
+    is passed on only when P is not the last kicker already reported.
+
+The handle is `soccer_env(InnerModule, InnerHandle, Agent, Gate, State)`,
+State a mutable record `st(SnapshotSent, Cycle, LastKicker)` changed with
+nb_setarg/3.
+*/
+
+%!  env_open(+Options, -Handle) is det.
+%
+%   Options: inner(Module) (default `blackboard_env`), gate(Port), agent(A),
+%   and the inner environment's own options, passed on.
+
+env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none))) :-
+    option(inner(Inner), Options, blackboard_env),
+    option(agent(Agent), Options, self),
+    (   option(gate(Port), Options)
+    ->  must_be(positive_integer, Port),
+        udp_socket(S),
+        Gate = gate(S, Port)
+    ;   Gate = none
+    ),
+    Inner:env_open(Options, IH).
+
+%!  env_close(+Handle) is det.
+env_close(soccer_env(Inner, IH, _, Gate, _)) :-
+    (   Gate = gate(S, _) -> catch(tcp_close_socket(S), _, true) ; true ),
+    Inner:env_close(IH).
+
+%!  env_time(+Handle, -Now) is det.
+env_time(soccer_env(Inner, IH, _, _, _), Now) :-
+    Inner:env_time(IH, Now).
+
+%!  env_execute(+Handle, +Action, -Result) is det.
+env_execute(soccer_env(Inner, IH, _, _, _), Action0, Result) :-
+    body_action(Action0, Action),
+    Inner:env_execute(IH, Action, Result).
+
+%!  body_action(+Action, -BodyAction) is det.
+%
+%   The action as the basic agent names its parameters.
+body_action(directPass(O, R, Mode0), directPass(O, R, Mode)) :-
+    pass_mode(Mode0, Mode), !.
+body_action(A, A).
+
+pass_mode(pass_NORMAL, normal).
+pass_mode(pass_SLOW, slow).
+pass_mode(pass_FAST, fast).
+
+%!  env_wait(+Handle, +Timeout, -Events) is det.
+env_wait(H, Timeout, Events) :-
+    H = soccer_env(Inner, IH, Agent, Gate, St),
+    (   Timeout > 0
+    ->  St = st(_, Cycle),
+        report_idle(Gate, Agent, Cycle)
+    ;   true
+    ),
+    Inner:env_wait(IH, Timeout, Events0),
+    initial_mode(H, Events0, Events1),
+    new_kicks(Events1, St, Events),
+    note_cycle(Events, St).
+
+report_idle(none, _, _) :- !.
+report_idle(gate(S, Port), Agent, Cycle) :-
+    format(string(Msg), "~q.~n", [idle(Agent, Cycle)]),
+    catch(udp_send(S, Msg, ip(127,0,0,1):Port, []), E,
+          print_message(warning, E)).
+
+%   A player dribbling or holding the ball kicks it every cycle; only a new
+%   kicker is news for the domain (lastKicker).
+new_kicks([], _, []).
+new_kicks([E|Es], St, Out) :-
+    (   E = exog(ballKicked(P))
+    ->  (   arg(3, St, P)
+        ->  Out = Out1
+        ;   nb_setarg(3, St, P),
+            Out = [E|Out1]
+        )
+    ;   Out = [E|Out1]
+    ),
+    new_kicks(Es, St, Out1).
+
+note_cycle(Events, St) :-
+    (   last_time(Events, C) -> nb_setarg(2, St, C) ; true ).
+
+last_time(Events, C) :-
+    reverse(Events, Rev),
+    memberchk(time(C), Rev).
+
+%   Until the first world update: the world the body already has. The
+%   body's events from before this controller attached (the first cycles,
+%   the first play mode) were meant for no controller; the snapshot gives
+%   the same updates.
+initial_mode(soccer_env(Inner, IH, _, _, St), Events0, Events) :-
+    (   arg(1, St, false)
+    ->  (   snapshot_events(Inner, IH, Snap)
+        ->  nb_setarg(1, St, true),
+            append(Snap, Events0, Events)
+        ;   memberchk(time(_), Events0)
+        ->  nb_setarg(1, St, true),
+            Events = Events0
+        ;   Events = Events0
+        )
+    ;   Events = Events0
+    ).
+
+snapshot_events(blackboard_env, bb_env(BB, _), [time(C)|Events]) :- !,
+    catch(blackboard:bb_world(BB, W), _, fail),
+    C = W.cycle,
+    C >= 0,
+    (   get_dict(playmode, W, PM), PM \== unknown
+    ->  Events = [exog(changePlaymode(PM))|Ups]
+    ;   Events = Ups
+    ),
+    blackboard_env:world_updates(W, Ups, []).
+snapshot_events(_, _, _) :- fail.
