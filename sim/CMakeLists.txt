@@ -17,6 +17,7 @@ add_library(icp_sim
   src/bot.cpp
   src/game.cpp
   src/messages.cpp
+  src/see_message.cpp
   src/game_log.cpp
   src/udp_socket.cpp
   src/server.cpp
@@ -40,6 +41,7 @@ add_executable(icp_sim_tests
   tests/protocol_test.cpp
   tests/scenario_test.cpp
   tests/udp_sync_test.cpp
+  tests/see_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

@@ -33,9 +33,13 @@ int main(int argc, char** argv) {
                  "clients to wait for before cycle 0 (default: every external slot)");
   app.add_option("--connect-timeout", opt.connect_timeout_ms,
                  "milliseconds to wait for them (then outcome missing_clients)");
+  std::string see = "off";
+  app.add_option("--see", see, "also send (see ...) messages every cycle")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--quiet", opt.quiet, "no diagnostics on stderr, no outcome line");
   CLI11_PARSE(app, argc, argv);
   opt.player_port = static_cast<std::uint16_t>(port);
+  opt.see = see == "on";
   opt.trainer_port = static_cast<std::uint16_t>(trainer_port);
 
   try {

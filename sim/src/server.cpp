@@ -31,7 +31,8 @@ Server::Server(const ServerOptions& options, const ServerParams& params, Scenari
       params_(params),
       game_(params, std::move(scenario), options.seed),
       player_socket_(options.host, options.player_port),
-      trainer_socket_(options.host, options.trainer_port) {
+      trainer_socket_(options.host, options.trainer_port),
+      see_rng_(options.seed * 2654435761u + 1u) {
   if (!options_.log_dir.empty()) {
     std::filesystem::create_directories(options_.log_dir);
     const std::string base = options_.log_name.empty()
@@ -235,6 +236,10 @@ void Server::send_cycle_messages() {
                         format_hear_player(t, dir, sp.side == me.side, sp.unum, s.message));
     }
     c->socket.send_to(c->peer, format_sense_body(t, me));
+    // Wide view: every second cycle, as its visual interval is twice as long.
+    if (options_.see && (me.view_width != 2 || t % 2 == 0)) {
+      c->socket.send_to(c->peer, format_see(game_, c->player, VisualParams{}, see_rng_));
+    }
     c->socket.send_to(c->peer, format_fullstate(game_, c->player));
     if (options_.sync && !game_.outcome()) c->socket.send_to(c->peer, format_think());
     c->done = false;

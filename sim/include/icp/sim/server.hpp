@@ -9,6 +9,7 @@
 
 #include "icp/sim/game.hpp"
 #include "icp/sim/game_log.hpp"
+#include "icp/sim/see_message.hpp"
 #include "icp/sim/udp_socket.hpp"
 
 /// The soccer server process: a Game driven over UDP with rcssserver's
@@ -28,6 +29,7 @@ struct ServerOptions {
   std::string log_dir;            ///< empty: no log and no outcome file
   std::string log_name;           ///< base name of the .rcg/.json; default SCENARIO-SEED
   bool quiet = false;
+  bool see = false;               ///< also send (see ...) messages (partial observability)
   int wait_clients = -1;          ///< clients to wait for before cycle 0; -1: all external slots
   int connect_timeout_ms = 30000; ///< then the run ends with outcome "missing_clients"
 };
@@ -84,6 +86,7 @@ class Server {
   std::optional<Trainer> trainer_;
   std::unique_ptr<GameLog> log_;
   std::string outcome_path_;
+  Rng see_rng_;  ///< the visual sensor's own noise, apart from the physics
   long errors_ = 0;
   std::uint64_t cycles_ = 0;
   bool finished_ = false;
