@@ -31,8 +31,11 @@ comparisons are classified by the models of the fluents they read:
   `search_step` time units to bracket the first change from false to true,
   which is then narrowed by bisection to 1e-10.
 
-Polynomial events and cycle boundaries combine; a comparison that mixes
-kinds falls back to the numeric search. The returned time is one at which
+Polynomial events and cycle boundaries combine: between two boundaries
+the stepwise models are constant, so a comparison mixing them with linear
+models (a decaying ball against a linearly moving opponent) is solved
+exactly per segment. Only comparisons involving other user models fall
+back to the numeric search. The returned time is one at which
 the condition was verified to hold.
 */
 
@@ -64,18 +67,20 @@ earliest_any(Ctx, Conds, S, T, C) :-
 % ---------------------------------------------------------------------------
 % analysis: info(PolyEvents, StepModels, Numeric)
 
-analyse(Ctx, S, Now, C, info(Events, Steps, Numeric)) :-
+analyse(Ctx, S, Now, C, info(Events, Steps, Mixed, Numeric)) :-
     ctx_opt(Ctx, horizon, H),
     catch(( findall(Ev, cond_event(Ctx, S, Now, H, C, Ev), Evs),
-            partition_events(Evs, Roots, Steps0, Num) ),
-          icp_numeric, ( Roots = [], Steps0 = [], Num = true )),
+            partition_events(Evs, Roots, Steps0, Mixed0, Num) ),
+          icp_numeric, ( Roots = [], Steps0 = [], Mixed0 = [], Num = true )),
     sort(Roots, Events),
     sort(Steps0, Steps),
+    list_to_set(Mixed0, Mixed),
     Numeric = Num.
 
-partition_events(Evs, Roots, Steps, Num) :-
+partition_events(Evs, Roots, Steps, Mixed, Num) :-
     findall(R, member(root(R), Evs), Roots),
     findall(M, member(steps(M), Evs), Steps),
+    findall(L-R, member(mixed(L, R), Evs), Mixed),
     (   memberchk(numeric, Evs) -> Num = true ; Num = false ).
 
 %   cond_event(+Ctx, +S, +Now, +H, +C, -Event) is nondet:
@@ -136,11 +141,19 @@ comparison_event(Ctx, S, Now, H, _Op, L, R, E) :-
     deps(Ctx, S, L-R, Deps),
     (   Deps == []
     ->  fail
-    ;   catch(( texpr(Ctx, S, Now, L, TL), texpr(Ctx, S, Now, R, TR) ), icp_no_poly, fail)
+    ;   catch(( texpr(Ctx, S, Now, strict, L, TL), texpr(Ctx, S, Now, strict, R, TR) ),
+              icp_no_poly, fail)
     ->  cmp_roots(TL, TR, H, Roots),
         member(X, Roots), E = root(X)
     ;   forall(member(D, Deps), D = steps(_))
     ->  member(steps(M), Deps), E = steps(M)
+    ;   \+ memberchk(numeric, Deps),
+        catch(( texpr(Ctx, S, Now, frozen, L, TL), texpr(Ctx, S, Now, frozen, R, TR),
+                cmp_roots(TL, TR, H, _) ),
+              icp_no_poly, fail)
+    ->  (   E = mixed(L, R)
+        ;   member(steps(M), Deps), E = steps(M)
+        )
     ;   E = numeric
     ).
 
@@ -192,13 +205,13 @@ model_dep(numeric, _, numeric).
 % ---------------------------------------------------------------------------
 % polynomial translation: p(Coeffs) in tau = t - Now, v(PX, PY), sq(P), k(V)
 
-texpr(_, _, _, E, _) :- var(E), !, throw(icp_no_poly).
-texpr(_, _, _, E, p([E])) :- number(E), !.
-texpr(_, _, Now, now, p([Now, 1])) :- !.
-texpr(Ctx, S, Now, [A, B], v(PA, PB)) :- !,
-    texpr(Ctx, S, Now, A, TA), scalar(TA, PA),
-    texpr(Ctx, S, Now, B, TB), scalar(TB, PB).
-texpr(Ctx, S, Now, E, T) :-
+texpr(_, _, _, _, E, _) :- var(E), !, throw(icp_no_poly).
+texpr(_, _, _, _, E, p([E])) :- number(E), !.
+texpr(_, _, Now, _, now, p([Now, 1])) :- !.
+texpr(Ctx, S, Now, Frz, [A, B], v(PA, PB)) :- !,
+    texpr(Ctx, S, Now, Frz, A, TA), scalar(TA, PA),
+    texpr(Ctx, S, Now, Frz, B, TB), scalar(TB, PB).
+texpr(Ctx, S, Now, Frz, E, T) :-
     callable(E),
     ctx_dom(Ctx, Dom),
     (   dom_fluent_kind(Dom, E, Kind)
@@ -207,30 +220,34 @@ texpr(Ctx, S, Now, E, T) :-
         ),
         (   Kind == cont
         ->  (   state_raw(Ctx, S, F, M) -> true ; throw(icp_no_poly) ),
-            model_poly(Dom, M, Now, T)
+            model_poly(Dom, M, Now, Frz, T)
         ;   once(eval_value(Ctx, S, F, V)), const(V, T)
         )
     ;   dom_is_def(Dom, E)
     ->  def_body(Ctx, S, E, B),
         (   icp_check:is_condition(B) -> throw(icp_no_poly) ; true ),
-        texpr(Ctx, S, Now, B, T)
+        texpr(Ctx, S, Now, Frz, B, T)
     ;   E =.. [Fn|As], length(As, Ar), poly_fn(Fn, Ar)
-    ->  maplist(texpr(Ctx, S, Now), As, Ts),
+    ->  maplist(texpr(Ctx, S, Now, Frz), As, Ts),
         tfn(Fn, Ts, T)
     ;   deps(Ctx, S, E, [])
     ->  once(eval_value(Ctx, S, E, V)), const(V, T)
     ;   throw(icp_no_poly)
     ).
 
-model_poly(_, constant(V), _, T) :- !, const(V, T).
-model_poly(_, linear(V0, R, T0), Now, T) :- !,
+model_poly(_, constant(V), _, _, T) :- !, const(V, T).
+model_poly(_, linear(V0, R, T0), Now, _, T) :- !,
     Dt is Now - T0,
     vec_scale(R, Dt, D), vec_add(V0, D, V1),
     (   number(V1) -> T = p([V1, R])
     ;   V1 = [X, Y], R = [RX, RY] -> T = v([X, RX], [Y, RY])
     ;   throw(icp_no_poly)
     ).
-model_poly(_, _, _, _) :- throw(icp_no_poly).
+model_poly(Dom, M, Now, frozen, T) :-
+    ll_kind(Dom, M, steps(_, _)), !,
+    ll_value(Dom, M, Now, V),
+    const(V, T).
+model_poly(_, _, _, _, _) :- throw(icp_no_poly).
 
 const(V, p([V])) :- number(V), !.
 const([X, Y], v([X], [Y])) :- number(X), number(Y), !.
@@ -365,36 +382,56 @@ bisect(C, A, B, FA, N, X) :-
 % ---------------------------------------------------------------------------
 % search
 
-search(info(_, _, true), Ctx, C, S, Now, End, T) :- !,
+search(info(_, _, _, true), Ctx, C, S, Now, End, T) :- !,
     numeric_search(Ctx, C, S, Now, End, T).
-search(info(Roots, Steps, false), Ctx, C, S, Now, End, T) :-
+search(info(Roots, Steps, Mixed, false), Ctx, C, S, Now, End, T) :-
     maplist([R, X]>>(X is Now + R), Roots, Times),
-    event_search(Times, Steps, Ctx, C, S, Now, End, T).
+    segment_search(Times, Steps, Mixed, Ctx, C, S, Now, End, T).
 
-%   Walk the merged sequence of polynomial events and cycle boundaries.
-event_search(Times, Steps, Ctx, C, S, T0, End, T) :-
-    next_boundary(Steps, T0, B),
-    (   Times = [R|Rs], R =< B
-    ->  R =< End,
-        (   holds_at(Ctx, C, S, R)
-        ->  T = R
-        ;   after(R, Rs, B, R1), holds_at(Ctx, C, S, R1)
-        ->  T = R1
-        ;   R > T0 -> event_search(Rs, Steps, Ctx, C, S, R, End, T)
-        ;   event_search(Rs, Steps, Ctx, C, S, T0, End, T)
-        )
-    ;   B < 1.0e300, B =< End
-    ->  (   holds_at(Ctx, C, S, B)
-        ->  T = B
-        ;   at_rest(Ctx, Steps, S, B), Times == []
-        ->  fail
-        ;   drop_upto(Times, B, Times1),
-            event_search(Times1, Steps, Ctx, C, S, B, End, T)
+%   Walk time segment by segment: a segment ends at the next cycle boundary
+%   of a stepwise model (or at the horizon). Within it the stepwise models
+%   are constant, so the candidate times are the polynomial events and the
+%   roots of the mixed comparisons with those models frozen.
+segment_search(Times, Steps, Mixed, Ctx, C, S, T0, End, T) :-
+    next_boundary(Steps, T0, B0),
+    B is min(B0, End),
+    seg_roots(Mixed, Ctx, S, T0, B, MR),
+    include([X]>>(X > T0, X =< B), Times, TS),
+    append(TS, MR, C0),
+    sort(C0, Cands),
+    (   first_holding(Cands, B, Ctx, C, S, T1)
+    ->  T = T1
+    ;   B0 =< End
+    ->  (   holds_at(Ctx, C, S, B0)
+        ->  T = B0
+        ;   at_rest(Ctx, Steps, S, B0)
+        ->  Times1 = Times,
+            segment_search(Times1, [], Mixed, Ctx, C, S, B0, End, T)
+        ;   segment_search(Times, Steps, Mixed, Ctx, C, S, B0, End, T)
         )
     ).
 
-drop_upto([], _, []).
-drop_upto([X|Xs], B, R) :- ( X =< B -> drop_upto(Xs, B, R) ; R = [X|Xs] ).
+seg_roots([], _, _, _, _, []) :- !.
+seg_roots(Mixed, Ctx, S, T0, B, Roots) :-
+    state_at(S, T0, S0),
+    H is B - T0,
+    findall(X, ( member(L-R, Mixed),
+                 catch(( texpr(Ctx, S0, T0, frozen, L, TL),
+                         texpr(Ctx, S0, T0, frozen, R, TR),
+                         cmp_roots(TL, TR, H, Rs) ), icp_no_poly, fail),
+                 member(Tau, Rs),
+                 X is T0 + Tau,
+                 X < B ),
+            Roots).
+
+first_holding([R|Rs], B, Ctx, C, S, T) :-
+    (   holds_at(Ctx, C, S, R)
+    ->  T = R
+    ;   after(R, Rs, B, R1), holds_at(Ctx, C, S, R1)
+    ->  T = R1
+    ;   first_holding(Rs, B, Ctx, C, S, T)
+    ).
+
 
 after(R, Rs, B, R1) :-
     D0 is 1.0e-9 * (1 + abs(R)),

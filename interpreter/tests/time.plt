@@ -11,7 +11,8 @@
 
 text("
 cont_fluent(pos(a)). cont_fluent(pos(b)). cont_fluent(ball). cont_fluent(player).
-cont_fluent(osc).
+cont_fluent(osc). cont_fluent(chaser).
+initial_ll(chaser, linear([12, 8], [0, -1], 0)).
 prim_fluent(count).
 prim_action(mark(_)). prim_action(kick(_)). prim_action(tick).
 poss(mark(_), true). poss(kick(_), true). poss(tick, true).
@@ -74,6 +75,18 @@ test(kick_starts_new_decay_motion) :-
                 Steps, final(_)),
     % the ball was at x = 2(1-0.94^3)/0.06 when kicked at t=3; y = 1, 1.94 after 2 cycles
     assertion(Steps = [3-kick([0, 1]), 5-mark(y)]).
+
+test(decaying_ball_against_linear_chaser_exact) :-
+    % the ball rests at x7 = 2(1-0.94^7)/0.06 during cycle 7; the chaser
+    % comes down x = 12 and gets within 1 m inside that cycle
+    ctx(Ctx), icp_initial_state(Ctx, S),
+    Cond = (dist(ball, chaser) < 1),
+    icp_wait:analyse(Ctx, S, 0, Cond, info(_, Steps, Mixed, Numeric)),
+    assertion(Numeric == false), assertion(Mixed \== []), assertion(Steps \== []),
+    earliest(Ctx, Cond, S, T),
+    X7 is 2*(1 - 0.94**7)/0.06,
+    Exp is 8 - sqrt(1 - (12 - X7)**2),
+    assertion(abs(T - Exp) < 1.0e-8).
 
 test(user_model_numeric_search) :-
     % 5 sin(t/3) >= 2.5  <=>  t >= 3 asin(0.5) = pi/2
