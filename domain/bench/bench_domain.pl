@@ -109,6 +109,16 @@ poss(oppRun(_, _), true).
 causes_val(oppRun(O, Mode), playerPos(O), run(playerPos(O), Pos, D, now),
            prolog(bench_coarse_run(O, Mode, Pos, D))).
 
+%  The free position of the double pass, computed here (not by the soccer
+%  domain's look_for_free_space, which follows the basic agent and may
+%  change): 7 m beyond the opponent closest to Own, towards the
+%  opponent's goal, on Own's lane pushed away from that opponent by half
+%  their lateral offset.
+prim_action(benchFreeSpace(_Own)).
+poss(benchFreeSpace(_), true).
+causes_val(benchFreeSpace(Own), freePos, Pos, prolog(bench_free_pos(Own, Pos))).
+actor(benchFreeSpace(_), none).
+
 %  coarse: the opponent gives up its run where it is (the finer models
 %  stop issuing dashes instead).
 exog_action(oppHalt(_Opp)).
@@ -394,6 +404,16 @@ bench_way_opp(Target0, Opp) :-
 bench_way_opp_to_player(T, Opp) :-
     bench_way_opp(playerPos(T), Opp).
 
+bench_free_pos(Own, Pos) :-
+    bench_player_kin(Own, [OX, OY], _),
+    findall(D-P, ( opponent(O), known_pos(O, P), vec_dist([OX, OY], P, D) ), L),
+    (   keysort(L, [_-[PX, PY]|_])
+    ->  X is max(OX, PX) + 7.0,
+        Y is OY + 0.5 * (OY - PY)
+    ;   X is OX + 8.0, Y = OY
+    ),
+    clamp_to_field([X, Y], Pos).
+
 %   A shot at Corner: the goalie and the field opponent closest to the
 %   ball's path.
 bench_shot_opps(Corner, G, O) :-
@@ -444,7 +464,7 @@ proc(b_po_opponent(G, O, T),
 %  each pass way intercepts. Both players compute this from the ball
 %  holder's view (Own). Success: has_ball(Own).
 proc(bench_double_pass(G, Own, T),
-     b_world(G, [ look_for_free_space(Own, T),
+     b_world(G, [ benchFreeSpace(Own),
                   pi(O1, [ ?(prolog(bench_way_opp_to_player(T, O1))),
                            b_pass(G, Own, T),
                            pconc([ pconc(b_receive(G, T),

@@ -74,7 +74,7 @@ bench_task(double_pass, double_pass_chance,
            [ 3-has_ball(2)-bench_double_pass(G, 2, 3),
              4-has_ball(2)-bench_double_pass(G, 2, 4) ]-G,
            3).
-bench_task(direct_pass_po, pass_chance,
+bench_task(direct_pass_po, pass_chance_po,
            [ 3-has_ball(3)-bench_direct_pass_po(G, 2, 3),
              4-has_ball(4)-bench_direct_pass_po(G, 2, 4) ]-G,
            4).
@@ -84,7 +84,9 @@ bench_task(direct_pass_po, pass_chance,
 %   goal_chance: player 2 with the ball 14 m before the goal, the goalie
 %   near the left (+y) post, a defender on the left side of the way.
 %   pass_chance: player 2 with the ball, teammate 3 ahead with an
-%   opponent close to the pass way, teammate 4 free to the side.
+%   opponent on the pass way, teammate 4 free to the side.
+%   pass_chance_po: the same with the opponent 1.3 m beside the way, so
+%   that whether it gets the ball depends on its behaviour.
 %   double_pass_chance: the paper's Figure 8 situation (an opponent right
 %   in front of player 2) with a second partner 4 whose way back to the
 %   free position is covered by opp(2).
@@ -96,11 +98,14 @@ bench_start_facts(goal_chance,
 bench_start_facts(pass_chance,
                   [ ball = [0.5, 0.0], player(2) = [0.0, 0.0],
                     player(3) = [15.0, 0.0], player(4) = [2.0, -14.0],
-                    player(opp(1)) = [7.0, 1.5],
+                    player(opp(1)) = [7.5, 0.3],
                     kickable(2) = true ]).
+bench_start_facts(pass_chance_po, Facts) :-
+    bench_start_facts(pass_chance, F0),
+    select(player(opp(1)) = _, F0, player(opp(1)) = [7.5, 1.3], Facts).
 bench_start_facts(double_pass_chance,
                   [ ball = [-27.6, -2.33], player(2) = [-28.34, -2.33],
-                    player(3) = [-20.0, -8.0], player(4) = [-22.0, 8.0],
+                    player(3) = [-18.0, -9.0], player(4) = [-22.0, 8.0],
                     player(opp(1)) = [-24.5, -2.0], player(opp(2)) = [-19.5, 3.0],
                     kickable(2) = true ]).
 bench_start_facts(pass_options(N), Facts) :-
@@ -125,7 +130,7 @@ bench_pass_options(N, pass_options(N)).
 
 %!  bench_start_state(+Dom, +G, +Name, -CtxState) is det.
 bench_start_state(Dom, G, Name, Ctx-S) :-
-    bench_start_facts(Name, Facts),
+    once(bench_start_facts(Name, Facts)),
     icp_context(Dom, [], Ctx),
     icp_initial_state(Ctx, S0),
     memberchk(ball = Ball, Facts),
@@ -155,7 +160,7 @@ pos_model(_, P, D, decay(P, [0.0, 0.0], 0, D)).
 %   list of `opt(Option, Prob, Traces, Actions)`, Actions the number of
 %   actions of each projected trace (a list).
 bench_project_task(Ctx, S, Task, G, Results) :-
-    bench_task(Task, _, Options-G, _),
+    once(bench_task(Task, _, Options-G, _)),
     maplist(project_option(Ctx, S), Options, Results).
 
 project_option(Ctx, S, Opt-Cond-Prog, opt(Opt, Prob, NT, Acts)) :-
