@@ -1,5 +1,6 @@
 :- module(png,
           [ png_read_file/2,            % +File, -Image
+            png_read_file/3,            % +File, -Image, +Options
             png_colour_stats/2,         % +Image, -Stats
             png_count_colour/3          % +Image, +RGB, -Count
           ]).
@@ -19,15 +20,22 @@ unfiltered (filters None, Sub, Up, Average and Paeth).  Other images are
 refused with a domain_error naming what is not supported.
 
 The decoded image is `png(Width, Height, Pixels)` where Pixels is a list
-of rows, each a list of `RGB` integers (`R<<16 \/ G<<8 \/ B`, alpha
+of rows (all of them, or every K-th with the option row_step(K)), each a list of `RGB` integers (`R<<16 \/ G<<8 \/ B`, alpha
 dropped).
 */
 
 %!  png_read_file(+File, -Image) is det.
+%!  png_read_file(+File, -Image, +Options) is det.
 %
-%   Image is the decoded PNG file File.
+%   Image is the decoded PNG file File.  Option row_step(K) keeps only
+%   every K-th row (from the first) in Image, for statistics of large
+%   images: the rows are inflated and unfiltered one at a time, so memory
+%   stays proportional to the rows kept.
 
-png_read_file(File, png(W, H, Rows)) :-
+png_read_file(File, Image) :-
+    png_read_file(File, Image, []).
+
+png_read_file(File, png(W, H, Rows), Options) :-
     read_file_bytes(File, Bytes),
     (   Bytes = [137, 80, 78, 71, 13, 10, 26, 10|Chunks0]
     ->  true
@@ -49,10 +57,11 @@ png_read_file(File, png(W, H, Rows)) :-
     ),
     findall(D, member(chunk("IDAT", D), Chunks), Ds),
     append(Ds, Zipped),
-    inflate(Zipped, Raw),
+    (   memberchk(row_step(Step), Options) -> true ; Step = 1 ),
     Stride is W * Bpp,
     zeros(Stride, Prev0),
-    rows(H, Raw, Stride, Bpp, ColourType, Prev0, Rows).
+    with_inflated(Zipped, In,
+                  rows(H, In, 0, Step, Stride, Bpp, ColourType, Prev0, Rows)).
 
 must_support(Cond, What) :-
     (   call(Cond)
@@ -85,7 +94,9 @@ chunks([L3, L2, L1, L0, T1, T2, T3, T4|Rest0], [chunk(Type, Data)|Chunks]) :-
 chunks(_, _) :-
     syntax_error(png(truncated_chunk)).
 
-inflate(Bytes, Raw) :-
+% with_inflated(+Bytes, -In, :Goal): Goal reads the inflated Bytes from In.
+:- meta_predicate with_inflated(+, -, 0).
+with_inflated(Bytes, In, Goal) :-
     setup_call_cleanup(
         new_memory_file(MF),
         ( setup_call_cleanup(
@@ -97,7 +108,7 @@ inflate(Bytes, Raw) :-
               setup_call_cleanup(
                   zopen(In0, In, [format(deflate), close_parent(false)]),
                   ( set_stream(In, type(binary)),
-                    read_stream_to_codes(In, Raw) ),
+                    call(Goal) ),
                   close(In)),
               close(In0))
         ),
@@ -107,20 +118,25 @@ zeros(N, Zs) :-
     length(Zs, N),
     maplist(=(0), Zs).
 
-rows(0, _, _, _, _, _, []) :- !.
-rows(N, [F|Raw0], Stride, Bpp, CT, Prev, [Row|Rows]) :-
-    !,
+% rows(+Left, +In, +Index, +Step, +Stride, +Bpp, +ColourType, +Prev, -Rows)
+rows(0, _, _, _, _, _, _, _, []) :- !.
+rows(N, In, I, Step, Stride, Bpp, CT, Prev, Rows) :-
+    get_byte(In, F),
     length(Line, Stride),
-    (   append(Line, Raw1, Raw0)
+    maplist(get_byte(In), Line),
+    (   F >= 0, last(Line, B), B >= 0
     ->  true
     ;   syntax_error(png(truncated_image_data))
     ),
     unfilter(F, Line, Prev, Bpp, Cur),
-    pixels(CT, Cur, Row),
+    (   I mod Step =:= 0
+    ->  pixels(CT, Cur, Row),
+        Rows = [Row|Rows1]
+    ;   Rows = Rows1
+    ),
     N1 is N - 1,
-    rows(N1, Raw1, Stride, Bpp, CT, Cur, Rows).
-rows(_, _, _, _, _, _, _) :-
-    syntax_error(png(truncated_image_data)).
+    I1 is I + 1,
+    rows(N1, In, I1, Step, Stride, Bpp, CT, Cur, Rows1).
 
 % unfilter(+Filter, +Line, +PrevRow, +Bpp, -Row)
 unfilter(F, Line, Prev, Bpp, Cur) :-
@@ -170,12 +186,14 @@ pixels(_, [], []).
 %
 %   Stats = stats{width:W, height:H, colours:N, dominant:RGB,
 %   dominant_share:Fraction}: the number of distinct colours and the
-%   most frequent one with its share of all pixels.  A blank (one-colour)
+%   most frequent one with its share of the pixels (of the rows decoded,
+%   see png_read_file/3).  A blank (one-colour)
 %   page has colours 1 and dominant_share 1.0.
 
 png_colour_stats(png(W, H, Rows), stats{width:W, height:H, colours:N,
                                        dominant:Dom, dominant_share:Share}) :-
     append(Rows, All),
+    length(All, Total),
     msort(All, Sorted),
     runs(Sorted, Runs),
     length(Runs, N),
@@ -183,7 +201,6 @@ png_colour_stats(png(W, H, Rows), stats{width:W, height:H, colours:N,
     ->  Dom = 0, Share = 0.0
     ;   transpose_pairs(Runs, ByCount),
         last(ByCount, Max-Dom),
-        Total is W * H,
         Share is Max / Total
     ).
 

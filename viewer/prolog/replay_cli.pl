@@ -311,7 +311,8 @@ replay_snapshot(Html, Png, Opts) :-
     fragment(Opts, View, Fragment),
     file_url(Html, Fragment, Url),
     chromium_screenshot(Url, Png, [window(W, H)]),
-    png_read_file(Png, Image),
+    Step is max(1, H // 150),                 % about 150 rows suffice to tell blank
+    png_read_file(Png, Image, [row_step(Step)]),
     png_colour_stats(Image, Stats),
     (   ( Stats.colours < 3 ; Stats.dominant_share > 0.99 )
     ->  throw(error(replay(blank_snapshot(Png, Stats)), _))
@@ -319,8 +320,10 @@ replay_snapshot(Html, Png, Opts) :-
     ),
     (   option(quiet(true), Opts)
     ->  true
-    ;   format("snapshot: ~w (~dx~d, ~d colours)~n",
-               [Png, Stats.width, Stats.height, Stats.colours])
+    ;   Image = png(_, _, Rows),
+        length(Rows, NRows),
+        format("snapshot: ~w (~dx~d, ~d colours in ~d of its ~d rows)~n",
+               [Png, Stats.width, Stats.height, Stats.colours, NRows, Stats.height])
     ).
 
 prolog:message(error(replay(blank_snapshot(File, Stats)), _)) -->
