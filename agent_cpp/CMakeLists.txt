@@ -75,3 +75,7 @@ if(TARGET icp_server)
   add_dependencies(icp_agent_server_tests icp_server)
   gtest_discover_tests(icp_agent_server_tests PROPERTIES TIMEOUT 60)
 endif()
+
+# Benchmark (not a test): see agent_cpp/bench/run_blackboard_bench.sh.
+add_executable(icp_bb_bench bench/bb_bench.cpp)
+target_link_libraries(icp_bb_bench PRIVATE icp_blackboard_core CLI11::CLI11)

@@ -1,6 +1,7 @@
 // icp_bb_echo: a blackboard body without a soccer server, for the Prolog
 // tests and the round-trip benchmark. It creates the segment, answers each
-// command with `started` and `done`, except ability "fail" (failed with
+// command with `started` and `done`, except ability "ping" (done only, for
+// the round-trip benchmark), "fail" (failed with
 // reason asked_to_fail), "hold" (started only: it keeps running) and
 // "flood" (done, then N = first parameter extra cycle events at once) and
 // "events" (done, then playmode kick_off_own, pass_received 9 and
@@ -90,6 +91,11 @@ int main(int argc, char** argv) {
         e.id = c->id;
         e.cycle = cycle;
         std::memcpy(e.text, c->ability, sizeof e.text);
+        if (std::strcmp(c->ability, "ping") == 0) {
+          e.kind = Event::kDone;
+          bb.push_event(e);
+          continue;
+        }
         e.kind = Event::kStarted;
         bb.push_event(e);
         if (std::strcmp(c->ability, "hold") == 0) continue;

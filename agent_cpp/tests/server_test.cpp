@@ -71,14 +71,16 @@ class Player {
   std::optional<bb::Event> wait_end(std::uint64_t id, std::optional<bb::Event>* started = nullptr,
                                     double seconds = 30) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::size_t next = 0;  // events already taken are looked at first
     while (std::chrono::steady_clock::now() < deadline) {
-      ctl_->wait_event(20'000'000);
-      while (auto e = ctl_->pop_event()) {
-        seen_.push_back(*e);
-        if (e->id != id) continue;
-        if (e->kind == bb::Event::kStarted && started) *started = *e;
-        if (e->kind == bb::Event::kDone || e->kind == bb::Event::kFailed) return e;
+      while (auto e = ctl_->pop_event()) seen_.push_back(*e);
+      for (; next < seen_.size(); ++next) {
+        const bb::Event& e = seen_[next];
+        if (e.id != id) continue;
+        if (e.kind == bb::Event::kStarted && started) *started = e;
+        if (e.kind == bb::Event::kDone || e.kind == bb::Event::kFailed) return e;
       }
+      ctl_->wait_event(20'000'000);
     }
     return std::nullopt;
   }
@@ -225,4 +227,31 @@ TEST(InServer, GoalShotScoresAgainstAnEmptyGoalFrom20m) {
   const auto w = p.world_at(p.latest_cycle());
   ASSERT_TRUE(w.has_value());
   EXPECT_EQ(w->score_own(), 1);
+}
+
+TEST(InServer, BadCommandsFailAndANewCommandPreempts) {
+  ServerProcess server(ICP_SERVER_EXE, scenario("move_to_pos.json"));
+  Player p(server.player_port(), 7);
+  const auto bad = p.send("fly", {});
+  const auto bad_params = p.send("kickTo", {atom("here")});
+  const auto run = p.send("moveToPos", {pt(45.0, 30.0), num(0.5)});
+  p.connect();
+  p.start();
+  const auto e1 = p.wait_end(bad);
+  ASSERT_TRUE(e1.has_value());
+  EXPECT_EQ(e1->kind, bb::Event::kFailed);
+  EXPECT_STREQ(e1->reason, "unknown_ability");
+  const auto e2 = p.wait_end(bad_params);
+  ASSERT_TRUE(e2.has_value());
+  EXPECT_STREQ(e2->reason, "bad_params");
+  p.wait_cycle(5);
+  const auto stop = p.send("stop", {});
+  const auto e3 = p.wait_end(run);
+  ASSERT_TRUE(e3.has_value());
+  EXPECT_EQ(e3->kind, bb::Event::kFailed);
+  EXPECT_STREQ(e3->reason, "preempted");
+  const auto e4 = p.wait_end(stop);
+  ASSERT_TRUE(e4.has_value());
+  EXPECT_EQ(e4->kind, bb::Event::kDone);
+  EXPECT_EQ(e4->cycle, e3->cycle);
 }
