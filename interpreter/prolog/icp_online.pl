@@ -42,8 +42,8 @@ consecutive empty waits it stops with status `blocked`.
 
 Status: `done` (the program is final), `blocked`, `failed(A, Reason)`,
 `lost(Reason)`, `limit(N)` (option `max_actions`), or `error(E)` for a
-run-time error (printed with print_message/2; the returned state is then
-the state the run started from).
+run-time error (printed with print_message/2; the returned state is the
+one in which the failing step was tried).
 */
 
 %!  icp_run(+Ctx, +P, +Env, -Status, -State) is det.
@@ -58,8 +58,7 @@ icp_run(Ctx, P, Env, Status, S) :-
 state_at0(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
 icp_run(Ctx, P, Env, S0, Status, S) :-
-    catch(loop(Ctx, P, Env, S0, 0, 0, false, Status, S), E,
-          ( print_message(error, E), Status = error(E), S = S0 )),
+    loop(Ctx, P, Env, S0, 0, 0, false, Status, S),
     state_now(S, T),
     ctx_sink(Ctx, Sink),
     trace_event(Sink, T, end(Status)).
@@ -69,23 +68,33 @@ loop(Ctx, P, Env, S0, NA, Idle, Waiting, Status, S) :-
     M:env_wait(H, 0, Events),
     apply_events(Events, Ctx, S0, S1, Stop),
     ctx_cache_reset(Ctx),
+    catch(iteration(Ctx, P, Env, S1, Stop, NA, Idle, Waiting, Next), E,
+          ( print_message(error, E), Next = stop(error(E), S1) )),
+    (   Next = next(P1, S2, NA1, Idle1, Waiting1)
+    ->  loop(Ctx, P1, Env, S2, NA1, Idle1, Waiting1, Status, S)
+    ;   Next = stop(Status, S)
+    ).
+
+%   One iteration: stop(Status, State) or next(P, State, NA, Idle, Waiting).
+%   A run-time error ends the run with the state the iteration started in.
+iteration(Ctx, P, Env, S1, Stop, NA, Idle, Waiting, Next) :-
     ctx_opt(Ctx, max_actions, MaxA),
     (   Stop \== none
-    ->  Status = Stop, S = S1
+    ->  Next = stop(Stop, S1)
     ;   NA >= MaxA
-    ->  Status = limit(NA), S = S1
+    ->  Next = stop(limit(NA), S1)
     ;   final(Ctx, P, S1)
-    ->  Status = done, S = S1
+    ->  Next = stop(done, S1)
     ;   once(trans(Ctx, P, S1, P1, S2, Step))
     ->  step(Step, Ctx, Env, S1, S2, S3, NA, NA1, Stop2),
         (   Stop2 \== none
-        ->  Status = Stop2, S = S3
-        ;   loop(Ctx, P1, Env, S3, NA1, 0, false, Status, S)
+        ->  Next = stop(Stop2, S3)
+        ;   Next = next(P1, S3, NA1, 0, false)
         )
-    ;   blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Status, S)
+    ;   blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Next)
     ).
 
-blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Status, S) :-
+blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Next) :-
     Env = env(M, H),
     state_now(S1, Now),
     ctx_with_mode(Ctx, online_silent, Quiet),
@@ -105,13 +114,13 @@ blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Status, S) :-
     ->  Idle1 is Idle + 1,
         ctx_opt(Ctx, max_idle, MaxIdle),
         (   Idle1 >= MaxIdle
-        ->  Status = blocked, S = S1
-        ;   loop(Ctx, P, Env, S1, NA, Idle1, true, Status, S)
+        ->  Next = stop(blocked, S1)
+        ;   Next = next(P, S1, NA, Idle1, true)
         )
     ;   apply_events(Events, Ctx, S1, S2, Stop),
         (   Stop \== none
-        ->  Status = Stop, S = S2
-        ;   loop(Ctx, P, Env, S2, NA, 0, true, Status, S)
+        ->  Next = stop(Stop, S2)
+        ;   Next = next(P, S2, NA, 0, true)
         )
     ).
 

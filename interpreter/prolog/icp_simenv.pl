@@ -32,14 +32,17 @@ When nothing is scripted any more and the timeout is infinite, or the
 clock is at `end_time`, env_wait/3 returns `[]` at once.
 
 The handle is a mutable record owned by the caller (changed with
-nb_setarg/3), so the interface needs no global state.
+nb_setarg/3; the log of executed actions is a chain of cells appended in
+constant time), so the interface needs no global state.
 */
 
 %!  env_open(+Options, -Handle) is det.
 %
 %   Options: script(Terms), script_file(File) (a file of script terms),
 %   agent(A) (recorded only).
-env_open(Options, sim(Now, Events, Senses, Outcomes, [], End)) :-
+env_open(Options, H) :-
+    H = sim(Now, Events, Senses, Outcomes, Log, End, Log),
+    Log = cell(start, nil),
     option(script(S0), Options, []),
     (   option(script_file(F), Options)
     ->  sim_load_script(F, S1)
@@ -81,18 +84,30 @@ read_terms(In, Ts) :-
 env_close(_).
 
 %!  env_time(+H, -Now) is det.
-env_time(sim(Now, _, _, _, _, _), Now).
+env_time(sim(Now, _, _, _, _, _, _), Now).
 
 %!  sim_executed(+H, -Actions) is det.
 %
 %   The actions executed so far, oldest first.
-sim_executed(sim(_, _, _, _, Log, _), Actions) :- reverse(Log, Actions).
+sim_executed(sim(_, _, _, _, cell(_, Next), _, _), Actions) :-
+    cells(Next, Actions).
+
+cells(nil, []).
+cells(cell(A, Next), [A|As]) :- cells(Next, As).
+
+%   The log is a chain of cells; appending sets the tail of the last cell
+%   (a small copy) and links the handle's last-cell pointer to it: O(1).
+log_append(H, A) :-
+    arg(7, H, Last),
+    nb_setarg(2, Last, cell(A, nil)),
+    arg(2, Last, New),
+    nb_linkarg(7, H, New).
 
 %!  env_execute(+H, +A, -Result) is det.
 env_execute(H, A, Result) :-
     must_be(ground, A),
-    H = sim(_, _, Senses, Outcomes, Log, _),
-    nb_setarg(5, H, [A|Log]),
+    H = sim(_, _, Senses, Outcomes, _, _, _),
+    log_append(H, A),
     (   take(A, Outcomes, R, Outcomes1)
     ->  nb_setarg(4, H, Outcomes1), Result = R
     ;   take(A, Senses, V, Senses1)
@@ -105,7 +120,7 @@ take(A, [X|T], V, [X|T1]) :- take(A, T, V, T1).
 
 %!  env_wait(+H, +Timeout, -Events) is det.
 env_wait(H, Timeout, Events) :-
-    H = sim(Now, Pending, _, _, _, End),
+    H = sim(Now, Pending, _, _, _, End, _),
     (   due(Pending, Now, Due, Rest), Due \== []
     ->  nb_setarg(2, H, Rest), Events = Due
     ;   Timeout =:= 0

@@ -133,7 +133,11 @@ unknown_program(_, A) :-
     ;   type_error(icp_program, A)
     ).
 
-seq(Q, Ps, P) :- ( Q == [] -> P = Ps ; P = [Q|Ps] ).
+seq(Q, Ps, P) :-
+    (   Q == [] -> P = Ps
+    ;   Ps == [] -> P = Q
+    ;   P = [Q|Ps]
+    ).
 
 nest(_, [], []) :- !.
 nest(_, [P], P) :- !.

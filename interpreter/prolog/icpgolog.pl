@@ -32,6 +32,7 @@
 :- use_module(icp_simenv, []).
 :- use_module(library(lists)).
 :- use_module(library(option)).
+:- use_module(library(solution_sequences)).
 
 /** <module> ICPGolog: the interpreter's public interface
 
@@ -68,13 +69,14 @@ icp_pproj_stats(Ctx, S, C, P, Prob, Stats) :-
 %!  icp_offline(+Ctx, +P, +S, -Run) is nondet.
 %
 %   An off-line execution of P from S to a final configuration (time
-%   passes with waitFor; prob branches are alternatives here). Run is
+%   passes with waitFor; prob branches are alternatives here); each
+%   distinct execution (sequence of steps) is returned once. Run is
 %   `run(Steps, FinalState)`, Steps the list of `act(A)`/`time(T)`/...
 %   labels in order.
 icp_offline(Ctx0, P, S, run(Steps, SF)) :-
     ctx_with_mode(Ctx0, offline, Ctx),
     ctx_opt(Ctx, max_steps, Max),
-    offline(Ctx, P, S, 0, Max, Steps, SF).
+    distinct(Steps, offline(Ctx, P, S, 0, Max, Steps, SF)).
 
 offline(Ctx, P, S, N, Max, Steps, SF) :-
     N < Max,

@@ -46,6 +46,8 @@ test(if_one_armed) :- acts([inc, if(n = 0, a), c], [inc, c]).
 test(while) :- acts(while(n < 3, inc), [inc, inc, inc]).
 test(while_def_condition) :- acts(while(small, inc), [inc, inc]).
 test(ndet_all, [L == [[a], [b]]]) :- all(ndet(a, b), L).
+test(each_distinct_execution_once, [L == [[a]]]) :- all(ndet(a, a), L).
+test(each_distinct_interleaving_once, [L == [[a, a]]]) :- all(conc(a, a), L).
 test(ndet_backtracks_to_complete) :- acts([ndet(a, b), ?(last = b)], [b]).
 test(pi_domain, [L == [[set(2)], [set(3)]]]) :- all(pi(X, [1, 2, 3], [?(X > 1), set(X)]), L).
 test(pi_atom_variable, [L == [[set(1)], [set(2)]]]) :- all(pi(v, [1, 2], set(v)), L).
@@ -98,6 +100,12 @@ test(online_commits_without_search, [St-Ex == blocked-[a]]) :-
 test(online_search_lookahead, [St-Ex == done-[b]]) :-
     ctx(C), icp_ctx:ctx_dom(C, D),
     icp_run_sim(D, search([ndet(a, b), ?(last = b)]), [], result(St, _, Ex)).
+test(long_online_run_in_constant_stack) :-
+    ctx(C), icp_ctx:ctx_dom(C, D),
+    icp_run_sim(D, while(true, [a, b]), [max_actions(20000)], result(St, S, _)),
+    assertion(St == limit(20000)),
+    icp_state:state_length(S, N), assertion(N =:= 20000).
+
 test(print_in_trace) :-
     ctx(C), icp_ctx:ctx_dom(C, D),
     run_json(D, [print("hello"), a], [], result(done, _, _), Evs),
