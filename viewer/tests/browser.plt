@@ -180,6 +180,7 @@ test(waiting_until_the_exogenous_action) :-
     assertion(S15.overlays.p2.waiting == "passReceived(2)"),
     probed(36, S36),
     assertion(S36.overlays.p2.waiting == null),
+    assertion(S36.overlays.p2.paths == []),      % both ended more than 10 cycles ago
     assertion(S36.overlays.p2.end == "succeeded").
 
 test(probes_leave_the_requested_cycle_shown) :-

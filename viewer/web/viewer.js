@@ -49,7 +49,8 @@
     hidden: {}, scale: 1, ox: 0, oy: 0, cssW: 0, cssH: 0,
     zoom: 1, cx: 0, cy: 0, follow: false   // zoom factor, field point at the centre, follow the ball
   };
-  var TRAIL = 10;   // cycles of ball trail drawn behind the ball
+  var TRAIL = 10;       // cycles of ball trail drawn behind the ball
+  var PATH_KEEP = 10;   // cycles a projected path stays after its last point
 
   var el = function (id) { return document.getElementById(id); };
   var canvas = el('field');
@@ -104,7 +105,8 @@
   function overlayAt(agent, t) {
     var last = lastAtOrBefore(agent.times, t);
     var o = { plan: null, projection: null, sends: [], paths: {}, wait: null,
-              exog: null, sense: null, end: null, lastKind: null };
+              exog: null, sense: null, end: null };
+    var seenPath = {};
     var sendsFound = 0, lastDone = -1;   // index of the latest send / exog / end
     for (var j = last; j >= 0; j--) {
       var kj = agent.events[j].kind;
@@ -112,7 +114,6 @@
     }
     for (var i = last; i >= 0; i--) {
       var e = agent.events[i];
-      if (o.lastKind === null) o.lastKind = e.kind;
       switch (e.kind) {
         case 'print': if (o.plan === null) o.plan = { time: e.time, text: text(e.text) }; break;
         case 'project': if (o.projection === null) o.projection = e; break;
@@ -128,8 +129,13 @@
         case 'sense': if (o.sense === null) o.sense = e; break;
         case 'end': if (o.end === null) o.end = e; break;
         case 'path':
+          // the latest path of each object, until PATH_KEEP cycles after its last point
           var key = text(e.object);
-          if (!(key in o.paths)) o.paths[key] = e;
+          if (!seenPath[key]) {
+            seenPath[key] = true;
+            var pts = e.points, end = pts.length ? pts[pts.length - 1][0] : e.time;
+            if (t <= Math.max(end, e.time) + PATH_KEEP) o.paths[key] = e;
+          }
           break;
       }
     }
