@@ -10,6 +10,10 @@
 :- use_module(library(lists)).
 :- use_module(library(socket)).
 
+:- multifile prolog:message//1.
+prolog:message(soccer_env(send_failed(A, R))) -->
+    [ 'soccer_env: sending ~q to the body: ~q'-[A, R] ].
+
 /** <module> The soccer agent's environment: the blackboard, as the domain speaks it
 
 An environment (docs/ENVIRONMENT.md) that wraps another one, by default the
@@ -33,9 +37,14 @@ the soccer domain (`soccer.pl`):
   - a player that keeps the ball kicks it every cycle: `exog(ballKicked(P))`
     is passed on only when P is not the last kicker already reported.
 
+  - in gated runs the abilities decided in one cycle are sent together
+    when the interpreter blocks (a moment after the body has acted on that
+    cycle), so that the body starts them in the next cycle, never in the
+    same one: the run does not depend on which process was faster.
+
 The handle is `soccer_env(InnerModule, InnerHandle, Agent, Gate, State)`,
-State a mutable record `st(SnapshotSent, Cycle, LastKicker)` changed with
-nb_setarg/3.
+State a mutable record `st(SnapshotSent, Cycle, LastKicker, Pending)`
+changed with nb_setarg/3.
 */
 
 %!  env_open(+Options, -Handle) is det.
@@ -43,7 +52,7 @@ nb_setarg/3.
 %   Options: inner(Module) (default `blackboard_env`), gate(Port), agent(A),
 %   and the inner environment's own options, passed on.
 
-env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none))) :-
+env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, []))) :-
     option(inner(Inner), Options, blackboard_env),
     option(agent(Agent), Options, self),
     (   option(gate(Port), Options)
@@ -64,9 +73,35 @@ env_time(soccer_env(Inner, IH, _, _, _), Now) :-
     Inner:env_time(IH, Now).
 
 %!  env_execute(+Handle, +Action, -Result) is det.
-env_execute(soccer_env(Inner, IH, _, _, _), Action0, Result) :-
+env_execute(soccer_env(Inner, IH, _, Gate, St), Action0, Result) :-
     body_action(Action0, Action),
-    Inner:env_execute(IH, Action, Result).
+    (   Gate == none
+    ->  Inner:env_execute(IH, Action, Result)
+    ;   known_ability(Inner, Action)
+    ->  arg(4, St, Q), nb_setarg(4, St, [Action|Q]),
+        Result = ok
+    ;   Inner:env_execute(IH, Action, Result)      % the inner env names the problem
+    ).
+
+known_ability(blackboard_env, A) :- !,
+    compound(A), compound_name_arity(A, N, Ar),
+    blackboard_env:soccer_ability(N, Ar).
+known_ability(_, _).
+
+%   Gated runs: the actions of one cycle are sent when the interpreter
+%   blocks, a moment after the body has acted on the cycle, so that the body
+%   always starts them in the next cycle (not sometimes in this one).
+flush(soccer_env(Inner, IH, _, _, St)) :-
+    arg(4, St, Q),
+    (   Q == []
+    ->  true
+    ;   nb_setarg(4, St, []),
+        sleep(0.002),
+        reverse(Q, As),
+        forall(member(A, As),
+               ( Inner:env_execute(IH, A, R),
+                 ( R == ok -> true ; print_message(warning, soccer_env(send_failed(A, R))) ) ))
+    ).
 
 %!  body_action(+Action, -BodyAction) is det.
 %
@@ -83,7 +118,8 @@ pass_mode(pass_FAST, fast).
 env_wait(H, Timeout, Events) :-
     H = soccer_env(Inner, IH, Agent, Gate, St),
     (   Timeout > 0
-    ->  St = st(_, Cycle),
+    ->  St = st(_, Cycle, _, _),
+        flush(H),
         report_idle(Gate, Agent, Cycle)
     ;   true
     ),

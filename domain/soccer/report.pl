@@ -1,0 +1,348 @@
+/*  The report of one scenario run (called by scripts/run_scenario).
+
+    usage: swipl domain/soccer/report.pl --dir DIR [--players 2,3]
+                 [--scenario NAME] [--quiet true] [--replay false]
+                 [--status N]
+
+    Reads DIR/run.json (the server's outcome), DIR/run.rcg (the game log)
+    and every agent's DIR/traceN.txt / traceN.jsonl, and prints:
+
+      - the outcome;
+      - both agents' traces in the style of the paper's Figure 9, each line
+        prefixed with the server cycle;
+      - for every plan an agent executed: the projected and the actual
+        cycle and position of each ball arrival (the first pass at the
+        partner, the pass back at the ball holder, the shot on the goal
+        line), and the difference;
+      - whether the agents chose the same plans;
+      - where the game log and the replay (viewer/icp_replay) are.
+
+    It writes the same numbers to DIR/summary.json (for scripts/run_batch)
+    and ends with one machine-readable line:
+
+      RESULT outcome=O success=0|1 cycles=N agree=0|1|- plans=P dir=DIR
+*/
+:- use_module(library(optparse)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(library(http/json)).
+:- use_module(library(process)).
+
+:- prolog_load_context(directory, Dir),
+   atomic_list_concat([Dir, '/../..'], R0),
+   absolute_file_name(R0, Root),
+   assertz(root_dir(Root)),
+   atomic_list_concat([Root, '/viewer/prolog/rcg'], Rcg),
+   atom_concat(Rcg, '.pl', RcgFile),
+   (   exists_file(RcgFile) -> use_module(Rcg) ; true ).
+
+:- initialization(main, main).
+
+opts_spec(
+    [ [opt(dir), type(atom), default(''), longflags([dir]), help('the run directory')],
+      [opt(players), type(atom), default(''), longflags([players]), help('uniform numbers')],
+      [opt(scenario), type(atom), default(''), longflags([scenario]), help('scenario name')],
+      [opt(quiet), type(atom), default(false), longflags([quiet]), help('summary only (1/true)')],
+      [opt(replay), type(atom), default(true), longflags([replay]), help('write the HTML replay (1/true)')],
+      [opt(status), type(integer), default(0), longflags([status]), help('exit status of the run')]
+    ]).
+
+main(Argv) :-
+    opts_spec(Spec),
+    opt_parse(Spec, Argv, Opts, _),
+    option(dir(Dir), Opts),
+    (   Dir \== '' -> true ; format(user_error, "report: --dir is required~n", []), halt(2) ),
+    catch(report(Dir, Opts, Code), E, (print_message(error, E), Code = 1)),
+    halt(Code).
+
+truthy(A) :- memberchk(A, [true, '1', yes, on]).
+
+report(Dir, Opts, Code) :-
+    option(players(PA), Opts),
+    players(Dir, PA, Players),
+    option(quiet(QA), Opts),
+    ( truthy(QA) -> Quiet = true ; Quiet = false ),
+    option(status(Status), Opts),
+    outcome(Dir, Outcome),
+    Name = Outcome.get(outcome, none),
+    Cycle = Outcome.get(cycle, 0),
+    format("~nOUTCOME: ~w at cycle ~w (scenario ~w, seed ~w)~n",
+           [Name, Cycle, Outcome.get(scenario, '?'), Outcome.get(seed, '?')]),
+    maplist(agent_trace(Dir), Players, Traces),
+    (   Quiet == true -> true ; maplist(print_trace(Dir), Traces) ),
+    game_frames(Dir, Frames),
+    findall(A, ( member(T, Traces), plan_arrivals(T, Frames, Cycle, A0), member(A, A0) ), Arrivals),
+    print_arrivals(Arrivals),
+    agreement(Traces, Agree, PlanText),
+    format("~nPLANS: ~w~n", [PlanText]),
+    success(Name, Success),
+    option(replay(RA), Opts),
+    (   truthy(RA) -> replay(Dir, Replay) ; Replay = none ),
+    log_path(Dir, Log),
+    format("~nGame log: ~w~n", [Log]),
+    (   Replay == none -> true ; format("Replay:   ~w~n", [Replay]) ),
+    format("Traces:   ~w/trace<N>.txt, ~w/trace<N>.jsonl~n", [Dir, Dir]),
+    write_summary(Dir, Name, Cycle, Success, Agree, PlanText, Arrivals),
+    format("RESULT outcome=~w success=~w cycles=~w agree=~w plans=~w dir=~w~n",
+           [Name, Success, Cycle, Agree, PlanText, Dir]),
+    (   Status =:= 0, Name \== none -> Code = 0 ; Code = 1 ).
+
+players(_, PA, Ps) :- PA \== '', !,
+    atomic_list_concat(As, ',', PA),
+    maplist([A, N]>>atom_number(A, N), As, Ps).
+players(Dir, _, Ps) :-
+    directory_files(Dir, Fs),
+    findall(N, ( member(F, Fs), atom_concat(trace, R, F), atom_concat(NA, '.jsonl', R),
+                 atom_number(NA, N) ), Ps0),
+    sort(Ps0, Ps).
+
+outcome(Dir, D) :-
+    atom_concat(Dir, '/run.json', F),
+    (   exists_file(F)
+    ->  setup_call_cleanup(open(F, read, In), json_read_dict(In, D), close(In))
+    ;   D = _{}
+    ).
+
+success(Name, 1) :- memberchk(Name, ["controlled", "goal", "goal_l"]), !.
+success(Name, 1) :- atom(Name), memberchk(Name, [controlled, goal, goal_l]), !.
+success(_, 0).
+
+log_path(Dir, Log) :- atom_concat(Dir, '/run.rcg', Log).
+
+% ---------------------------------------------------------------------------
+% traces
+
+%   trace(Player, Lines, Events): the human lines and the JSON events.
+agent_trace(Dir, P, trace(P, Lines, Events)) :-
+    format(atom(TF), '~w/trace~w.txt', [Dir, P]),
+    format(atom(JF), '~w/trace~w.jsonl', [Dir, P]),
+    read_lines(TF, Lines),
+    read_lines(JF, JLines),
+    convlist([L, E]>>catch(atom_json_dict(L, E, []), _, fail), JLines, Events).
+
+read_lines(F, Lines) :-
+    (   exists_file(F)
+    ->  read_file_to_string(F, S, []),
+        split_string(S, "\n", "", L0),
+        exclude(==(""), L0, Lines)
+    ;   Lines = []
+    ).
+
+print_trace(_, trace(P, Lines, Events)) :-
+    format("~n---- Player ~w ----~n", [P]),
+    length(Lines, NL), length(Events, NE),
+    (   NL =:= NE
+    ->  forall(nth1(I, Lines, L), ( nth1(I, Events, E), T = E.get(time, 0),
+                                    format("~t~w~6| ~w~n", [T, L]) ))
+    ;   forall(member(L, Lines), format("       ~w~n", [L]))
+    ).
+
+% ---------------------------------------------------------------------------
+% plans and their arrivals
+
+%   plan(Agent, Kind, Time, Prob, Own, Partner, Paths)
+plans(trace(P, _, Events), Plans) :-
+    plans_(Events, P, none, [], Plans).
+
+plans_([], _, _, _, []).
+plans_([E|Es], P, Proj, Paths, Plans) :-
+    Kind = E.get(kind),
+    (   Kind == "project", E.get(cached) == false
+    ->  plans_(Es, P, proj(E.time, E.prob), [], Plans)
+    ;   Kind == "path"
+    ->  plans_(Es, P, Proj, [E.object-E.points|Paths], Plans)
+    ;   Kind == "print", plan_kind(E.text, PK)
+    ->  plan_actors(Es, PK, Own, Partner),
+        (   Proj = proj(_, Prob) -> true ; Prob = 0 ),
+        Plans = [plan(P, PK, E.time, Prob, Own, Partner, Paths)|More],
+        plans_(Es, P, Proj, Paths, More)
+    ;   plans_(Es, P, Proj, Paths, Plans)
+    ).
+
+plan_kind("PLANNED DOUBLE PASS.", double_pass).
+plan_kind("PLANNED DIRECT PASS.", direct_pass).
+plan_kind("PLANNED GOAL SHOT.", goal_shot).
+
+%   Own and Partner from the first pass or shot sent after the plan.
+plan_actors(Es, Kind, Own, Partner) :-
+    member(E, Es), E.get(kind) == "send",
+    term_string(A, E.action),
+    (   A = directPass(Own, Partner, _), Kind \== goal_shot
+    ;   A = goalShot(Own), Kind == goal_shot, Partner = none
+    ),
+    !.
+plan_actors(_, _, none, none).
+
+%   The arrivals of the plans chosen before the run ended.
+plan_arrivals(Trace, Frames, End, Arrivals) :-
+    plans(Trace, Plans),
+    findall(A, ( member(Plan, Plans), arg(3, Plan, T0), T0 < End,
+                 plan_leg(Plan, Frames, A) ), Arrivals).
+
+%   arrival(Agent, Kind, PlanTime, Leg, Projected, Actual): Projected and
+%   Actual are at(T, X, Y) or none.
+plan_leg(plan(Ag, double_pass, T0, _, Own, Partner, Paths), Frames,
+         arrival(Ag, double_pass, T0, Leg, Proj, Act)) :-
+    (   Leg = first_pass,
+        proj_meeting(Paths, Partner, T0, Proj),
+        act_meeting(Frames, Partner, T0, Act)
+    ;   Leg = pass_back,
+        proj_end(Paths, Proj),
+        (   act_meeting(Frames, Partner, T0, at(T1, _, _)),
+            act_left(Frames, Partner, T1, T2),
+            act_meeting(Frames, Own, T2, Act0)
+        ->  Act = Act0
+        ;   Act = none
+        )
+    ).
+plan_leg(plan(Ag, direct_pass, T0, _, _, Partner, Paths), Frames,
+         arrival(Ag, direct_pass, T0, pass, Proj, Act)) :-
+    proj_end(Paths, Proj),
+    act_meeting(Frames, Partner, T0, Act).
+plan_leg(plan(Ag, goal_shot, T0, _, _, _, Paths), Frames,
+         arrival(Ag, goal_shot, T0, shot, Proj, Act)) :-
+    proj_end(Paths, Proj),
+    act_goal_line(Frames, T0, Act).
+
+object_key(P, K) :- format(string(K), "~w", [P]).
+
+path_of(Paths, Obj, Pts) :-
+    object_key(Obj, K),
+    member(O-Pts, Paths),
+    ( O == K -> true ; atom_string(OA, O), OA == Obj ), !.
+
+proj_end(Paths, Proj) :-
+    (   path_of(Paths, ball, Pts), last(Pts, [T, X, Y])
+    ->  Proj = at(T, X, Y)
+    ;   Proj = none
+    ).
+
+%   The first projected cycle after T0 + 1 at which the ball is within 1 m
+%   of P (both on their projected paths).
+proj_meeting(Paths, P, T0, Proj) :-
+    (   path_of(Paths, ball, BP), path_of(Paths, P, PP),
+        member([T, X, Y], BP), T > T0 + 1,
+        point_at(PP, T, [PX, PY]),
+        sqrt((X-PX)**2 + (Y-PY)**2) =< 1.0
+    ->  Proj = at(T, X, Y)
+    ;   Proj = none
+    ).
+
+point_at(Pts, T, [X, Y]) :-
+    (   member([T, X, Y], Pts) -> true
+    ;   last(Pts, [TL, X, Y]), T >= TL
+    ).
+
+% ---------------------------------------------------------------------------
+% the game log
+
+game_frames(Dir, Frames) :-
+    log_path(Dir, Log),
+    (   exists_file(Log), current_predicate(rcg:rcg_read_file/2)
+    ->  catch(( rcg:rcg_read_file(Log, G), Frames = G.frames ), _, Frames = [])
+    ;   Frames = []
+    ).
+
+frame_ball(F, X, Y) :- F.ball = [X, Y|_].
+frame_player(F, P, X, Y) :-
+    (   P = opp(N) -> Side = "r" ; N = P, Side = "l" ),
+    member([S, N, _, _, X, Y|_], F.players),
+    ( S == Side -> true ; atom_string(SA, S), atom_string(SA, Side) ), !.
+
+%   The first cycle after T0 + 1 at which the ball is within 1 m of P.
+act_meeting(Frames, P, T0, Act) :-
+    (   member(F, Frames), F.t > T0 + 1,
+        frame_ball(F, X, Y), frame_player(F, P, PX, PY),
+        sqrt((X-PX)**2 + (Y-PY)**2) =< 1.0
+    ->  Act = at(F.t, X, Y)
+    ;   Act = none
+    ).
+
+%   The first cycle after T1 at which the ball is more than 2 m from P.
+act_left(Frames, P, T1, T2) :-
+    member(F, Frames), F.t > T1,
+    frame_ball(F, X, Y), frame_player(F, P, PX, PY),
+    sqrt((X-PX)**2 + (Y-PY)**2) > 2.0, !,
+    T2 = F.t.
+
+act_goal_line(Frames, T0, Act) :-
+    (   member(F, Frames), F.t > T0, frame_ball(F, X, Y), X >= 52.5
+    ->  Act = at(F.t, X, Y)
+    ;   Act = none
+    ).
+
+print_arrivals([]) :- !,
+    format("~nBALL ARRIVALS: no plan was executed~n", []).
+print_arrivals(As) :-
+    format("~nBALL ARRIVALS, projected (when the plan was chosen) vs actual (game log):~n", []),
+    format("  agent plan         chosen leg         projected              actual                 error~n", []),
+    forall(member(arrival(Ag, K, T0, Leg, P, A), As),
+           ( fmt_at(P, PS), fmt_at(A, AS), error_text(P, A, ES),
+             format("  ~w~t~8|~w~t~21|~w~t~28|~w~t~39|~w~t~62|~w~t~85|~w~n",
+                    [Ag, K, T0, Leg, PS, AS, ES]) )).
+
+fmt_at(none, "-") :- !.
+fmt_at(at(T, X, Y), S) :- format(string(S), "~w (~2f,~2f)", [T, X, Y]).
+
+error_text(at(T1, X1, Y1), at(T2, X2, Y2), S) :- !,
+    DT is T2 - T1, D is sqrt((X2-X1)**2 + (Y2-Y1)**2),
+    format(string(S), "~w cycles, ~2f m", [DT, D]).
+error_text(_, _, "-").
+
+% ---------------------------------------------------------------------------
+% agreement of the agents' plans
+
+agreement(Traces, Agree, Text) :-
+    maplist([T, Ps]>>( plans(T, Pl), maplist([plan(_, K, Tm, _, _, _, _), K-Tm]>>true, Pl, Ps) ),
+            Traces, PlanLists),
+    maplist([L, Ks]>>pairs_keys(L, Ks), PlanLists, KindLists),
+    (   KindLists = [K1|_], K1 \== []
+    ->  atomic_list_concat(K1, '+', Text)
+    ;   Text = none
+    ),
+    (   Traces = [_, _|_]
+    ->  (   KindLists = [First|Rest], maplist(==(First), Rest),
+            times_close(PlanLists)
+        ->  Agree = 1 ; Agree = 0 )
+    ;   Agree = '-'
+    ).
+
+times_close([L1, L2|Ls]) :- !,
+    maplist([_-T1, _-T2]>>(abs(T1 - T2) =< 1), L1, L2),
+    times_close([L2|Ls]).
+times_close(_).
+
+% ---------------------------------------------------------------------------
+% replay and summary
+
+replay(Dir, Out) :-
+    root_dir(Root),
+    atom_concat(Root, '/viewer/icp_replay', Tool),
+    format(atom(Out), '~w/replay.html', [Dir]),
+    (   exists_file(Tool)
+    ->  catch(( process_create(Tool, [dir, Dir, '-o', Out],
+                               [stdout(null), stderr(null), process(Pid)]),
+                process_wait(Pid, exit(0)) ), _, fail),
+        exists_file(Out)
+    ->  true
+    ;   Out = none
+    ).
+
+write_summary(Dir, Name, Cycle, Success, Agree, Plans, Arrivals) :-
+    maplist(arrival_json, Arrivals, AJ),
+    format(atom(F), '~w/summary.json', [Dir]),
+    (   Agree == '-' -> AgreeJ = null ; AgreeJ = Agree ),
+    D = _{outcome:Name, cycle:Cycle, success:Success, agree:AgreeJ,
+          plans:Plans, arrivals:AJ},
+    setup_call_cleanup(open(F, write, Out),
+                       json_write_dict(Out, D, [width(0)]),
+                       close(Out)).
+
+arrival_json(arrival(Ag, K, T0, Leg, P, A), _{agent:Ag, plan:K, chosen:T0, leg:Leg,
+                                              projected:PJ, actual:AJ}) :-
+    at_json(P, PJ), at_json(A, AJ).
+
+at_json(none, null).
+at_json(at(T, X, Y), _{t:T, x:X, y:Y}).
