@@ -13,7 +13,15 @@ bool is_kick_off(PlayMode m) { return m == PlayMode::KickOffL || m == PlayMode::
 
 Referee::Referee(const ServerParams& params, PlayMode start) : params_(params), mode_(start) {}
 
+bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
+  const double goal_x = (side == 'l' ? -1.0 : 1.0) * params_.half_length();
+  return std::fabs(p.x() - goal_x) <= params_.penalty_area_length &&
+         std::fabs(p.x()) <= params_.half_length() &&
+         std::fabs(p.y()) <= params_.penalty_area_width / 2.0;
+}
+
 void Referee::call(PlayMode mode, int time, std::string message) {
+  goal_kick_taken_ = false;
   mode_ = mode;
   mode_since_ = time;
   if (message.empty()) message = std::string(play_mode_name(mode));
@@ -69,6 +77,11 @@ bool Referee::may_move(const World& world, std::size_t i) const {
 void Referee::on_kick(World& world, std::size_t i, int time) {
   (void)world;
   (void)i;
+  if (mode_ == PlayMode::GoalKickL || mode_ == PlayMode::GoalKickR) {
+    // rcssserver: play goes on once the ball has left the penalty area.
+    goal_kick_taken_ = true;
+    return;
+  }
   if (is_restart(mode_) || mode_ == PlayMode::DropBall) {
     catcher_.reset();
     call(PlayMode::PlayOn, time);
@@ -99,6 +112,15 @@ void Referee::clear_opponents(World& world) {
   if (!is_restart(mode_) || side == 0) return;
   const Eigen::Vector2d ball = world.ball().pos;
   const double r = params_.kick_off_clear_distance;
+  if (mode_ == PlayMode::GoalKickL || mode_ == PlayMode::GoalKickR) {
+    for (std::size_t i = 0; i < world.player_count(); ++i) {
+      const PlayerState& p = world.player(i);
+      if (!p.enabled || p.side == side || !in_penalty_area(side, p.pos)) continue;
+      const double edge = (side == 'l' ? -1.0 : 1.0) *
+                          (params_.half_length() - params_.penalty_area_length - 0.5);
+      world.place_player(i, {edge, p.pos.y()}, Eigen::Vector2d{0.0, 0.0});
+    }
+  }
   for (std::size_t i = 0; i < world.player_count(); ++i) {
     const PlayerState& p = world.player(i);
     if (!p.enabled || p.side == side) continue;
@@ -219,6 +241,13 @@ void Referee::judge(World& world, int time) {
           const double a = g.body * 3.14159265358979323846 / 180.0;
           const double d = params_.player_size + params_.ball_size;
           world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
+        } else if (goal_kick_taken_) {
+          const char side = play_mode_side(mode_);
+          if (!in_penalty_area(side, world.ball().pos)) {
+            call(PlayMode::PlayOn, time);
+            check_ball(world, time);
+            break;
+          }
         } else if (world.ball().vel.norm() > 0.0) {
           world.place_ball(world.ball().pos);
         }

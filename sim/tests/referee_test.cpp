@@ -118,6 +118,27 @@ TEST(Referee, AttackerOverTheGoalLineGivesGoalKick) {
   EXPECT_NEAR(f.game.world().ball().pos.y(), 18.32 / 2.0, 1e-9);
 }
 
+TEST(Referee, GoalKickClearsTheAreaAndPlayGoesOnWhenTheBallLeavesIt) {
+  Fixture f(scenario(51.0, 20.0, 0.0, 0.0, 50.6, 20.0));
+  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  for (int k = 0; k < 3; ++k) f.game.step();
+  ASSERT_EQ(f.game.play_mode(), PlayMode::GoalKickR);
+  // The attacker was in the penalty area: moved out of it.
+  EXPECT_LE(f.game.world().player(f.striker).pos.x(), 52.5 - 16.5);
+  // The right bot takes the goal kick: it clears towards the left goal.
+  const Eigen::Vector2d ball = f.game.world().ball().pos;
+  ASSERT_TRUE(f.game.trainer_move_player('r', 4, ball + Eigen::Vector2d(0.5, 0.0), 180.0, {}));
+  std::vector<PlayMode> seen;
+  for (int k = 0; k < 10; ++k) {
+    f.game.step();
+    seen.push_back(f.game.play_mode());
+  }
+  // Still a goal kick while the ball rolls inside the area (from x = 47 to 36).
+  EXPECT_EQ(seen[0], PlayMode::GoalKickR);
+  EXPECT_EQ(seen.back(), PlayMode::PlayOn);
+  EXPECT_LT(f.game.world().ball().pos.x(), 36.0);
+}
+
 TEST(Referee, DefenderOverItsGoalLineGivesCornerKick) {
   // The right bot stands at (50.6, -20) facing +x; the ball hits it... instead
   // the defender is the external player here: put the left 9 over its own line.

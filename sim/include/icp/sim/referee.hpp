@@ -58,12 +58,14 @@ class Referee {
   void clear_opponents(World& world);
   void reset_for_kick_off(World& world);
   void check_ball(World& world, int time);
+  bool in_penalty_area(char side, const Eigen::Vector2d& p) const;
 
   ServerParams params_;
   PlayMode mode_;
   int mode_since_ = 0;
   std::array<int, 2> score_{0, 0};
   std::optional<std::size_t> catcher_;
+  bool goal_kick_taken_ = false;  ///< goal kick kicked, ball not yet out of the area
   Eigen::Vector2d prev_ball_{0.0, 0.0};
   bool have_prev_ball_ = false;
   std::vector<RefereeCall> calls_;
