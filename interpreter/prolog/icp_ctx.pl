@@ -8,7 +8,9 @@
             ctx_cache_lookup/3, % +Ctx, +Key, -Value
             ctx_cache_store/3,  % +Ctx, +Key, +Value
             ctx_cache_reset/1,  % +Ctx
-            ctx_random/2        % +Ctx, -Float
+            ctx_random/2,       % +Ctx, -Float
+            ctx_with_deadline/3,% +Ctx0, +Time, -Ctx
+            ctx_deadline/2      % +Ctx, -Time
           ]).
 :- use_module(library(option)).
 :- use_module(library(error)).
@@ -53,7 +55,7 @@ icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed))))
     option(max_actions(MA), Options, 1000000),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
-             max_actions:MA}.
+             max_actions:MA, deadline:none}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).
@@ -92,3 +94,15 @@ ctx_random(icx(_, _, _, run(_, _, R)), X) :-
     S is max(1, S1),
     nb_setarg(1, R, S),
     X is S / 2147483647.
+
+%!  ctx_with_deadline(+Ctx0, +T, -Ctx) is det.
+%
+%   Ctx0 with an absolute time limit: a projection started at `now` does
+%   not look past `now + horizon`, however many waits it contains.
+ctx_with_deadline(icx(D, M, O0, R), T, icx(D, M, O, R)) :-
+    put_dict(deadline, O0, T, O).
+
+%!  ctx_deadline(+Ctx, -T) is det.
+%
+%   The absolute time limit, or `none`.
+ctx_deadline(icx(_, _, O, _), T) :- get_dict(deadline, O, T).

@@ -27,8 +27,9 @@ transition semantics (icp_trans) and lets time pass with advance/5.
 - Nondeterminism (`ndet`, `pi`, `conc`, ...) is resolved by backtracking
   until the run reaches the end of the program or the next fork: the
   first alternative, in program order, that gets there is taken.
-- A trace that blocks for good, runs past the horizon or exceeds
-  `max_steps` transitions does not satisfy C.
+- A trace that blocks for good, runs past the horizon (option `horizon`,
+  counted from the start of the projection) or exceeds `max_steps`
+  transitions does not satisfy C.
 - The starting point is a weighted set of initial configurations: the
   current state, or the configurations given by the domain's
   `proj_config(Weight, Updates)` (Updates a list of `Fluent = Expr`,
@@ -88,8 +89,13 @@ pproj(Ctx0, Configs, C, P, Prob, Stats) :-
     ctx_with_mode(Ctx0, offline, Ctx),
     pproj_(Ctx, Configs, C, P, Prob, Stats, _).
 
-pproj_(Ctx, Configs, C, P, Prob, stats(NC, NT, Pruned), Best) :-
+pproj_(Ctx0, Configs, C, P, Prob, stats(NC, NT, Pruned), Best) :-
     length(Configs, NC),
+    Configs = [_-S0|_],
+    state_now(S0, Now),
+    ctx_opt(Ctx0, horizon, H),
+    Deadline is Now + H,
+    ctx_with_deadline(Ctx0, Deadline, Ctx),
     project_outcomes(Ctx, Configs, P, Outs, Pruned),
     length(Outs, NT),
     satisfied(Outs, Ctx, C, Sat),

@@ -49,7 +49,9 @@ earliest(Ctx, C, S, T) :-
     (   once(holds(Ctx, C, S))
     ->  T = Now
     ;   ctx_opt(Ctx, horizon, H),
-        End is Now + H,
+        ctx_deadline(Ctx, DL),
+        (   DL == none -> End is Now + H ; End is min(Now + H, DL) ),
+        End > Now,
         analyse(Ctx, S, Now, C, Info),
         search(Info, Ctx, C, S, Now, End, T)
     ).

@@ -21,6 +21,7 @@ prim_action(move(_)). prim_action(kick(_)).
 prim_action(pass(_, _)). prim_action(receive(_)). prim_action(shoot(_)).
 prim_action(searchPartner(_)).
 prim_action(note). poss(note, true). actor(note, none).
+exog_action(heat). prim_fluent(temp). initial_val(temp, 0). causes_val(heat, temp, temp + 1, true).
 prim_fluent(notes). initial_val(notes, 0). causes_val(note, notes, notes + 1, true).
 poss(move(_), true). poss(kick(_), true).
 poss(pass(P, _), owner = P). poss(receive(_), true). poss(shoot(P), owner = P).
@@ -121,6 +122,14 @@ test(world_updates_in_arrival_order) :-
     assertion(T =:= 2).
 
 icp_eval_now(D, S, T) :- icp_context(D, [], C), icp_eval(C, S, now, T).
+
+test(two_identical_exogenous_events_are_two_events) :-
+    dom(D),
+    icp_run_sim(D, [waitFor(temp >= 2), kick(2)],
+                [script([at(1, exog(heat)), at(1, exog(heat)), at(3, exog(heat))])],
+                result(done, S, _)),
+    icp_context(D, [], C), icp_eval(C, S, [temp, now], V),
+    assertion(V == [2, 1]).
 
 test(bad_event_is_ignored_with_warning) :-
     dom(D),

@@ -99,6 +99,13 @@ test(blocked_trace_does_not_satisfy) :-
     pp(true, prob(0.4, [?(false)], setx(1)), Prob, stats(1, 2, _)),
     assertion(abs(Prob - 0.6) < 1.0e-12).
 
+test(horizon_counts_from_projection_start) :-
+    ctx([horizon(10)], Ctx), icp_initial_state(Ctx, S),
+    icp_pproj_stats(Ctx, S, x = 1, [waitFor(now >= 6), waitFor(now >= 12), setx(1)], P1, _),
+    assertion(P1 =:= 0),
+    icp_pproj_stats(Ctx, S, x = 1, [waitFor(now >= 6), waitFor(now >= 9), setx(1)], P2, _),
+    assertion(P2 =:= 1).
+
 test(ndet_first_alternative_that_completes) :-
     pp(x = 2, ndet([setx(1), ?(x = 5)], setx(2)), Prob, _),
     assertion(Prob =:= 1.0).

@@ -5,6 +5,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(process)).
+:- use_module(library(http/json)).
 
 text("
 player(2). player(3).
@@ -91,5 +93,43 @@ test(wait_and_exog_events) :-
     Evs = [W, X|_],
     assertion(W.cond == "[owner=3]"),
     assertion(X.action == "changePlaymode(play_on)").
+
+repo_file(Rel, Abs) :-
+    source_file(icpgolog:icp_initial_state(_, _), Src),
+    file_directory_name(Src, Dir),
+    atomic_list_concat([Dir, '/../../', Rel], Abs).
+
+cli(Args, Code, Out) :-
+    repo_file('interpreter/icpgolog', Exe),
+    process_create(path(swipl), [Exe|Args], [stdout(pipe(O)), stderr(null), process(Pid)]),
+    read_string(O, _, Out), close(O),
+    process_wait(Pid, exit(Code)).
+
+test(cli_run_writes_json_lines) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    repo_file('domain/examples/elevator_calls.script', Script),
+    tmp_file(trace, J),
+    atom_concat('sim:', Script, Env),
+    cli([run, Dom, control_online, '--env', Env, '--trace-json', J], Code, Out),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "WAITING FOR EXOGENOUS ACTIONS...")),
+    read_file_to_string(J, Str, []), delete_file(J),
+    split_string(Str, "\n", "", Lines0), exclude(==(""), Lines0, Lines),
+    maplist([L, D]>>atom_json_dict(L, D, []), Lines, Evs),
+    include([E]>>get_dict(kind, E, "send"), Evs, Sends),
+    length(Sends, 18),
+    last(Evs, End),
+    assertion(End.kind == "end"), assertion(End.status == "done"), assertion(End.time =:= 30).
+
+test(cli_project) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    cli([project, Dom, 'pproj(currentFloor = 0, control)'], Code, Out),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "pproj(currentFloor=0,control) = 1")).
+
+test(cli_help) :-
+    cli(['--help'], Code, Out),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "usage: icpgolog run DOMAIN PROC")).
 
 :- end_tests(trace).
