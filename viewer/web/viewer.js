@@ -29,7 +29,9 @@
   var frames = data.frames || [];
   var field = data.field;
   var traces = data.traces || {};
-  var agentNames = Object.keys(traces).sort();
+  var agentNames = Object.keys(traces).sort(function (a, b) {   // p2 before p10
+    return a.localeCompare(b, 'en', { numeric: true });
+  });
   var frameOfTime = {};   // cycle -> index of its first frame
   frames.forEach(function (f, i) { if (!(f.t in frameOfTime)) frameOfTime[f.t] = i; });
 
