@@ -200,8 +200,7 @@ proc(b_opponent(G, O, Mode, Recv, M),
                   if(neg(opp_reaches_ball(O, M)), oppHalt(O)) ],
                 [ b_react(G, O, Mode, Recv, M),
                   while(neg(b_stop(G, O, Recv, M)),
-                        [ b_step(G, O, Mode),
-                          waitFor(or(b_tick(G, O), b_stop(G, O, Recv, M))) ]) ])),
+                        [ b_step(G, O, Mode), waitFor(b_tick(G, O)) ]) ])),
           b_take(O, Recv, M) ])).
 
 proc(b_take(O, Recv, M),
@@ -216,6 +215,9 @@ proc(b_react(G, O, Mode, Recv, M),
                  waitFor(or(b_clock(G) >= T0 + 3, b_stop(G, O, Recv, M))) ]))).
 
 %  One cycle of an opponent's run: the target is recomputed every cycle.
+%  (The loops wait for the next cycle only, b_tick, and test their end
+%  condition at the cycle boundary: waiting for or(b_tick, b_stop) would
+%  make every cycle search ahead for b_stop's earliest time.)
 proc(b_step(G, O, Mode),
      pi(Pos, [ ?(prolog(bench_target(O, Mode, Pos))), b_move(G, O, Pos) ])).
 
@@ -231,8 +233,7 @@ proc(b_run(G, P, Pos),
      if(G = coarse,
         moveToPos(P, Pos),
         while(neg(b_arrived(G, P, Pos)),
-              [ b_move(G, P, Pos),
-                waitFor(or(b_tick(G, P), b_arrived(G, P, Pos))) ]))).
+              [ b_move(G, P, Pos), waitFor(b_tick(G, P)) ]))).
 
 % ===========================================================================
 % Prolog helpers of the escapes

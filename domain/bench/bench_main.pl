@@ -20,6 +20,7 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(pairs)).
+:- use_module(library(readutil)).
 
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/bench_lib'], Lib),
@@ -62,6 +63,9 @@ main(Argv) :-
     history(Dom, Opts, Hist),
     write_md(Out, Opts, Fig, Growth, Lat, Hist),
     write_dat(Out, Fig, Growth, Hist),
+    atomic_list_concat([Out, '/projection.md'], Md),
+    read_file_to_string(Md, Text, []),
+    format("~s", [Text]),
     progress("projection tables written to ~w/projection.md", [Out]).
 
 progress(Fmt, Args) :-
@@ -306,6 +310,8 @@ write_md(Out, Opts, Fig, Growth, Lat, Hist) :-
 
 md(S, Opts, Fig, Growth, Lat, Hist) :-
     option(runs(R), Opts), option(warmup(W), Opts),
+    format(S, "# Projection benchmarks (domain/bench)~n~n", []),
+    format(S, "Written by `swipl domain/bench/bench_main.pl` (`make bench`).~n~n", []),
     format(S, "## Projection at three granularities (the paper's Figure 10)~n~n", []),
     format(S, "Each task projects all its options with `pproj` from a fixed start state ", []),
     format(S, "(domain/bench/bench_lib.pl) and picks the most probable one. ", []),
@@ -317,6 +323,7 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     format(S, "| task | granularity | options | traces | actions / plan | median (ms) | p90 (ms) | probabilities | best (expected) | paper actions | paper time (s) | ratio |~n", []),
     format(S, "|---|---|---:|---:|---:|---:|---:|---|---|---:|---:|---:|~n", []),
     forall(member(Row, Fig), fig_line(S, Row)),
+    fig_notes(S, Fig),
     format(S, "~n## Growth with the number of pass options (DirectPass)~n~n", []),
     format(S, "Player 2 with the ball, N teammates on a half circle of 15 m, two opponents; ", []),
     format(S, "median CPU time of projecting a direct pass to each of them.~n~n", []),
@@ -343,6 +350,47 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     format(S, "| N actions | progression (µs/test) | regression (µs/test) | same answer |~n", []),
     format(S, "|---:|---:|---:|---|~n", []),
     forall(member(H, Hist), hist_line(S, H)).
+
+%   What the table says, computed from it.
+fig_notes(S, Fig) :-
+    format(S, "~nGranularities: fine = the server's one-cycle kick/dash/turn commands and an explicit ", []),
+    format(S, "serverCycle, no continuous fluents; middle = one dashToPoint per moving player and cycle, ", []),
+    format(S, "the ball a continuous fluent; coarse = the soccer domain's abilities (directPass, kickTo, ", []),
+    format(S, "moveToPos, one run per opponent) with continuous fluents and waitFor (domain/bench/bench_domain.pl).~n~n", []),
+    forall(bench_task(T, _, _, _),
+           (   memberchk(row(T, fine, _, AF, _, MF, _, _, _, _), Fig),
+               memberchk(row(T, middle, _, AM, _, MM, _, _, _, _), Fig),
+               memberchk(row(T, coarse, _, AC, _, MC, _, _, _, _), Fig)
+           ->  RF is MF / MC, RM is MM / MC, QF is AF / AC, QM is AM / AC,
+               format(S, "- ~w: fine takes ~2f x and middle ~2f x the coarse time, with ~1f x and ~1f x its actions per plan.~n",
+                      [T, RF, RM, QF, QM])
+           ;   true
+           )),
+    findall(T, bench_task(T, _, _, _), Ts),
+    (   forall(member(T, Ts), faster(Fig, T, coarse, fine)),
+        forall(member(T, Ts), faster(Fig, T, coarse, middle))
+    ->  format(S, "~nReading: coarse is the cheapest for every task, as in the paper. ", [])
+    ;   format(S, "~nReading: coarse is not the cheapest for every task here. ", [])
+    ),
+    (   forall(member(T, Ts), faster(Fig, T, fine, middle))
+    ->  format(S, "Unlike the paper, middle costs more than fine here although its plans have fewer actions: ", []),
+        format(S, "a middle plan lets time pass with waitFor once per cycle, and each time the interpreter ", []),
+        format(S, "computes the earliest time of every waiting condition of every concurrent branch (a scan ", []),
+        format(S, "over cycle boundaries of the decaying ball), while a fine step is a plain discrete update. ", []),
+        format(S, "The paper's interpreter paid mostly per action; this one pays per waitFor.~n~n", [])
+    ;   format(S, "The paper's order fine > middle > coarse does not hold for every task here.~n~n", [])
+    ),
+    format(S, "The paper's numbers: Figure 10 is garbled in the seed text. The only row that can be read ", []),
+    format(S, "whole is DirectPassWithPO: fine 95 actions per plan and 7.22 s, middle 42 and 2.95 s, coarse 41 ", []),
+    format(S, "and 0.67 s (the numbers follow the labels fine / middle / coarse under the column heads ", []),
+    format(S, "`average no of actions / plan` and `time [s]`). A fragment `time [s] 101 middle 80 38` belongs ", []),
+    format(S, "to one of the other rows but cannot be assigned to a task or column, so those rows are n/a.~n", []).
+
+%   faster(+Fig, +T, +G1, +G2): G1's median time is below G2's for task T.
+faster(Fig, T, G1, G2) :-
+    memberchk(row(T, G1, _, _, _, M1, _, _, _, _), Fig),
+    memberchk(row(T, G2, _, _, _, M2, _, _, _, _), Fig),
+    M1 < M2.
 
 ms(T, S) :- X is T * 1000, format(atom(S), "~3f", [X]).
 

@@ -102,7 +102,7 @@ cpu_model(Cpu) :-
         split_string(T, "\n", "", Ls),
         member(L, Ls),
         sub_string(L, 0, _, _, "model name"),
-        sub_string(L, B, _, 0, ":"), !,
+        sub_string(L, B, 1, _, ":"), !,
         B1 is B + 1,
         sub_string(L, B1, _, 0, C0),
         normalize_space(atom(Cpu), C0)
@@ -147,7 +147,7 @@ plot(Dir, Png, 'projection time against granularity') :-
     directory_file_path(Dir, 'granularity.dat', Dat), exists_file(Dat),
     directory_file_path(Dir, 'granularity.png', Png),
     format(string(Script),
-"set terminal pngcairo size 800,500
+"set terminal pngcairo size 800,500 noenhanced
 set output '~w'
 set title 'Projection time per task against granularity (median CPU time)'
 set ylabel 'ms per decision (all options)'
@@ -165,7 +165,7 @@ plot(Dir, Png, 'projection time against the number of pass options') :-
     directory_file_path(Dir, 'pass_options.dat', Dat), exists_file(Dat),
     directory_file_path(Dir, 'pass_options.png', Png),
     format(string(Script),
-"set terminal pngcairo size 800,500
+"set terminal pngcairo size 800,500 noenhanced
 set output '~w'
 set title 'DirectPass: projection time against the number of pass options'
 set xlabel 'pass options (teammates)'
@@ -181,7 +181,7 @@ plot(Dir, Png, 'cost of one test against history length') :-
     directory_file_path(Dir, 'history.png', Png),
     interp_history(Dir, Extra),
     format(string(Script),
-"set terminal pngcairo size 800,500
+"set terminal pngcairo size 800,500 noenhanced
 set output '~w'
 set title 'Cost of one test after N executed actions'
 set xlabel 'executed actions N'
@@ -219,7 +219,7 @@ interp_one(Rows, Dir, Test, E0, E) :-
           forall(member(Test-N-P-R, Rows), format(S, "~w ~w ~w~n", [N, P, R])) ),
         close(S)),
     format(string(E), "~s, '~w' using 1:2 with linespoints title 'interpreter ~w: progression', '' using 1:3 with linespoints title 'interpreter ~w: regression'",
-           [E0, Path, Test, Test, Test]).
+           [E0, Path, Test, Test]).
 
 %   | simple | 1,000 | 0.52 | 31.2 | note |
 table_row(L, Test, N, P, R) :-
