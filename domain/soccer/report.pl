@@ -75,7 +75,7 @@ report(Dir, Opts, Code) :-
     game_frames(Dir, Frames),
     findall(A, ( member(T, Traces), plan_arrivals(T, Frames, Cycle, A0), member(A, A0) ), Arrivals),
     print_arrivals(Arrivals),
-    agreement(Traces, Agree, PlanText),
+    agreement(Traces, Cycle, Agree, PlanText),
     format("~nPLANS: ~w~n", [PlanText]),
     success(Name, Success),
     option(replay(RA), Opts),
@@ -294,8 +294,10 @@ error_text(_, _, "-").
 % ---------------------------------------------------------------------------
 % agreement of the agents' plans
 
-agreement(Traces, Agree, Text) :-
-    maplist([T, Ps]>>( plans(T, Pl), maplist([plan(_, K, Tm, _, _, _, _), K-Tm]>>true, Pl, Ps) ),
+%   The plans chosen before the run ended, the same for every agent?
+agreement(Traces, End, Agree, Text) :-
+    maplist([T, Ps]>>( plans(T, Pl),
+                       findall(K-Tm, ( member(plan(_, K, Tm, _, _, _, _), Pl), Tm < End ), Ps) ),
             Traces, PlanLists),
     maplist([L, Ks]>>pairs_keys(L, Ks), PlanLists, KindLists),
     (   KindLists = [K1|_], K1 \== []

@@ -291,6 +291,11 @@ def(shooting_range(P), dist(playerPos(P), oppGoal) =< 30).
 %  gets there first. Both agents compute it from their own world model.
 def(ball_holder(P), prolog(ball_holder(P))).
 
+%  Section 4.1: "In a double pass situation an opponent is staying right
+%  before our agent": within 8 m ahead, less than 30 degrees off the way to
+%  the goal.
+def(opponent_in_front(P), prolog(opponent_ahead(P))).
+
 %  The referee has stopped the play.
 def(play_stopped, and(neg(playmode = play_on), neg(playmode = before_kick_off))).
 
@@ -322,7 +327,8 @@ proc(play_soccer,
                if(neg(has_ball(Own)), intercept(Own)),
                setTrySucceeded(false),
                try_goal_shot(Own),
-               if(trySucceeded = false, try_double_passes(Own)),
+               if(and(trySucceeded = false, opponent_in_front(Own)),
+                  try_double_passes(Own)),
                if(trySucceeded = false, try_direct_passes(Own)),
                if(trySucceeded = false, keep_ball(Own)) ])).
 
@@ -374,7 +380,8 @@ proc(execute_double_pass(Own, _TargetPlayer),
 proc(try_direct_pass(Own, TargetPlayer),
      [ directPass(Own, TargetPlayer, pass_NORMAL),
        pconc(prob_intercept_direct_pass(closestOppToPass(TargetPlayer), TargetPlayer),
-             waitFor(or(ball_near_player(TargetPlayer), ball_far(TargetPlayer)))) ]).
+             [ receivePass(TargetPlayer),
+               waitFor(or(ball_near_player(TargetPlayer), ball_far(TargetPlayer))) ]) ]).
 
 proc(prob_intercept_direct_pass(Opp, TargetPlayer),
      prob(0.7, intercept_direct_pass1(Opp, TargetPlayer),
@@ -506,7 +513,7 @@ goal_shot_kick(V, Delay) :-
     vec_sub(Target, B, D),
     vec_unit(D, U),
     vec_scale(S, U, V),
-    soccer_param(kick_delay, Delay).
+    soccer_param(shot_delay, Delay).
 
 closest_opponent(P, Opp) :-
     known_pos(P, Pos),
@@ -531,6 +538,13 @@ known_dest(P, Pos) :-
     ->  Pos = Target
     ;   Pos = Pos0
     ).
+
+opponent_ahead(P) :-
+    known_pos(P, [X, Y]),
+    opponent(O), known_pos(O, [OX, OY]),
+    DX is OX - X, DX > 0, DX =< 8,
+    abs(OY - Y) =< DX * 0.577,
+    !.
 
 %   The field opponent (not the goalie) closest to the shot's way.
 closest_opp_to_shot(Opp) :-

@@ -63,7 +63,8 @@ soccer_param(pitch_half_length, 52.5).
 soccer_param(pitch_half_width, 34.0).
 soccer_param(goal_half_width, 7.01).
 soccer_param(max_kick_speed, 3.0).        % ball_speed_max: the basic agent kicks up to it
-soccer_param(shot_speed, 2.7).            % a goal shot's initial speed (ball_accel_max)
+soccer_param(shot_speed, 2.55).           % a goal shot's speed: a placing kick, then the shot
+soccer_param(shot_delay, 3).              % cycles from the decision to the shot
 soccer_param(catch_reach, 1.14).          % a goalie catches within 0.95 catchable_area_l
 soccer_param(goalie_guard_radius, 2.0).   % the goalie guards 2 m in front of its goal
 soccer_param(kick_delay, 1).              % cycles from the decision to the kick
