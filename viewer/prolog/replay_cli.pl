@@ -20,10 +20,11 @@
 /** <module> The command line of icp_replay
 
     icp_replay LOG.rcg [--trace FILE.jsonl]... -o OUT.html [--title TEXT]
+                       [--from CYCLE] [--to CYCLE]
     icp_replay snapshot OUT.html --cycle N -o OUT.png [--width W] [--height H]
-                        [--full] [--hide AGENTS]
+                        [--full] [--hide AGENTS] [--zoom Z [--center X,Y]]
     icp_replay state OUT.html [--cycle N] [--keys K1,K2] [--hide AGENTS]
-    icp_replay dir RUN_DIR [-o OUT.html]
+    icp_replay dir RUN_DIR [-o OUT.html] [--from CYCLE] [--to CYCLE]
 
 The first form writes the replay page and prints one line:
 `replay: OUT.html (N frames, cycles A-B, K agents, S lines skipped)`.
