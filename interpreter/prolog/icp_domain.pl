@@ -79,8 +79,19 @@ icp_load_domain(File0, Dom, Options) :-
     ),
     option(module(Dom), Options, File),
     prepare_module(Dom),
-    load_files(Dom:File, [silent(true), if(true)]),
+    catch(load_files(Dom:File, [silent(true), if(true)]),
+          error(permission_error(load, source, _), _),
+          load_copy(Dom, File)),
     finish_module(Dom, File, Options).
+
+%   The file is already loaded into another domain module (the same domain
+%   for a second agent): load its text again under an id naming the module.
+load_copy(Dom, File) :-
+    format(atom(Id), '~w<~w>', [File, Dom]),
+    setup_call_cleanup(
+        open(File, read, In),
+        load_files(Dom:Id, [stream(In), silent(true)]),
+        close(In)).
 
 %!  icp_load_domain_string(+Text, -Dom, +Options) is det.
 %

@@ -109,6 +109,16 @@ test(domains_do_not_clobber_each_other) :-
     icp_eval(C1, S1, x, V1), icp_eval(C2, S2, x, V2),
     assertion(V1-V2 == 1-2).
 
+test(same_file_in_two_modules) :-
+    source_file(icpgolog:icp_initial_state(_, _), Src),
+    file_directory_name(Src, Dir),
+    atom_concat(Dir, '/../../domain/examples/elevator.pl', File),
+    icp_load_domain(File, D1, [module(elevator_agent_a)]),
+    icp_load_domain(File, D2, [module(elevator_agent_b)]),
+    icp_run_sim(D1, control, [], result(done, _, E1)),
+    icp_run_sim(D2, control, [], result(done, _, E2)),
+    assertion(E1 == E2), assertion(D1 \== D2).
+
 test(reload_replaces_domain) :-
     icp_load_domain_string("prim_fluent(x). initial_val(x, 1).", D, [file('re.pl')]),
     icp_load_domain_string("prim_fluent(y). initial_val(y, 5).", D, [file('re.pl')]),
