@@ -15,6 +15,7 @@ run() {
 [ -f interpreter/bench/progression.pl ] && run "progression vs regression" swipl interpreter/bench/progression.pl
 [ -x "$build/sim/icp_sim_bench" ] && run "soccer server cycles per second" "$build/sim/icp_sim_bench" --out docs/bench/sim.md
 [ -f agent_cpp/bench/run.sh ] && run "blackboard round trip" bash agent_cpp/bench/run.sh "$build"
+[ ! -f agent_cpp/bench/run.sh ] && [ -f agent_cpp/bench/run_blackboard_bench.sh ] && run "blackboard round trip" bash agent_cpp/bench/run_blackboard_bench.sh "$build"
 [ -f domain/bench/run.sh ] && run "projection (Figure 10)" bash domain/bench/run.sh "$build"
 echo "tables written under docs/bench/"
 exit $status
