@@ -61,6 +61,9 @@ report(S, Dir, Out, Plots) :-
     format(S, "| SWI-Prolog | ~d.~d.~d |~n", [Major, Minor, Patch]),
     format(S, "| commit | ~w |~n~n", [Commit]),
     format(S, "The machine is shared with other work: wall times vary with its load, CPU times much less.~n~n", []),
+    format(S, "Reproduce: `make bench` (all benchmarks, then this report), or `bash domain/bench/run.sh BUILD_DIR` ", []),
+    format(S, "(the projection benchmarks and this report, reusing the other tables under docs/bench/). ", []),
+    format(S, "The smoke version, part of `make test`: `swipl tests/run_plunit.pl domain/bench/tests/smoke.plt`.~n~n", []),
     (   Plots == []
     ->  true
     ;   format(S, "## Plots~n~n", []),
