@@ -29,7 +29,9 @@ comparisons are classified by the models of the fluents they read:
   order; the search stops as soon as every decaying motion is at rest.
 - *numeric* (any other user model): the condition is sampled every
   `search_step` time units to bracket the first change from false to true,
-  which is then narrowed by bisection to 1e-10.
+  which is then narrowed by bisection to 1e-10; between two samples where
+  it is false, the margin of each comparison is checked for a peak inside
+  the interval (golden-section search), so that short windows are found.
 
 Polynomial events and cycle boundaries combine: between two boundaries
 the stepwise models are constant, so a comparison mixing them with linear
@@ -467,18 +469,81 @@ holds_at(Ctx, C, S, T) :-
     once(holds(Ctx, C, S1)).
 
 %   Numeric search: bracket the first false->true change on a grid, then
-%   bisect.
+%   bisect. Between two samples where the condition is false, a margin of
+%   one of its comparisons (how far it is from being true) that peaks
+%   inside the interval is maximised by golden-section search, so that a
+%   window shorter than the grid step is found too.
 numeric_search(Ctx, C, S, Now, End, T) :-
     ctx_opt(Ctx, search_step, H0),
     H is max(H0, (End - Now) / 4000),
-    numeric_grid(Ctx, C, S, Now, H, End, T).
+    findall(M, margin(Ctx, S, C, M), Ms0),
+    list_to_set(Ms0, Ms),
+    numeric_grid(Ctx, C, S, Ms, Now, H, End, T).
 
-numeric_grid(Ctx, C, S, A, H, End, T) :-
+numeric_grid(Ctx, C, S, Ms, A, H, End, T) :-
     A < End,
     B is min(End, A + H),
     (   holds_at(Ctx, C, S, B)
     ->  bisect_time(Ctx, C, S, A, B, 80, T)
-    ;   numeric_grid(Ctx, C, S, B, H, End, T)
+    ;   member(M, Ms),
+        interior_peak(Ctx, S, M, A, B, P),
+        holds_at(Ctx, C, S, P)
+    ->  bisect_time(Ctx, C, S, A, P, 80, T)
+    ;   numeric_grid(Ctx, C, S, Ms, B, H, End, T)
+    ).
+
+%   margin(+Ctx, +S, +C, -Margin): Margin = m(Op, L, R) for a comparison of
+%   C (through and/or/neg and definitions).
+margin(_, _, C, _) :- var(C), !, fail.
+margin(Ctx, S, and(A, B), M) :- !, ( margin(Ctx, S, A, M) ; margin(Ctx, S, B, M) ).
+margin(Ctx, S, or(A, B), M) :- !, ( margin(Ctx, S, A, M) ; margin(Ctx, S, B, M) ).
+margin(Ctx, S, and(L), M) :- !, is_list(L), member(C, L), margin(Ctx, S, C, M).
+margin(Ctx, S, or(L), M) :- !, is_list(L), member(C, L), margin(Ctx, S, C, M).
+margin(Ctx, S, L, M) :- is_list(L), !, member(C, L), margin(Ctx, S, C, M).
+margin(Ctx, S, neg(C), M) :- !, margin(Ctx, S, C, M0), negate(M0, M).
+margin(Ctx, S, not(C), M) :- !, margin(Ctx, S, C, M0), negate(M0, M).
+margin(_, _, C, m(Op, L, R)) :- cmp(C, Op, L, R), !, Op \== (\=).
+margin(Ctx, S, C, M) :-
+    callable(C),
+    ctx_dom(Ctx, Dom),
+    dom_is_def(Dom, C),
+    catch(def_body(Ctx, S, C, B), icp_numeric, fail),
+    margin(Ctx, S, B, M).
+
+negate(m(<, L, R), m(>=, L, R)).
+negate(m(=<, L, R), m(>, L, R)).
+negate(m(>, L, R), m(=<, L, R)).
+negate(m(>=, L, R), m(<, L, R)).
+negate(m(=, L, R), m(=, L, R)).
+
+%   The signed margin at T: positive where the comparison holds.
+margin_at(Ctx, S, m(Op, L, R), T, V) :-
+    state_at(S, T, St),
+    catch(( once(eval_value(Ctx, St, L, Lv)), once(eval_value(Ctx, St, R, Rv)) ), _, fail),
+    number(Lv), number(Rv),
+    (   memberchk(Op, [<, =<]) -> V is Rv - Lv
+    ;   memberchk(Op, [>, >=]) -> V is Lv - Rv
+    ;   V is -abs(Lv - Rv)
+    ).
+
+interior_peak(Ctx, S, M, A, B, P) :-
+    Mid is (A + B) / 2,
+    margin_at(Ctx, S, M, A, VA),
+    margin_at(Ctx, S, M, Mid, VM),
+    margin_at(Ctx, S, M, B, VB),
+    VM > VA, VM > VB,
+    golden(Ctx, S, M, A, B, 40, P).
+
+golden(_, _, _, A, B, 0, P) :- !, P is (A + B) / 2.
+golden(Ctx, S, M, A, B, N, P) :-
+    G is (sqrt(5) - 1) / 2,
+    X1 is B - G * (B - A),
+    X2 is A + G * (B - A),
+    margin_at(Ctx, S, M, X1, V1),
+    margin_at(Ctx, S, M, X2, V2),
+    N1 is N - 1,
+    (   V1 >= V2 -> golden(Ctx, S, M, A, X2, N1, P)
+    ;   golden(Ctx, S, M, X1, B, N1, P)
     ).
 
 bisect_time(_, _, _, A, B, N, B) :- ( N =:= 0 ; B - A < 1.0e-10 ), !.

@@ -93,6 +93,16 @@ test(user_model_numeric_search) :-
     earliest_of(osc >= 2.5, T),
     assertion(abs(T - pi/2) < 1.0e-6).
 
+test(user_model_short_window_between_samples) :-
+    % 5 sin(t/3) >= 4.99 only for t in 3 (pi/2 -+ acos(0.998)): a window of
+    % 0.38 time units, between two samples 2 units apart
+    text(T0), test_domain(time_dom_coarse, T0, D),
+    icp_context(D, [horizon(100), search_step(2.0)], Ctx),
+    icp_initial_state(Ctx, S),
+    earliest(Ctx, osc >= 4.99, S, T),
+    Exp is 3 * asin(0.998),
+    assertion(abs(T - Exp) < 1.0e-6).
+
 test(concurrent_waits_race_earliest_wins) :-
     ctx(Ctx),
     timed_steps(Ctx, conc([waitFor(x_of(pos(a)) >= 7), mark(a)],
