@@ -100,6 +100,8 @@ view_spec([ [opt(out), type(atom), default(''), shortflags([o]), longflags([outp
              help('zoom factor (1: the whole field)')],
             [opt(center), type(atom), default(''), longflags([center]),
              help('with --zoom: the field point X,Y (metres) at the centre; default: follow the ball')],
+            [opt(trails), type(boolean), default(false), longflags([trails]),
+             help('draw the players\' trails of their last ten cycles')],
             [opt(keys), type(atom), default(''), longflags([keys]),
              help('state: keys pressed after loading (comma-separated key names)')] ]).
 
@@ -280,6 +282,7 @@ fragment(Opts, View, Fragment) :-
             (   C >= 0, format(atom(P), 'cycle=~d', [C])
             ;   Zoom =\= 1.0, format(atom(P), 'zoom=~w', [Zoom])
             ;   Center \== '', format(atom(P), 'center=~w', [Center])
+            ;   option(trails(true), Opts), P = 'trails=1'
             ;   Hide \== '', format(atom(P), 'hide=~w', [Hide])
             ;   View == field, P = 'view=field'
             ;   Keys \== '', format(atom(P), 'keys=~w', [Keys])

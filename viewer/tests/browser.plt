@@ -205,13 +205,14 @@ test(goal_and_score) :-
 % Keys pressed after opening at cycle 10, then the buttons, the scrub bar
 % and an agent's checkbox clicked; the page records the cycle after each.
 test(keyboard_buttons_scrub_bar_checkbox) :-
-    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p,click:btn-fwd,click:btn-fwd,click:btn-back,click:btn-last,click:btn-first,scrub:25,click:toggle-1,click:btn-help', S, Dom),
+    open_at('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p,click:btn-fwd,click:btn-fwd,click:btn-back,click:btn-last,click:btn-first,scrub:25,click:toggle-1,click:btn-help,t', S, Dom),
     % n / p: next / previous cycle with an event of a visible agent
     % (p2 hidden by key 1; p3's events are at 2, 5, 12, 14, 16, 36)
     S.keys_trace = Trace,
     length(KeyPart, 17), append(KeyPart, ClickPart, Trace),
     assertion(KeyPart == [11, 12, 22, 40, 39, 38, 0, 40, 0, 0, 0, 0, 0, 2, 5, 12, 5]),
-    assertion(ClickPart == [6, 7, 6, 40, 0, 25, 25, 25]),
+    assertion(ClickPart == [6, 7, 6, 40, 0, 25, 25, 25, 25]),
+    assertion(S.view.player_trails == true),        % key t
     assertion(S.cycle == 25),
     fixture_ball(25, BX, _),
     assertion(near(S.ball.x, BX, 1e-6)),

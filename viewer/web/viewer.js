@@ -49,7 +49,8 @@
     keyTrace: null,
     frame: 0, playing: false, speed: 1, timer: null,
     hidden: {}, scale: 1, ox: 0, oy: 0, cssW: 0, cssH: 0,
-    zoom: 1, cx: 0, cy: 0, follow: false   // zoom factor, field point at the centre, follow the ball
+    zoom: 1, cx: 0, cy: 0, follow: false,  // zoom factor, field point at the centre, follow the ball
+    playerTrails: false                    // draw the players' last TRAIL cycles too
   };
   var TRAIL = 10;       // cycles of ball trail drawn behind the ball
   var PATH_KEEP = 10;   // cycles a projected path stays after its last point
@@ -285,6 +286,21 @@
     var from = Math.max(0, view.frame - TRAIL);
     if (from >= view.frame) return;
     ctx.save();
+    if (view.playerTrails) {
+      frames[view.frame].players.forEach(function (p) {
+        if (p[3] === 0) return;
+        ctx.strokeStyle = p[0] === 'l' ? 'rgba(255,210,31,0.6)' : 'rgba(61,155,255,0.6)';
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        var started = false;
+        for (var i = from; i <= view.frame; i++) {
+          var q = findPlayer(frames[i], { side: p[0], unum: p[1] });
+          if (!q) continue;
+          if (!started) { ctx.moveTo(px(q[4]), py(q[5])); started = true; } else ctx.lineTo(px(q[4]), py(q[5]));
+        }
+        ctx.stroke();
+      });
+    }
     ctx.strokeStyle = 'rgba(255,255,255,0.55)';
     ctx.lineWidth = 1.5;
     ctx.beginPath();
@@ -647,7 +663,8 @@
       playmode: fr.pm, score: fr.score, teams: fr.teams,
       playing: view.playing, speed: view.speed,
       scale: Math.round(view.scale * 10000) / 10000,
-      view: { zoom: view.zoom, center: [Math.round(view.cx * 1000) / 1000, Math.round(view.cy * 1000) / 1000], follow: view.follow },
+      view: { zoom: view.zoom, center: [Math.round(view.cx * 1000) / 1000, Math.round(view.cy * 1000) / 1000],
+              follow: view.follow, player_trails: view.playerTrails },
       canvas: { w: view.cssW, h: view.cssH },
       ball: ball, players: shown, overlays: overlays, timeline_marks: marks
     });
@@ -778,6 +795,7 @@
     else if (k === 'Z' || k === 'x') setZoom(view.zoom / 1.5);
     else if (k === '0') { view.follow = false; setZoom(1); }
     else if (k === 'f') toggleFollow();
+    else if (k === 't') { view.playerTrails = !view.playerTrails; render(); }
     else if (k === '?') toggleHelp();
     else if (k === 'Escape') toggleHelp(false);
     else if (/^[1-9]$/.test(k) && agents[+k - 1]) {
@@ -813,6 +831,7 @@
       if (c.length === 2 && !isNaN(+c[0]) && !isNaN(+c[1])) { view.cx = +c[0]; view.cy = +c[1]; view.follow = false; }
     } else if (h.zoom && view.zoom > 1) view.follow = true;
     if (h.follow !== undefined) view.follow = h.follow === '1';
+    if (h.trails !== undefined) view.playerTrails = h.trails === '1';
     if (h.cycle !== undefined && h.cycle !== '' && !isNaN(+h.cycle)) {
       pause();
       view.frame = frameOfCycle(+h.cycle);
