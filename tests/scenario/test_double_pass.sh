@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The paper's double pass (Figure 8) end to end, synchronous, seed 1, no
+# noise: Player 2 passes to Player 3, runs behind the opponent, gets the
+# ball back. Both ICPGolog agents chose the same plan without talking.
+#   tests/scenario/test_double_pass.sh BUILD_DIR
+source "$(dirname "$0")/lib.sh"
+run_case double_pass --scenario double_pass
+expect outcome=controlled success=1 agree=1 plans=double_pass
+check_clean
+for p in 2 3; do
+  has_line "$dir/trace$p.txt" "write(PLANNED DOUBLE PASS.)"
+  has_line "$dir/trace$p.txt" "send(nextSkill(2), [directPass,[3,pass_NORMAL]])"
+  has_line "$dir/trace$p.txt" "send(nextSkill(3), receivePass)"
+  has_line "$dir/trace$p.txt" "send(setTrySucceeded(true))"
+done
+# the same plan, step by step: the skills both agents attribute to each player
+diff <(grep -F 'nextSkill' "$dir/trace2.txt" | head -8) <(grep -F 'nextSkill' "$dir/trace3.txt" | head -8) \
+  || fail "the agents' plans differ"
+# each agent executed only its own part
+grep -q '"action":"kickTo(3' "$dir/trace3.jsonl" || fail "player 3 did not play the ball back"
+grep '"kind":"send"' "$dir/trace2.jsonl" | grep -q '"action":"kickTo(3.*"own":true' && fail "player 2 sent player 3's kick"
+# the projection predicted the first pass's arrival to within a cycle
+line=$(grep -E '^  2 +double_pass +0 +first_pass' "$dir.log") || fail "no arrival line"
+err=$(sed -E 's/.* (-?[0-9]+) cycles, .*/\1/' <<<"$line")
+[ "${err#-}" -le 1 ] || fail "first pass arrival off by $err cycles"
+echo "PASS: $result"
