@@ -67,9 +67,11 @@ trans(Ctx, while(C, P), S, P1, S1, St) :- !,
 trans(Ctx, ndet(A, B), S, P1, S1, St) :- !,
     (   trans(Ctx, A, S, P1, S1, St) ; trans(Ctx, B, S, P1, S1, St) ).
 trans(Ctx, pi(V, P), S, P1, S1, St) :- !,
+    pi_variable(V),
     icp_subst(V, _, P, P0),
     trans(Ctx, P0, S, P1, S1, St).
 trans(Ctx, pi(V, D, P), S, P1, S1, St) :- !,
+    pi_variable(V),
     domain_values(Ctx, S, D, Vs),
     member(X, Vs),
     icp_subst(V, X, P, P0),
@@ -131,6 +133,12 @@ trans(Ctx, A, S, P1, S1, St) :-
 unknown_program(_, A) :-
     (   callable(A) -> functor(A, N, Ar), existence_error(icp_program, N/Ar)
     ;   type_error(icp_program, A)
+    ).
+
+pi_variable(V) :-
+    (   var(V) -> true
+    ;   atom(V) -> true
+    ;   type_error(icp_variable, V)
     ).
 
 seq(Q, Ps, P) :-
