@@ -108,6 +108,14 @@ bench_start_facts(double_pass_chance,
                     player(3) = [-18.0, -9.0], player(4) = [-22.0, 8.0],
                     player(opp(1)) = [-24.5, -2.0], player(opp(2)) = [-19.5, 3.0],
                     kickable(2) = true ]).
+%   figure8: the paper's Figure 8 (player 2 with the ball, the opponent
+%   right in front of it, player 3 free to the side), the start state of
+%   the soccer domain's own double pass: used for the play_soccer
+%   decision latency.
+bench_start_facts(figure8,
+                  [ ball = [-27.6, -2.33], player(2) = [-28.34, -2.33],
+                    player(3) = [-23.27, -11.44], player(opp(1)) = [-24.5, -2.0],
+                    kickable(2) = true ]).
 bench_start_facts(pass_options(N), Facts) :-
     numlist(1, N, Is),
     foldl(option_mate, Is, Mates, []),

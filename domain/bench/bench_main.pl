@@ -171,20 +171,25 @@ growth_case(Dom, N, G, W, R, Med, Probs) :-
 % decision latency: play_soccer on-line from the double-pass start state,
 % up to the first action sent to the body
 
-latency(Dom, Opts, lat(Action, Status, CpuMed, CpuP99, WallMed, WallP99, N)) :-
+%   One row per agent: the ball holder 2, and its partner 3, which runs
+%   the same decision from the ball holder's view.
+latency(Dom, Opts, Rows) :-
+    findall(Row, ( member(Ag, [2, 3]), latency(Dom, Opts, Ag, Row) ), Rows).
+
+latency(Dom, Opts, Ag, lat(Ag, Action, Status, CpuMed, CpuP99, WallMed, WallP99, N)) :-
     option(latency_runs(N), Opts), option(warmup(W), Opts),
-    progress("play_soccer decision latency (~d runs)", [N]),
-    bench_start_facts(double_pass_chance, Facts),
+    progress("play_soccer decision latency of player ~w (~d runs)", [Ag, N]),
+    bench_start_facts(figure8, Facts),
     script(Facts, Script),
-    decide(Dom, Script, Status, Action),
-    forall(between(1, W, _), decide(Dom, Script, _, _)),
+    decide(Dom, Ag, Script, Status, Action),
+    forall(between(1, W, _), decide(Dom, Ag, Script, _, _)),
     numlist(1, N, Is),
-    maplist(timed_decision(Dom, Script, N), Is, Pairs),
+    maplist(timed_decision(Dom, Ag, Script, N), Is, Pairs),
     pairs_keys_values(Pairs, Cpu, Wall),
     median(Cpu, CpuMed), percentile(Cpu, 0.99, CpuP99),
     median(Wall, WallMed), percentile(Wall, 0.99, WallP99).
 
-timed_decision(Dom, Script, N, I, C-Wl) :-
+timed_decision(Dom, Ag, Script, N, I, C-Wl) :-
     (   ( I =:= 1 ; I mod 50 =:= 0 ; I =:= N )
     ->  format(user_error, "\r  play_soccer: decision ~d/~d   ", [I, N]),
         flush_output(user_error)
@@ -192,7 +197,7 @@ timed_decision(Dom, Script, N, I, C-Wl) :-
     ),
     garbage_collect,
     statistics(cputime, C0), get_time(W0),
-    decide(Dom, Script, _, _),
+    decide(Dom, Ag, Script, _, _),
     statistics(cputime, C1), get_time(W1),
     C is C1 - C0, Wl is W1 - W0,
     (   I =:= N -> nl(user_error) ; true ).
@@ -206,8 +211,8 @@ script_event(ball = P, [at(0, set(ballPos, decay(P, [0.0, 0.0], 0, 0.94)))|R], R
 script_event(player(X) = P, [at(0, set(playerPos(X), decay(P, [0.0, 0.0], 0, 0.4)))|R], R).
 script_event(kickable(X) = B, [at(0, set(kickable(X), B))|R], R).
 
-decide(Dom, Script, Status, Action) :-
-    icp_run_sim(Dom, play_soccer, [agent(2), script([at(0, set(playmode, play_on))|Script]),
+decide(Dom, Ag, Script, Status, Action) :-
+    icp_run_sim(Dom, play_soccer, [agent(Ag), script([at(0, set(playmode, play_on))|Script]),
                                    max_idle(2)],
                 result(Status0, _, Exec)),
     (   Status0 = failed(A, bench_decided) -> Status = decided, Action = A
@@ -332,15 +337,19 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     findall(N, member(growth(_, N, _, _), Growth), Ns0), sort(Ns0, Ns),
     forall(member(N, Ns), growth_line(S, Growth, N)),
     growth_fit(S, Growth),
-    Lat = lat(A, St, CM, CP, WM, WP, LN),
+    Lat = [lat(_, _, _, _, _, _, _, LN)|_],
     format(S, "~n## Decision latency: play_soccer from the double-pass start state~n~n", []),
-    format(S, "The soccer domain's `play_soccer` run on-line by player 2 against the simulated ", []),
-    format(S, "environment, from the world update at cycle 0 to the first action sent to the body ", []),
-    format(S, "(~d runs).~n~n", [LN]),
-    format(S, "| outcome | first action | CPU median (ms) | CPU p99 (ms) | wall median (ms) | wall p99 (ms) |~n", []),
-    format(S, "|---|---|---:|---:|---:|---:|~n", []),
-    ms(CM, CMs), ms(CP, CPs), ms(WM, WMs), ms(WP, WPs),
-    format(S, "| ~w | `~q` | ~w | ~w | ~w | ~w |~n", [St, A, CMs, CPs, WMs, WPs]),
+    format(S, "Start state: the paper's Figure 8 (bench_lib.pl `figure8`), where the soccer domain's own tests expect the double pass. ", []),
+    format(S, "The soccer domain's `play_soccer` run on-line against the simulated environment ", []),
+    format(S, "by the ball holder (player 2) and by its partner (player 3, which computes the ", []),
+    format(S, "decision from the ball holder's view), from the world update at cycle 0 to the first ", []),
+    format(S, "action the agent sends to its body (~d runs each, median and 99th percentile).~n~n", [LN]),
+    format(S, "| agent | outcome | first action sent | CPU median (ms) | CPU p99 (ms) | wall median (ms) | wall p99 (ms) |~n", []),
+    format(S, "|---|---|---|---:|---:|---:|---:|~n", []),
+    forall(member(lat(Ag, A, St, CM, CP, WM, WP, _), Lat),
+           (   ms(CM, CMs), ms(CP, CPs), ms(WM, WMs), ms(WP, WPs),
+               format(S, "| ~w | ~w | `~q` | ~w | ~w | ~w | ~w |~n", [Ag, St, A, CMs, CPs, WMs, WPs])
+           )),
     format(S, "~n## Progression against regression on a soccer history~n~n", []),
     hist_test(C),
     format(S, "CPU time of one test `~q` after N executed actions of the soccer domain ", [C]),
