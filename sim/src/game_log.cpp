@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "icp/sim/command_parser.hpp"
@@ -10,8 +11,6 @@
 
 namespace icp::sim {
 namespace {
-
-std::string q(double v, double step) { return format_number(std::round(v / step) * step + 0.0); }
 
 std::string team_or_null(const std::string& name) { return name.empty() ? "null" : name; }
 
@@ -25,43 +24,32 @@ std::string hex_state(unsigned flags) {
 }  // namespace
 
 std::string format_show(const Game& game) {
+  // fmt's {:g} prints as %g (6 significant digits), like rcssserver's streams.
   const World& w = game.world();
   const auto& score = game.referee().score();
-  std::string s = "(show " + std::to_string(game.time());
-  s += " (pm " + std::to_string(static_cast<int>(game.play_mode())) + ")";
-  s += " (tm " + team_or_null(game.team_name('l')) + " " + team_or_null(game.team_name('r')) +
-       " " + std::to_string(score[0]) + " " + std::to_string(score[1]) + ")";
+  fmt::memory_buffer out;
+  auto it = std::back_inserter(out);
+  const auto r4 = [](double v) { return std::round(v / 1e-4) * 1e-4 + 0.0; };
+  const auto r3 = [](double v) { return std::round(v / 1e-3) * 1e-3 + 0.0; };
+  fmt::format_to(it, "(show {} (pm {}) (tm {} {} {} {})", game.time(),
+                 static_cast<int>(game.play_mode()), team_or_null(game.team_name('l')),
+                 team_or_null(game.team_name('r')), score[0], score[1]);
   const BallState& b = w.ball();
-  s += " ((b) " + q(b.pos.x(), 1e-4) + " " + q(b.pos.y(), 1e-4) + " " + q(b.vel.x(), 1e-4) + " " +
-       q(b.vel.y(), 1e-4) + ")";
+  fmt::format_to(it, " ((b) {:g} {:g} {:g} {:g})", r4(b.pos.x()), r4(b.pos.y()), r4(b.vel.x()),
+                 r4(b.vel.y()));
   for (const PlayerState& p : w.players()) {
     const CommandCounts& c = p.counts;
-    s += " ((";
-    s += p.side;
-    s += ' ';
-    s += std::to_string(p.unum);
-    s += ") 0 ";
-    s += hex_state(p.enabled ? p.flags : 0u);
-    for (const std::string& v : {q(p.pos.x(), 1e-4), q(p.pos.y(), 1e-4), q(p.vel.x(), 1e-4),
-                                 q(p.vel.y(), 1e-4), q(p.body, 1e-3), q(p.neck, 1e-3)}) {
-      s += ' ';
-      s += v;
-    }
-    s += p.high_quality ? " (v h " : " (v l ";
-    s += p.view_width == 0 ? "60)" : p.view_width == 2 ? "180)" : "90)";
-    s += " (s";
-    for (const std::string& v :
-         {q(p.stamina, 1e-3), q(p.effort, 1e-4), q(p.recovery, 1e-4), q(p.capacity, 1e-3)}) {
-      s += ' ';
-      s += v;
-    }
-    s += ')';
-    s += " (c " + std::to_string(c.kick) + " " + std::to_string(c.dash) + " " +
-         std::to_string(c.turn) + " " + std::to_string(c.catch_) + " " + std::to_string(c.move) +
-         " " + std::to_string(c.turn_neck) + " " + std::to_string(c.change_view) + " " +
-         std::to_string(c.say) + " 0 0 0))";
+    fmt::format_to(it, " (({} {}) 0 {} {:g} {:g} {:g} {:g} {:g} {:g}", p.side, p.unum,
+                   hex_state(p.enabled ? p.flags : 0u), r4(p.pos.x()), r4(p.pos.y()),
+                   r4(p.vel.x()), r4(p.vel.y()), r3(p.body), r3(p.neck));
+    fmt::format_to(it, " (v {} {}) (s {:g} {:g} {:g} {:g})", p.high_quality ? 'h' : 'l',
+                   p.view_width == 0 ? 60 : p.view_width == 2 ? 180 : 90, r3(p.stamina),
+                   r4(p.effort), r4(p.recovery), r3(p.capacity));
+    fmt::format_to(it, " (c {} {} {} {} {} {} {} {} 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
+                   c.move, c.turn_neck, c.change_view, c.say);
   }
-  return s + ")";
+  out.push_back(')');
+  return fmt::to_string(out);
 }
 
 GameLog::GameLog(const std::string& path, const ServerParams& params, bool sync_mode)
