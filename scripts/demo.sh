@@ -1,18 +1,16 @@
 #!/usr/bin/env bash
-# make demo: runs a classic Golog controller (Reiter's elevator) on-line
-# through the ICPGolog command line against the simulated environment and
-# prints its trace (human-readable, then the JSON lines).
-#   scripts/demo.sh [BUILD_DIR]   (the build dir is not needed yet)
+# make demo: the paper's double pass (Dylla et al., Figures 8 and 9) end to
+# end in our soccer server, in synchronous mode (seed 1, no noise):
+# the server, a basic agent and an ICPGolog agent for each of Players 2
+# and 3, the traces of both agents side by side with the server cycle,
+# projected vs actual ball arrivals, and the game log and HTML replay.
+#   scripts/demo.sh [BUILD_DIR]        (default build; built by make demo)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-echo "== icpgolog run domain/examples/elevator.pl control_online (call buttons at t=5 and t=12)"
-interpreter/icpgolog run domain/examples/elevator.pl control_online \
-  --env sim:domain/examples/elevator_calls.script --trace-json "$out/trace.jsonl"
+build=${1:-build}
+echo "== the double pass: scripts/run_scenario --build $build --scenario double_pass --seed 1 --noise off --out out/demo"
+bash scripts/run_scenario --build "$build" --scenario double_pass --seed 1 --noise off --out out/demo
 echo
-echo "== JSON-lines trace"
-cat "$out/trace.jsonl"
-echo
-echo "== icpgolog project domain/examples/elevator.pl 'pproj(currentFloor = 0, control)'"
-interpreter/icpgolog project domain/examples/elevator.pl 'pproj(currentFloor = 0, control)'
+echo "Open out/demo/replay.html in a browser to watch it (press space to play)."
+echo "More: scripts/run_scenario --help (direct_pass, goal_shot, --noise on, --playmode-at 12:free_kick_r),"
+echo "      scripts/run_batch (success rates over many seeds), docs/DOMAIN.md."

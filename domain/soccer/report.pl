@@ -71,7 +71,11 @@ report(Dir, Opts, Code) :-
     format("~nOUTCOME: ~w at cycle ~w (scenario ~w, seed ~w)~n",
            [Name, Cycle, Outcome.get(scenario, '?'), Outcome.get(seed, '?')]),
     maplist(agent_trace(Dir), Players, Traces),
-    (   Quiet == true -> true ; maplist(print_trace(Dir), Traces) ),
+    (   Quiet == true -> true
+    ;   Traces = [T1, T2], timed(T1, _), timed(T2, _)
+    ->  print_side_by_side(T1, T2)
+    ;   maplist(print_trace(Dir), Traces)
+    ),
     game_frames(Dir, Frames),
     findall(A, ( member(T, Traces), plan_arrivals(T, Frames, Cycle, A0), member(A, A0) ), Arrivals),
     print_arrivals(Arrivals),
@@ -138,6 +142,44 @@ print_trace(_, trace(P, Lines, Events)) :-
                                     format("~t~w~6| ~w~n", [T, L]) ))
     ;   forall(member(L, Lines), format("       ~w~n", [L]))
     ).
+
+%   The trace lines with their cycles, if the two files match line by line.
+timed(trace(_, Lines, Events), Timed) :-
+    length(Lines, N), length(Events, N), N > 0,
+    maplist(timed_line, Lines, Events, Timed).
+
+timed_line(L, E, T-L) :- get_dict(time, E, T), !.
+timed_line(L, _, 0-L).
+
+%   Two agents' traces in two columns, aligned by cycle, as in Figure 9.
+print_side_by_side(T1, T2) :-
+    T1 = trace(P1, _, _), T2 = trace(P2, _, _),
+    timed(T1, L1), timed(T2, L2),
+    W = 70,
+    format(string(H1), "Player ~w", [P1]),
+    format(string(H2), "Player ~w", [P2]),
+    format("~n cycle  ~w~t~*|  ~w~n", [H1, W+8, H2]),
+    W2 is 2*W + 10,
+    format(" -----  ~`-t~*|  ~`-t~*|~n", [W+8, W2]),
+    findall(T, ( member(T-_, L1) ; member(T-_, L2) ), Ts0),
+    sort(Ts0, Ts),
+    forall(member(T, Ts),
+           ( findall(L, member(T-L, L1), A),
+             findall(L, member(T-L, L2), B),
+             pad_rows(A, B, Rows),
+             forall(nth1(I, Rows, X-Y),
+                    ( ( I =:= 1 -> format(string(TS), "~t~w~5|", [T]) ; TS = "     " ),
+                      clip(X, W, XC), clip(Y, W, YC),
+                      format(" ~w  ~w~t~*|  ~w~n", [TS, XC, W+8, YC]) )) )).
+
+pad_rows([], [], []) :- !.
+pad_rows([], [Y|Ys], [""-Y|R]) :- !, pad_rows([], Ys, R).
+pad_rows([X|Xs], [], [X-""|R]) :- !, pad_rows(Xs, [], R).
+pad_rows([X|Xs], [Y|Ys], [X-Y|R]) :- pad_rows(Xs, Ys, R).
+
+clip(S, W, C) :-
+    string_length(S, N),
+    (   N =< W -> C = S ; W1 is W - 3, sub_string(S, 0, W1, _, C0), string_concat(C0, "...", C) ).
 
 % ---------------------------------------------------------------------------
 % plans and their arrivals
