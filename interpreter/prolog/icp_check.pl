@@ -391,6 +391,9 @@ check_cond_or_expr(B, Ctx, E) :-
     ;   check_expr(B, Ctx, E)
     ).
 
+%!  is_condition(+T) is semidet.
+%
+%   T is built with a condition operator (and it is not an expression).
 is_condition(B) :-
     callable(B),
     functor(B, N, A),

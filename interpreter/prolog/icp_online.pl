@@ -14,6 +14,7 @@
 :- use_module(icp_trans).
 :- use_module(icp_wait).
 :- use_module(icp_trace).
+:- use_module(icp_check, [icp_check_program/3]).
 
 /** <module> On-line execution against an environment (LANGUAGE.md section 7)
 
@@ -48,6 +49,10 @@ one in which the failing step was tried).
 
 %!  icp_run(+Ctx, +P, +Env, -Status, -State) is det.
 %!  icp_run(+Ctx, +P, +Env, +State0, -Status, -State) is det.
+%
+%   Run P on-line from the initial state (with the environment's clock) or
+%   from State0. P is checked first like a procedure body (an undeclared
+%   action or procedure gives `error(icp_program_invalid(P, Errors))`).
 icp_run(Ctx, P, Env, Status, S) :-
     state_initial(Ctx, S0),
     Env = env(M, H),
@@ -58,7 +63,14 @@ icp_run(Ctx, P, Env, Status, S) :-
 state_at0(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
 icp_run(Ctx, P, Env, S0, Status, S) :-
-    loop(Ctx, P, Env, S0, 0, 0, false, Status, S),
+    ctx_dom(Ctx, Dom),
+    icp_check_program(Dom, P, Errors),
+    (   Errors == []
+    ->  loop(Ctx, P, Env, S0, 0, 0, false, Status, S)
+    ;   E = error(icp_program_invalid(P, Errors), _),
+        print_message(error, E),
+        Status = error(E), S = S0
+    ),
     state_now(S, T),
     ctx_sink(Ctx, Sink),
     trace_event(Sink, T, end(Status)).
@@ -243,6 +255,10 @@ optional_exog(Ctx, A, S0, S) :-
     (   dom_is_action(Dom, A) -> progress(Ctx, S0, A, S) ; S = S0 ).
 
 :- multifile prolog:message//1.
+prolog:message(error(icp_program_invalid(P, Errors), _)) -->
+    { length(Errors, N) },
+    [ 'ICPGolog program ~q rejected: ~d error(s)'-[P, N] ],
+    icp_check:load_errors(Errors).
 prolog:message(error(icp_bad_event(E, Err), _)) -->
     [ 'ignored environment event ~q: '-[E] ],
     '$messages':translate_message(Err).

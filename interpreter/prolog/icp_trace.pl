@@ -27,7 +27,7 @@ Events (Prolog terms given to trace_event/3):
 | `sense(A, V)` | `sensed(A, V)` |
 | `print(T)` | `write(T)` |
 | `path(Obj, Points)` | `setBallProj([X,Y],...)` / `setPlayerProj(P,[X,Y],...)` (the end point) |
-| `end(Status)` | `END(Status)` |
+| `end(Status)` | `END(Status)` (`END(error)` for a run-time error, whose message is printed apart) |
 
 The JSON lines (one object per line, see docs/INTERPRETER.md) carry
 `agent` (string or null), `time` (number) and `kind`, plus per kind:
@@ -89,6 +89,7 @@ human(Out, _, path(Obj, Points)) :- !,
     ->  format(Out, "setBallProj([~2f,~2f],...)~n", [X, Y])
     ;   format(Out, "setPlayerProj(~q,[~2f,~2f],...)~n", [Obj, X, Y])
     ).
+human(Out, _, end(error(_))) :- !, format(Out, "END(error)~n", []).
 human(Out, _, end(St)) :- !, format(Out, "END(~q)~n", [St]).
 human(Out, _, E) :- format(Out, "~q~n", [E]).
 
