@@ -158,9 +158,10 @@ print_side_by_side(T1, T2) :-
     W = 70,
     format(string(H1), "Player ~w", [P1]),
     format(string(H2), "Player ~w", [P2]),
-    format("~n cycle  ~w~t~*|  ~w~n", [H1, W+8, H2]),
+    C is W + 8,
+    format("~n cycle  ~w~t~*|  ~w~n", [H1, C, H2]),
     W2 is 2*W + 10,
-    format(" -----  ~`-t~*|  ~`-t~*|~n", [W+8, W2]),
+    format(" -----  ~`-t~*|  ~`-t~*|~n", [C, W2]),
     findall(T, ( member(T-_, L1) ; member(T-_, L2) ), Ts0),
     sort(Ts0, Ts),
     forall(member(T, Ts),
@@ -170,7 +171,7 @@ print_side_by_side(T1, T2) :-
              forall(nth1(I, Rows, X-Y),
                     ( ( I =:= 1 -> format(string(TS), "~t~w~5|", [T]) ; TS = "     " ),
                       clip(X, W, XC), clip(Y, W, YC),
-                      format(" ~w  ~w~t~*|  ~w~n", [TS, XC, W+8, YC]) )) )).
+                      format(" ~w  ~w~t~*|  ~w~n", [TS, XC, C, YC]) )) )).
 
 pad_rows([], [], []) :- !.
 pad_rows([], [Y|Ys], [""-Y|R]) :- !, pad_rows([], Ys, R).
