@@ -11,7 +11,8 @@
               is one exogenous action with a run/4 model, moveToPos one
               action; waitFor jumps straight to the cycle where something
               happens;
-      middle  the ball is still a continuous fluent, but every moving
+      middle  the ball is still a continuous fluent (kicked with kickTo,
+              passes too), but every moving
               player acts once per server cycle with dashToPoint(P, Pos)
               (turn if it faces away, else dash towards Pos), re-deciding
               its target every cycle; waitFor passes one cycle at a time;
@@ -176,11 +177,12 @@ proc(b_kick(G, P, Target, End),
                          kick(P, Pw, Dir) ])),
         kickTo(P, Target, End))).
 
-%  A direct pass to teammate T (the basic agent's pass_NORMAL).
+%  A direct pass to teammate T: the ability directPass at coarse, a kick
+%  to T's position arriving at 1 m/cycle (pass_NORMAL's speed) below.
 proc(b_pass(G, P, T),
-     if(G = fine,
-        b_kick(fine, P, playerPos(T), 1.0),
-        directPass(P, T, pass_NORMAL))).
+     if(G = coarse,
+        directPass(P, T, pass_NORMAL),
+        b_kick(G, P, playerPos(T), 1.0))).
 
 %  Waiting for a pass: the receiver stands still until the ball is at its
 %  feet or gone.

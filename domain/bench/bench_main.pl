@@ -364,7 +364,7 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
 fig_notes(S, Fig) :-
     format(S, "~nGranularities: fine = the server's one-cycle kick/dash/turn commands and an explicit ", []),
     format(S, "serverCycle, no continuous fluents; middle = one dashToPoint per moving player and cycle, ", []),
-    format(S, "the ball a continuous fluent; coarse = the soccer domain's abilities (directPass, kickTo, ", []),
+    format(S, "the ball a continuous fluent kicked with kickTo; coarse = the soccer domain's abilities (directPass, kickTo, ", []),
     format(S, "moveToPos, one run per opponent) with continuous fluents and waitFor (domain/bench/bench_domain.pl).~n~n", []),
     forall(bench_task(T, _, _, _),
            (   memberchk(row(T, fine, _, AF, _, MF, _, _, _, _), Fig),
