@@ -26,8 +26,8 @@ clobbering each other. The module name is the domain value `Dom` that every
 other part of the interpreter receives.
 
 After loading, the declarations are indexed (name/arity of every fluent,
-action, procedure and definition, stored as `'$icp_decl'/3` facts inside the
-domain's module) and the load-time checks of icp_check are run. A domain
+action, procedure and definition, stored as `'$icp_decl'/3` and, indexed by
+name, `'$icp_kind'/3` facts inside the domain's module) and the load-time checks of icp_check are run. A domain
 with errors is rejected with `error(icp_domain_invalid(File, Errors), _)`,
 where every error names the file, line, the procedure and the term.
 
@@ -118,7 +118,8 @@ prepare_module(Dom) :-
     ),
     set_module(Dom:base(user)),
     forall(dom_hook(PI), Dom:discontiguous(PI)),
-    Dom:dynamic('$icp_decl'/3).
+    Dom:dynamic('$icp_decl'/3),
+    Dom:dynamic('$icp_kind'/3).
 
 abolish_if_possible(PI) :-
     catch(abolish(PI), _, true).
@@ -130,7 +131,9 @@ finish_module(Dom, File, Options) :-
            )),
     install_val(Dom),
     retractall(Dom:'$icp_decl'(_, _, _)),
+    retractall(Dom:'$icp_kind'(_, _, _)),
     index_decls(Dom),
+    forall(Dom:'$icp_decl'(K, N, A), assertz(Dom:'$icp_kind'(N, A, K))),
     (   option(check(false), Options)
     ->  true
     ;   icp_check_domain(Dom, File, Errors),
@@ -192,33 +195,33 @@ dom_decl(Dom, Kind, N, A) :-
 dom_kind(Dom, T, Kind) :-
     callable(T),
     functor(T, N, A),
-    Dom:'$icp_decl'(Kind, N, A),
+    Dom:'$icp_kind'(N, A, Kind),
     !.
 
 %!  dom_fluent_kind(+Dom, +F, -Kind) is semidet.
 dom_fluent_kind(Dom, F, Kind) :-
     callable(F), functor(F, N, A),
-    Dom:'$icp_decl'(fluent(Kind), N, A), !.
+    Dom:'$icp_kind'(N, A, fluent(Kind)), !.
 
 %!  dom_is_action(+Dom, +T) is semidet.
 dom_is_action(Dom, T) :-
     callable(T), functor(T, N, A),
-    Dom:'$icp_decl'(action(_), N, A), !.
+    Dom:'$icp_kind'(N, A, action(_)), !.
 
 %!  dom_is_proc(+Dom, +T) is semidet.
 dom_is_proc(Dom, T) :-
     callable(T), functor(T, N, A),
-    Dom:'$icp_decl'(proc, N, A), !.
+    Dom:'$icp_kind'(N, A, proc), !.
 
 %!  dom_is_def(+Dom, +T) is semidet.
 dom_is_def(Dom, T) :-
     callable(T), functor(T, N, A),
-    Dom:'$icp_decl'(def, N, A), !.
+    Dom:'$icp_kind'(N, A, def), !.
 
 %!  dom_is_data(+Dom, +T) is semidet.
 dom_is_data(Dom, T) :-
     callable(T), functor(T, N, A),
-    Dom:'$icp_decl'(data, N, A), !.
+    Dom:'$icp_kind'(N, A, data), !.
 
 %!  dom_fluent_templates(+Dom, -Fs) is det.
 %

@@ -7,6 +7,7 @@
             icp_holds/3,             % +Ctx, +Cond, +State
             icp_eval/4,              % +Ctx, +State, +Expr, -Value
             icp_progress/4,          % +Ctx, +State0, +Action, -State
+            icp_set_fluent/5,        % +Ctx, +State0, +Fluent, +Value, -State
             icp_pproj/5,             % +Ctx, +State, +Cond, +Prog, -Prob
             icp_pproj_stats/6,       % +Ctx, +State, +Cond, +Prog, -Prob, -Stats
             icp_run/5,               % +Ctx, +Prog, +Env, -Status, -State
@@ -32,6 +33,7 @@
 :- use_module(icp_simenv, []).
 :- use_module(library(lists)).
 :- use_module(library(option)).
+:- use_module(library(error)).
 :- use_module(library(solution_sequences)).
 
 /** <module> ICPGolog: the interpreter's public interface
@@ -55,6 +57,18 @@ icp_eval(Ctx, S, E, V) :- once(eval_value(Ctx, S, E, V)).
 
 %!  icp_progress(+Ctx, +S0, +A, -S) is det.
 icp_progress(Ctx, S0, A, S) :- progress(Ctx, S0, A, S).
+
+%!  icp_set_fluent(+Ctx, +S0, +F, +V, -S) is det.
+%
+%   Set fluent F to the value V, as a world update does (for a continuous
+%   fluent, V is a model term; a plain value becomes `constant(V)`).
+icp_set_fluent(Ctx, S0, F, V, S) :-
+    ctx_dom(Ctx, Dom),
+    (   dom_fluent_kind(Dom, F, Kind) -> true
+    ;   existence_error(icp_fluent, F)
+    ),
+    (   Kind == cont, \+ ( compound(V), \+ is_list(V) ) -> Raw = constant(V) ; Raw = V ),
+    state_set(Ctx, S0, F, Raw, S).
 
 %!  icp_pproj(+Ctx, +S, +C, +P, -Prob) is det.
 icp_pproj(Ctx, S, C, P, Prob) :- pproj_value(Ctx, S, C, P, Prob).
