@@ -75,6 +75,7 @@ void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, co
 
 void BasicAgent::on_fullstate(const msg::FullState& fs) {
   const auto events = wm_.update(fs);
+  acted_ = false;
   bb_.publish(wm_.snapshot());
   for (const auto& e : events) {
     switch (e.kind) {
@@ -98,8 +99,8 @@ void BasicAgent::end_current(bool ok, const std::string& reason) {
 }
 
 void BasicAgent::act() {
-  if (acted_cycle_ == wm_.cycle()) return;  // one command a cycle
-  acted_cycle_ = wm_.cycle();
+  if (acted_) return;  // one command per full state
+  acted_ = true;
   const bb::PeerStatus ctl = bb_.controller();
   if (ctl.state != controller_state_) {
     log_.log(ctl.state == bb::PeerState::kDied ? Logger::kWarn : Logger::kInfo, "controller {} (pid {})",
@@ -135,7 +136,7 @@ void BasicAgent::act() {
 }
 
 void BasicAgent::wait_for_controller_idle() {
-  if (config_.wait_controller_ms <= 0 || acted_cycle_ == wm_.cycle()) return;
+  if (config_.wait_controller_ms <= 0 || acted_) return;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.wait_controller_ms);
   while (bb_.controller().state == bb::PeerState::kAttached && !bb_.controller_idle()) {
     if (std::chrono::steady_clock::now() >= deadline) {

@@ -70,9 +70,9 @@ AbilityStep BallSender::step(const WorldModel& wm, const Vec2& target, double en
 }
 
 double DirectPass::end_speed_of(const std::string& mode) {
-  if (mode == "slow") return 0.6;
-  if (mode == "normal") return 1.0;
-  if (mode == "fast") return 1.6;
+  if (mode == "slow" || mode == "pass_SLOW") return 0.6;
+  if (mode == "normal" || mode == "pass_NORMAL") return 1.0;
+  if (mode == "fast" || mode == "pass_FAST") return 1.6;
   return -1.0;
 }
 

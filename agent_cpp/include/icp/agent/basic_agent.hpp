@@ -73,7 +73,7 @@ class BasicAgent {
   std::uint32_t current_generation_ = 0;
   bb::PeerState controller_state_ = bb::PeerState::kAbsent;
   bool sync_ = false;
-  int acted_cycle_ = -1;
+  bool acted_ = true;  ///< acted on the latest full state (the server's clock may stand still)
   std::function<void(const WorldModel&)> hook_;
 };
 

@@ -37,7 +37,8 @@ class KickTo : public Ability {
 };
 
 /// directPass(receiver, mode): to teammate `receiver` (where it will stand
-/// still), arriving with 0.6 (slow), 1.0 (normal) or 1.6 (fast) m/cycle.
+/// still), arriving with 0.6 (slow), 1.0 (normal) or 1.6 (fast) m/cycle
+/// (the paper's pass_SLOW, pass_NORMAL, pass_FAST are accepted too).
 /// Fails `unknown_receiver` if the teammate is not in the world model.
 class DirectPass : public Ability {
  public:
