@@ -18,6 +18,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(process)).
 :- use_module(library(filesex)).
+:- use_module(library(yall)).
 
 :- initialization(main, main).
 
@@ -64,6 +65,7 @@ report(S, Dir, Out, Plots) :-
     format(S, "Reproduce: `make bench` (all benchmarks, then this report), or `bash domain/bench/run.sh BUILD_DIR` ", []),
     format(S, "(the projection benchmarks and this report, reusing the other tables under docs/bench/). ", []),
     format(S, "The smoke version, part of `make test`: `swipl tests/run_plunit.pl domain/bench/tests/smoke.plt`.~n~n", []),
+    summary(S, Dir),
     (   Plots == []
     ->  true
     ;   format(S, "## Plots~n~n", []),
@@ -99,6 +101,68 @@ demoted(S, L) :-
     ->  format(S, "#~s~n", [L])
     ;   format(S, "~s~n", [L])
     ).
+
+% ---------------------------------------------------------------------------
+% summary: a few numbers picked from the tables
+
+summary(S, Dir) :-
+    format(S, "## Summary~n~n", []),
+    table_file(Dir, 'projection.md', Proj),
+    (   findall(G-M, ( member([T, G, _, _, _, M|_], Proj), T == "direct_pass_po" ), GMs),
+        GMs \== []
+    ->  format(S, "- DirectPassWithPO, projecting both options (median CPU ms):", []),
+        forall(member(G-M, GMs), format(S, " ~s ~s;", [G, M])),
+        format(S, " the paper: fine 7.22 s, middle 2.95 s, coarse 0.67 s.~n", [])
+    ;   true
+    ),
+    forall(( member([Ag, St, A, CM, CP|_], Proj), St == "decided" ),
+           format(S, "- play_soccer decision of player ~s (first action ~s): CPU median ~s ms, p99 ~s ms.~n",
+                  [Ag, A, CM, CP])),
+    (   last_row_with(Proj, 4, Row), Row = [N, P, R, _]
+    ->  format(S, "- One test after ~s soccer actions: progression ~s µs, regression ~s µs.~n", [N, P, R])
+    ;   true
+    ),
+    table_file(Dir, 'sim.md', Sim),
+    forall(( member([Cfg, Cps|_], Sim), number_string(_, Cps) ),
+           format(S, "- Soccer server, ~s: ~s cycles/s.~n", [Cfg, Cps])),
+    table_file(Dir, 'blackboard.md', Bb),
+    forall(( member([Path, Med, P99|_], Bb), number_string(_, Med) ),
+           format(S, "- Blackboard round trip, ~s: median ~s µs, p99 ~s µs.~n", [Path, Med, P99])),
+    format(S, "~n", []).
+
+%   The last table row with exactly K cells.
+last_row_with(Rows, K, Row) :-
+    include([R]>>length(R, K), Rows, Rs),
+    last(Rs, Row).
+
+%   Every row of every table of a file, as a list of cell strings
+%   (header and separator rows left out); [] if there is no such file.
+table_file(Dir, File, Rows) :-
+    directory_file_path(Dir, File, Path),
+    (   exists_file(Path)
+    ->  read_file_to_string(Path, T, []),
+        split_string(T, "\n", "", Ls),
+        rows(Ls, Rows)
+    ;   Rows = []
+    ).
+
+rows([], []).
+rows([L|Ls], Rows) :-
+    (   sub_string(L, 0, 1, _, "|"),
+        Ls = [Next|_], sub_string(Next, 0, 4, _, "|---")
+    ->  Ls = [_|Body],
+        table_body(Body, Rows0, Rest),
+        rows(Rest, Rows1),
+        append(Rows0, Rows1, Rows)
+    ;   rows(Ls, Rows)
+    ).
+
+table_body([L|Ls], [Cells|Rows], Rest) :-
+    sub_string(L, 0, 1, _, "|"), !,
+    split_string(L, "|", " ", Cells0),
+    append([_|Cells], [_], Cells0),
+    table_body(Ls, Rows, Rest).
+table_body(Ls, [], Ls).
 
 cpu_model(Cpu) :-
     (   catch(read_file_to_string('/proc/cpuinfo', T, []), _, fail),
