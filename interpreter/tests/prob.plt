@@ -149,4 +149,15 @@ test(human_trace_lines) :-
                        "Prob. Proj. Test (cached result) = 0.3800",
                        "send(setx(1))", "END(done)", ""]).
 
+test(example_pass_race_domain) :-
+    source_file(icpgolog:icp_initial_state(_, _), Src),
+    file_directory_name(Src, Dir),
+    atom_concat(Dir, '/../../domain/examples/pass_race.pl', File),
+    icp_load_domain(File, D),
+    icp_context(D, [], Ctx), icp_initial_state(Ctx, S),
+    icp_pproj(Ctx, S, owner = 3, try_direct_pass(2, 3), P),
+    assertion(abs(P - 0.295) < 1.0e-9),
+    icp_run_sim(D, decide(2, 3), [agent(2)], result(done, _, Ex)),
+    assertion(Ex == [directPass(2, 3)]).
+
 :- end_tests(prob).
