@@ -14,7 +14,3 @@ echo
 echo "Open out/demo/replay.html in a browser to watch it (press space to play)."
 echo "More: scripts/run_scenario --help (direct_pass, goal_shot, --noise on, --playmode-at 12:free_kick_r),"
 echo "      scripts/run_batch (success rates over many seeds), docs/DOMAIN.md."
-echo
-echo "== Figure 7: a direct pass raced against two probabilistic opponent models"
-interpreter/icpgolog project domain/examples/pass_race.pl 'pproj(owner = 3, try_direct_pass(2, 3))'
-interpreter/icpgolog run domain/examples/pass_race.pl 'decide(2, 3)' --agent 2
