@@ -1,0 +1,68 @@
+/*  soccer_env (the soccer agent's environment adapter) around the
+    interpreter's simulated environment: pass modes, repeated kicks, the
+    deferred sending of a cycle's abilities and the idle reports to the
+    cycle gate.
+
+    run: swipl tests/run_plunit.pl domain/tests/soccer_env.plt
+*/
+:- use_module(library(plunit)).
+:- use_module(library(socket)).
+:- use_module(library(time)).
+
+:- prolog_load_context(directory, Dir),
+   atomic_list_concat([Dir, '/../../interpreter/prolog/icp_simenv'], Sim),
+   use_module(Sim),
+   atomic_list_concat([Dir, '/../soccer/soccer_env'], Env),
+   use_module(Env, []).
+
+open_env(Script, Extra, H) :-
+    soccer_env:env_open([inner(icp_simenv), agent(2), script(Script)|Extra], H).
+
+inner_handle(soccer_env(_, IH, _, _, _), IH).
+
+executed(H, As) :- inner_handle(H, IH), icp_simenv:sim_executed(IH, As).
+
+:- begin_tests(soccer_env).
+
+test(pass_mode_named_for_the_body) :-
+    open_env([], [], H),
+    soccer_env:env_execute(H, directPass(2, 3, pass_NORMAL), R),
+    assertion(R == ok),
+    executed(H, As),
+    assertion(As == [directPass(2, 3, normal)]).
+
+test(other_actions_unchanged) :-
+    open_env([], [], H),
+    soccer_env:env_execute(H, kickTo(2, [1.0, 2.0], 0.8), ok),
+    executed(H, [kickTo(2, [1.0, 2.0], 0.8)]).
+
+test(repeated_kicks_reported_once) :-
+    open_env([ at(1, exog(ballKicked(3))), at(2, exog(ballKicked(3))),
+               at(3, exog(ballKicked(2))), at(4, exog(ballKicked(3))) ], [], H),
+    findall(K, ( between(1, 4, _), soccer_env:env_wait(H, 1, Es),
+                 member(exog(ballKicked(K)), Es) ), Ks),
+    assertion(Ks == [3, 2, 3]).
+
+test(gated_actions_wait_for_the_block_and_idle_is_reported) :-
+    udp_socket(S),
+    tcp_bind(S, ip(127,0,0,1):Port),
+    open_env([at(5, set(playmode, play_on))], [gate(Port)], H),
+    soccer_env:env_wait(H, 0, _),
+    soccer_env:env_execute(H, receivePass(2), R),
+    assertion(R == ok),
+    executed(H, Before),
+    assertion(Before == []),
+    soccer_env:env_wait(H, 10, Events),
+    executed(H, After),
+    assertion(After == [receivePass(2)]),
+    assertion(memberchk(time(5), Events)),
+    call_with_time_limit(5, udp_receive(S, Text, _, [as(string)])),
+    term_string(Idle, Text),
+    assertion(Idle == idle(2, -1)),
+    soccer_env:env_wait(H, 10, _),
+    call_with_time_limit(5, udp_receive(S, Text2, _, [as(string)])),
+    term_string(Idle2, Text2),
+    assertion(Idle2 == idle(2, 5)),
+    tcp_close_socket(S).
+
+:- end_tests(soccer_env).
