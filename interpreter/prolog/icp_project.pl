@@ -7,6 +7,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(library(solution_sequences)).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_state).
@@ -24,9 +25,11 @@ transition semantics (icp_trans) and lets time pass with advance/5.
   followed with weights `W*Pr` and `W*(1-Pr)`. A branch whose weight falls
   below the option `prune` (default 1e-6) is dropped; the dropped mass is
   reported as `pruned`.
-- Nondeterminism (`ndet`, `pi`, `conc`, ...) is resolved by backtracking
-  until the run reaches the end of the program or the next fork: the
-  first alternative, in program order, that gets there is taken.
+- Nondeterminism (`ndet`, `pi`, `conc`, ...) is resolved by backtracking:
+  the first alternative, in program order, that completes is taken, where
+  an alternative that reaches a `prob` fork completes if at least one
+  trace below the fork does (at most 64 alternatives are tried per fork
+  point; if none completes, the first one is kept and its traces fail).
 - A trace that blocks for good, runs past the horizon (option `horizon`,
   counted from the start of the projection) or exceeds `max_steps`
   transitions does not satisfy C.
@@ -135,12 +138,24 @@ proj(Ctx, P, S, W, Min, Path, Outs0-Pr0, Acc) :-
     (   W < Min
     ->  Pr is Pr0 + W, Acc = Outs0-Pr
     ;   ctx_opt(Ctx, max_steps, Max),
-        (   once(run_to_fork(Ctx, P, S, 0, Max, Path, R))
+        (   limit(64, run_to_fork(Ctx, P, S, 0, Max, Path, R)),
+            outcome(R, Ctx, W, Min, []-0.0, Sub),
+            completes(R, Sub)
         ->  true
-        ;   R = blocked(S, Path)
+        ;   once(run_to_fork(Ctx, P, S, 0, Max, Path, R))
+        ->  outcome(R, Ctx, W, Min, []-0.0, Sub)
+        ;   Sub = [out(blocked, W, S, Path)]-0.0
         ),
-        outcome(R, Ctx, W, Min, Outs0-Pr0, Acc)
+        Sub = Outs1-Pr1,
+        append(Outs1, Outs0, Outs),
+        Pr is Pr0 + Pr1,
+        Acc = Outs-Pr
     ).
+
+%   A choice completes if the run reaches the end of the program, or a
+%   fork below which at least one trace does.
+completes(final(_, _), _).
+completes(fork(_, _, _, _, _), Outs-_) :- memberchk(out(final, _, _, _), Outs).
 
 outcome(final(S, Path), _, W, _, Outs-Pr, [out(final, W, S, Path)|Outs]-Pr).
 outcome(blocked(S, Path), _, W, _, Outs-Pr, [out(blocked, W, S, Path)|Outs]-Pr).

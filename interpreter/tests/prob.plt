@@ -110,6 +110,14 @@ test(ndet_first_alternative_that_completes) :-
     pp(x = 2, ndet([setx(1), ?(x = 5)], setx(2)), Prob, _),
     assertion(Prob =:= 1.0).
 
+test(ndet_alternative_whose_forks_all_block_is_skipped) :-
+    pp(x = 2, ndet([prob(0.5, setx(1), setx(3)), ?(false)], setx(2)), Prob, stats(1, 1, _)),
+    assertion(Prob =:= 1.0).
+
+test(ndet_alternative_completing_in_some_branches_is_kept) :-
+    pp(true, ndet([prob(0.25, setx(1), setx(3)), ?(x = 1)], setx(2)), Prob, stats(1, 2, _)),
+    assertion(Prob =:= 0.25).
+
 test(weighted_initial_configurations) :-
     text(T0),
     string_concat(T0, "proj_config(1, [x = 1]). proj_config(3, [x = 2]).", T),
