@@ -272,14 +272,25 @@ bench_target(O, chase(M), Pos) :- !,
     bench_player_kin(O, OPos, _),
     bench_ball_kin(BPos, BVel),
     opponent_model(M, _, Reach, _),
-    (   between(1, 60, K),
-        decay_at(decay(BPos, BVel, 0, 0.94), K, Ball, _),
+    findall(B, ( between(1, 60, K),
+                 decay_at(decay(BPos, BVel, 0, 0.94), K, B, _) ), Path),
+    bench_in_field(Path, InField),
+    (   nth1(K, InField, Ball),
         dash_distance(K, Run),
         vec_dist(OPos, Ball, D),
         D =< Reach + Run
     ->  Pos = Ball
-    ;   decay_at(decay(BPos, BVel, 0, 0.94), 60, Pos, _)
+    ;   last([BPos|InField], Pos)
     ).
+%   The ball's path up to where it leaves the field (nobody runs behind
+%   the goal line for it).
+bench_in_field([], []).
+bench_in_field([[X, Y]|Ps], In) :-
+    (   abs(X) =< 52.5, abs(Y) =< 34.0
+    ->  In = [[X, Y]|In1], bench_in_field(Ps, In1)
+    ;   In = []
+    ).
+
 bench_target(_, mark(T), Pos) :-
     bench_player_kin(T, TPos, _),
     bench_ball_kin(BPos, _),

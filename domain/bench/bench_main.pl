@@ -322,7 +322,7 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     format(S, "(domain/bench/bench_lib.pl) and picks the most probable one. ", []),
     format(S, "Time: CPU time of projecting all options once; median and 90th percentile ", []),
     format(S, "of ~d runs after ~d warm-up runs. Actions: the average number of actions ", [R, W]),
-    format(S, "of a projected trace (all options, all `prob` branches). ", []),
+    format(S, "of a projected trace, the simulated world's included (serverCycle, the opponents' runs and interceptions; all options, all `prob` branches). ", []),
     format(S, "Paper: Figure 10 of the ICPGolog paper (2003 hardware, a whole decision), ", []),
     format(S, "legible only for DirectPassWithPO; ratio = paper time / our median.~n~n", []),
     format(S, "| task | granularity | options | traces | actions / plan | median (ms) | p90 (ms) | probabilities | best (expected) | paper actions | paper time (s) | ratio |~n", []),
