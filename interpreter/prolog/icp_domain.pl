@@ -111,7 +111,9 @@ icp_load_domain_string(Text, Dom, Options) :-
 
 prepare_module(Dom) :-
     (   current_module(Dom)
-    ->  forall(( current_predicate(Dom:P/N), functor(H, P, N),
+    ->  forall(source_file_property(F, load_context(Dom, _, _)),
+               catch(unload_file(F), _, true)),
+        forall(( current_predicate(Dom:P/N), functor(H, P, N),
                  \+ predicate_property(Dom:H, imported_from(_)) ),
                abolish_if_possible(Dom:P/N))
     ;   true
