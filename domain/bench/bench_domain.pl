@@ -282,6 +282,13 @@ bench_target(O, chase(M), Pos) :- !,
     ->  Pos = Ball
     ;   last([BPos|InField], Pos)
     ).
+bench_target(_, mark(T), Pos) :-
+    bench_player_kin(T, TPos, _),
+    bench_ball_kin(BPos, _),
+    vec_sub(BPos, TPos, D),
+    vec_unit(D, U),
+    vec_add(TPos, U, Pos).
+
 %   The ball's path up to where it leaves the field (nobody runs behind
 %   the goal line for it).
 bench_in_field([], []).
@@ -290,13 +297,6 @@ bench_in_field([[X, Y]|Ps], In) :-
     ->  In = [[X, Y]|In1], bench_in_field(Ps, In1)
     ;   In = []
     ).
-
-bench_target(_, mark(T), Pos) :-
-    bench_player_kin(T, TPos, _),
-    bench_ball_kin(BPos, _),
-    vec_sub(BPos, TPos, D),
-    vec_unit(D, U),
-    vec_add(TPos, U, Pos).
 
 %   coarse: the whole run of the opponent, as the soccer domain's
 %   opponent models compute it.

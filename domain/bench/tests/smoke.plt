@@ -126,6 +126,31 @@ test(middle_passes_time, [nondet]) :-
     icp_eval(Ctx, SF, now, Now),
     assertion(Now > 5).
 
+
+%   The fine model moves things as the server does: a kicked ball after
+%   k serverCycles is where soccer_models' decay formula puts it, a player
+%   dashing at full power has covered dash_distance/2.
+test(fine_ball_motion, [nondet]) :-
+    bench_domain(Dom),
+    bench_start_state(Dom, fine, pass_chance, Ctx-S0),
+    icp_offline(Ctx, [b_kick(fine, 2, [15.0, 0.0], 1.0)], S0, run(_, S1)), !,
+    icp_eval(Ctx, S1, ballVel, V),
+    icp_offline(Ctx, while(cyc < 8, serverCycle), S1, run(_, S2)), !,
+    icp_eval(Ctx, S2, ballPos, Pos),
+    soccer_models:decay_at(decay([0.5, 0.0], V, 0, 0.94), 8, Want, _),
+    soccer_models:vec_dist(Pos, Want, D),
+    assertion(D < 1.0e-9).
+
+test(fine_dash_motion, [nondet]) :-
+    bench_domain(Dom),
+    bench_start_state(Dom, fine, pass_chance, Ctx-S0),
+    icp_eval(Ctx, S0, playerPos(opp(1)), P0),
+    icp_offline(Ctx, while(cyc < 5, [dash(opp(1), 100), serverCycle]), S0, run(_, S1)), !,
+    icp_eval(Ctx, S1, playerPos(opp(1)), P1),
+    soccer_models:vec_dist(P0, P1, D),
+    soccer_models:dash_distance(5, Want),
+    assertion(abs(D - Want) < 1.0e-9).
+
 :- end_tests(bench_tasks).
 
 :- begin_tests(bench_driver).
