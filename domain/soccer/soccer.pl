@@ -345,7 +345,10 @@ proc(try_double_passes(Own),
                 search_next_Passpartner(Own))) ]).
 
 %  Figure 5: projecting one double pass, the opponent closest to each pass
-%  way trying to intercept it.
+%  way trying to intercept it. As section 4.2 describes it (Figure 8(b),
+%  (c)), the partner holds the ball until the ball holder is near the free
+%  position, and only then passes it back; the ball holder receives it
+%  where it meets the ball.
 proc(try_double_pass(Own, TargetPlayer),
      [ look_for_free_space(Own, TargetPlayer),
        directPass(Own, TargetPlayer, pass_NORMAL),
@@ -361,8 +364,9 @@ proc(try_double_pass(Own, TargetPlayer),
 
 %  Figure 6: executing the double pass. Each agent performs only its own
 %  actions and waits (ends_when) for the world to show its teammate's. The
-%  ball holder runs to the free position while the first pass is under way,
-%  as the projection of Figure 5 has it.
+%  steps are those of the projection (Figure 5): the ball holder runs to the
+%  free position while the first pass is under way, which the paper's
+%  strictly sequential Figure 6 does only after the pass back.
 proc(execute_double_pass(Own, _TargetPlayer),
      [ look_for_free_space(Own, passPartner),
        directPass(Own, passPartner, pass_NORMAL),
