@@ -37,6 +37,9 @@ between runs.
 %     - sink(S): the trace sink (icp_trace; default none)
 %     - seed(N): seed of the generator that picks prob branches on-line (42)
 %     - mode(M): online or offline (online)
+%     - history(Bool): keep the history log under progression (true);
+%       `false` keeps memory constant in long runs (regression always keeps it)
+%     - max_idle(N), idle_timeout(T), max_actions(N): see icp_online
 
 icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
     option(mode(Mode), Options, online),
@@ -53,9 +56,11 @@ icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed))))
     option(max_idle(MI), Options, 30),
     option(idle_timeout(IT), Options, 1.0),
     option(max_actions(MA), Options, 1000000),
+    option(history(Hist), Options, true),
+    must_be(boolean, Hist),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
-             max_actions:MA, deadline:none}.
+             max_actions:MA, deadline:none, history:Hist}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).

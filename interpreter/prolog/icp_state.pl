@@ -32,7 +32,9 @@ A state is a value
 - `Values`: an assoc from ground fluent terms to their raw values (for a
   continuous fluent, a model term with its start time embedded);
 - `Now`: the clock;
-- `History`: the log, newest first: `do(A, T)`, `set(F, V, T)`, `time(T)`;
+- `History`: the log, newest first: `do(A, T)`, `set(F, V, T)`, `time(T)`
+  (`nolog` under progression with the option `history(false)`: constant
+  memory for long runs);
 - `N`: the number of actions executed.
 
 Under `progression` (LANGUAGE.md section 6) an action's effects are all
@@ -47,10 +49,13 @@ projection branches by simply keeping the old one.
 %
 %   The initial state from the domain's initial_val/2 and initial_ll/2.
 
-state_initial(Ctx, state(Mode, Vals, 0, [], 0)) :-
+state_initial(Ctx, state(Mode, Vals, 0, H0, 0)) :-
     ctx_dom(Ctx, Dom),
     ctx_opt(Ctx, evaluator, Ev),
-    ( Ev == regression -> Mode = regr ; Mode = prog ),
+    ctx_opt(Ctx, history, Keep),
+    (   Ev == regression -> Mode = regr, H0 = []
+    ;   Mode = prog, ( Keep == false -> H0 = nolog ; H0 = [] )
+    ),
     empty_assoc(E),
     S0 = state(prog, E, 0, [], 0),
     findall(F-V, initial_pair(Ctx, Dom, S0, F, V), Pairs),
@@ -84,10 +89,16 @@ state_now(state(_, _, Now, _, _), Now).
 %!  state_set_now(+S0, +T, -S) is det.
 %
 %   Advance the clock (a `time(T)` entry in the history).
-state_set_now(state(M, V, _, H, N), T, state(M, V, T, [time(T)|H], N)).
+state_set_now(state(M, V, _, H0, N), T, state(M, V, T, H, N)) :-
+    log(H0, time(T), H).
+
+%   The history is a list, or `nolog` under the option history(false).
+log(nolog, _, nolog) :- !.
+log(H, E, [E|H]).
 
 %!  state_history(+S, -H) is det.
-state_history(state(_, _, _, H, _), H).
+state_history(state(_, _, _, H0, _), H) :-
+    ( H0 == nolog -> H = [] ; H = H0 ).
 %!  state_length(+S, -N) is det.
 state_length(state(_, _, _, _, N), N).
 %!  state_evaluator(+S, -E) is det.
@@ -125,7 +136,8 @@ state_value_at(Ctx, S, F, T, V) :-
 %!  state_set(+Ctx, +S0, +F, +Raw, -S) is det.
 %
 %   Set fluent F (a world update or a sensing result).
-state_set(_, state(M, Vals0, T, H, N), F, Raw, state(M, Vals, T, [set(F, Raw, T)|H], N)) :-
+state_set(_, state(M, Vals0, T, H0, N), F, Raw, state(M, Vals, T, H, N)) :-
+    log(H0, set(F, Raw, T), H),
     (   M == prog -> put_assoc(F, Vals0, Raw, Vals) ; Vals = Vals0 ).
 
 %!  state_keys(+Ctx, +S, -Fs) is det.
@@ -156,8 +168,9 @@ state_models(Ctx, S, Pairs) :-
 %   Set-based progression: every effect of the ground action A is computed
 %   in S0 and all are applied at once.
 
-progress(Ctx, state(prog, Vals0, T, H, N0), A, state(prog, Vals, T, [do(A, T)|H], N)) :- !,
-    effects(Ctx, A, state(prog, Vals0, T, H, N0), Effects),
+progress(Ctx, state(prog, Vals0, T, H0, N0), A, state(prog, Vals, T, H, N)) :- !,
+    effects(Ctx, A, state(prog, Vals0, T, H0, N0), Effects),
+    log(H0, do(A, T), H),
     foldl(put_effect, Effects, Vals0, Vals),
     N is N0 + 1.
 progress(_, state(regr, Vals, T, H, N0), A, state(regr, Vals, T, [do(A, T)|H], N)) :-

@@ -116,6 +116,16 @@ test(progression_state_independent_of_history_length) :-
     icp_eval(P, S, c, C), assertion(C =:= 1000),
     icp_eval(P, S, light(1), V), assertion(V == false).
 
+test(progression_without_history_log) :-
+    text(T), test_domain(regress_dom3, T, D),
+    icp_context(D, [history(false)], C), icp_context(D, [], C2),
+    icp_initial_state(C, S0), icp_initial_state(C2, S20),
+    foldl([A, X0, X]>>icp_progress(C, X0, A, X), [inc, dbl, toggle(2), swap], S0, S),
+    foldl([A, X0, X]>>icp_progress(C2, X0, A, X), [inc, dbl, toggle(2), swap], S20, S2),
+    state_history(S, H), assertion(H == []),
+    state_history(S2, H2), length(H2, 4),
+    agree(C, C2, S, S2).
+
 test(online_run_agrees) :-
     text(T), test_domain(regress_dom2, T, D),
     Prog = [inc, dbl, toggle(3), waitFor(now >= 2), push(2), waitFor(p >= 5), swap, reset_if_big],
