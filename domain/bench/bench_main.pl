@@ -332,8 +332,8 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     format(S, "~n## Growth with the number of pass options (DirectPass)~n~n", []),
     format(S, "Player 2 with the ball, N teammates on a half circle of 15 m, two opponents; ", []),
     format(S, "median CPU time of projecting a direct pass to each of them.~n~n", []),
-    format(S, "| pass options | fine (ms) | middle (ms) | coarse (ms) | coarse per option (ms) |~n", []),
-    format(S, "|---:|---:|---:|---:|---:|~n", []),
+    format(S, "| pass options | fine (ms) | middle (ms) | coarse (ms) | per option: fine / middle / coarse (ms) |~n", []),
+    format(S, "|---:|---:|---:|---:|---|~n", []),
     findall(N, member(growth(_, N, _, _), Growth), Ns0), sort(Ns0, Ns),
     forall(member(N, Ns), growth_line(S, Growth, N)),
     growth_fit(S, Growth),
@@ -419,8 +419,11 @@ fig_line(S, row(T, G, NO, AA, NT, Med, P90, Best, Exp, Probs)) :-
 growth_line(S, Growth, N) :-
     findall(G-M, member(growth(G, N, M, _), Growth), GMs),
     maplist(growth_cell(GMs), [fine, middle, coarse], [F, Mi, C]),
-    (   memberchk(coarse-MC, GMs) -> PO is MC / N, ms(PO, POs) ; POs = '-' ),
-    format(S, "| ~d | ~w | ~w | ~w | ~w |~n", [N, F, Mi, C, POs]).
+    maplist(per_option_cell(GMs, N), [fine, middle, coarse], [PF, PM, PC]),
+    format(S, "| ~d | ~w | ~w | ~w | ~w / ~w / ~w |~n", [N, F, Mi, C, PF, PM, PC]).
+
+per_option_cell(GMs, N, G, Cell) :-
+    (   memberchk(G-T, GMs) -> PO is T / N, ms(PO, Cell) ; Cell = '-' ).
 
 growth_cell(GMs, G, Cell) :-
     (   memberchk(G-T, GMs) -> ms(T, Cell) ; Cell = '-' ).
