@@ -71,7 +71,8 @@ if(TARGET icp_server)
   target_link_libraries(icp_agent_server_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
   target_compile_definitions(icp_agent_server_tests PRIVATE
     ICP_SERVER_EXE="$<TARGET_FILE:icp_server>"
-    ICP_AGENT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios")
+    ICP_AGENT_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios"
+    ICP_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
   add_dependencies(icp_agent_server_tests icp_server)
   gtest_discover_tests(icp_agent_server_tests PROPERTIES TIMEOUT 60)
 endif()

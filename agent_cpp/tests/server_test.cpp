@@ -84,6 +84,19 @@ class Player {
     }
     return std::nullopt;
   }
+  /// Waits until an event satisfies `pred` (true) or `seconds` passed (false).
+  template <class Pred>
+  bool wait_for(Pred pred, double seconds = 30) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::size_t next = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      while (auto e = ctl_->pop_event()) seen_.push_back(*e);
+      for (; next < seen_.size(); ++next)
+        if (pred(seen_[next])) return true;
+      ctl_->wait_event(20'000'000);
+    }
+    return false;
+  }
   /// Waits until `cycle` has been seen (or `seconds` passed).
   void wait_cycle(int cycle, double seconds = 30) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -254,4 +267,61 @@ TEST(InServer, BadCommandsFailAndANewCommandPreempts) {
   ASSERT_TRUE(e4.has_value());
   EXPECT_EQ(e4->kind, bb::Event::kDone);
   EXPECT_EQ(e4->cycle, e3->cycle);
+}
+
+TEST(InServer, DirectPassThenReceivePassBetweenTwoAgents) {
+  ServerProcess server(ICP_SERVER_EXE, scenario("pass_and_receive.json"));
+  Player sender(server.player_port(), 2);
+  Player receiver(server.player_port(), 3);
+  const auto pass = sender.send("directPass", {num(3), atom("pass_NORMAL")});
+  const auto receive = receiver.send("receivePass", {});
+  sender.connect();
+  receiver.connect();
+  sender.start();
+  receiver.start();
+  const auto e1 = sender.wait_end(pass);
+  ASSERT_TRUE(e1.has_value());
+  EXPECT_EQ(e1->kind, bb::Event::kDone) << reason_of(e1);
+  const auto e2 = receiver.wait_end(receive);
+  ASSERT_TRUE(e2.has_value());
+  ASSERT_EQ(e2->kind, bb::Event::kDone) << reason_of(e2);
+  const auto w = receiver.world_at(static_cast<int>(e2->cycle));
+  ASSERT_TRUE(w.has_value());
+  std::printf("receivePass: done %lld, ball speed %.3f\n", static_cast<long long>(e2->cycle), w->ball().vel.norm());
+  EXPECT_TRUE(w->self()->kickable);
+  EXPECT_LT(w->ball().vel.norm(), 0.15);
+  bool pass_event = false;
+  for (const auto& e : receiver.seen()) pass_event |= e.kind == bb::Event::kPassReceived && e.player == 3;
+  EXPECT_TRUE(pass_event);
+}
+
+TEST(InServer, DribbleTakesTheBallToItsTarget) {
+  ServerProcess server(ICP_SERVER_EXE, scenario("dribble.json"));
+  Player p(server.player_port(), 7);
+  const auto id = p.send("dribble", {pt(15.0, 5.0)});
+  p.connect();
+  p.start();
+  const auto end = p.wait_end(id);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
+  const auto w = p.world_at(static_cast<int>(end->cycle));
+  ASSERT_TRUE(w.has_value());
+  std::printf("dribble: done %lld, ball %.3f m from the target\n", static_cast<long long>(end->cycle),
+              (w->ball().pos - Vec2(15.0, 5.0)).norm());
+  EXPECT_TRUE(w->self()->kickable);
+  EXPECT_LE((w->ball().pos - Vec2(15.0, 5.0)).norm(), 1.5);
+}
+
+TEST(InServer, GoalShotAgainstTheBlockingGoalieOfTheSimScenario) {
+  ServerProcess server(ICP_SERVER_EXE, std::string(ICP_SIM_SCENARIO_DIR) + "/goal_shot.json");
+  Player p(server.player_port(), 9);
+  const auto id = p.send("goalShot", {});
+  p.connect();
+  p.start();
+  const auto end = p.wait_end(id);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
+  // The scenario ends with the goal.
+  EXPECT_TRUE(p.wait_for(
+      [](const bb::Event& e) { return e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0; }, 10));
 }
