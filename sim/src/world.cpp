@@ -12,6 +12,8 @@ constexpr double kPi = 3.14159265358979323846;
 /// What a Box2D body stands for, kept in its user data.
 constexpr std::uintptr_t kBallTag = 1;
 constexpr std::uintptr_t kPlayerTagBase = 1000;
+/// Fixture user data of the goal nets: they absorb the ball (no bounce).
+constexpr std::uintptr_t kNetTag = 2;
 
 b2Vec2 to_b2(const Eigen::Vector2d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
@@ -28,6 +30,12 @@ class World::ContactListener : public b2ContactListener {
     const auto b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
     if (a == kBallTag && b >= kPlayerTagBase) last_ = b - kPlayerTagBase;
     if (b == kBallTag && a >= kPlayerTagBase) last_ = a - kPlayerTagBase;
+  }
+  void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    if (contact->GetFixtureA()->GetUserData().pointer == kNetTag ||
+        contact->GetFixtureB()->GetUserData().pointer == kNetTag) {
+      contact->SetRestitution(0.0f);
+    }
   }
 
  private:
@@ -48,14 +56,27 @@ World::World(const ServerParams& params, std::uint64_t seed)
   const float hl = static_cast<float>(params_.half_length());
   const float hw = static_cast<float>(params_.half_width());
   const float m = static_cast<float>(params_.pitch_margin);
-  b2Vec2 corners[4] = {{-hl - m, -hw - m}, {hl + m, -hw - m}, {hl + m, hw + m}, {-hl - m, hw + m}};
-  b2ChainShape wall;
-  wall.CreateLoop(corners, 4);
-  b2FixtureDef wall_fix;
-  wall_fix.shape = &wall;
-  wall_fix.friction = 0.0f;
-  ground->CreateFixture(&wall_fix);
+  // Two-sided edges (Box2D 2.4 chains collide on one side only).
+  auto add_edge = [&](b2Vec2 from, b2Vec2 to, std::uintptr_t tag = 0) {
+    b2EdgeShape edge;
+    edge.SetTwoSided(from, to);
+    b2FixtureDef fix;
+    fix.shape = &edge;
+    fix.friction = 0.0f;
+    fix.restitution = 0.0f;
+    fix.userData.pointer = tag;
+    ground->CreateFixture(&fix);
+  };
+  const b2Vec2 corners[4] = {{-hl - m, -hw - m}, {hl + m, -hw - m}, {hl + m, hw + m}, {-hl - m, hw + m}};
+  for (int k = 0; k < 4; ++k) add_edge(corners[k], corners[(k + 1) % 4]);
   const float post_y = static_cast<float>(params_.goal_width / 2.0 + params_.goal_post_radius);
+  // Goal nets: the side nets from the posts back to goal_depth, and the back.
+  const float depth = static_cast<float>(params_.goal_depth);
+  for (const float sx : {-1.0f, 1.0f}) {
+    const b2Vec2 net[4] = {{sx * hl, -post_y}, {sx * (hl + depth), -post_y},
+                           {sx * (hl + depth), post_y}, {sx * hl, post_y}};
+    for (int k = 0; k < 3; ++k) add_edge(net[k], net[k + 1], kNetTag);
+  }
   for (const float x : {-hl, hl}) {
     for (const float y : {-post_y, post_y}) {
       b2CircleShape post;

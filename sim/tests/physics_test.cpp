@@ -167,6 +167,25 @@ TEST(Collision, BallBouncesOffAPlayerInsteadOfPassingThrough) {
   EXPECT_EQ(world.last_toucher(), std::optional<std::size_t>(0));
 }
 
+TEST(Collision, ABallShotIntoTheGoalStaysInTheNet) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  world.place_ball({50.0, 1.0}, {3.0, 0.0});
+  for (int k = 0; k < 20; ++k) world.step();
+  EXPECT_GT(world.ball().pos.x(), 52.5 + sp.ball_size);
+  EXPECT_LT(world.ball().pos.x(), 52.5 + sp.goal_depth);
+}
+
+TEST(Collision, TheBallBouncesOffAPost) {
+  const ServerParams sp = exact();
+  World world(sp, 1);
+  const double post_y = sp.goal_width / 2.0 + sp.goal_post_radius;
+  world.place_ball({50.0, post_y}, {1.5, 0.0});
+  for (int k = 0; k < 5; ++k) world.step();
+  EXPECT_LT(world.ball().pos.x(), 52.5);
+  EXPECT_LT(world.ball().vel.x(), 0.0);
+}
+
 TEST(Collision, PlayersDoNotOverlap) {
   const ServerParams sp = exact();
   World world(sp, 1);

@@ -15,7 +15,8 @@ class b2World;
 class b2Body;
 
 /// The physical world: a Box2D world with the ball, the players, the goal
-/// posts and a wall around the field plus its margin. It runs rcssserver's
+/// posts, the goal nets (goal_depth deep) and a wall around the field plus
+/// its margin. It runs rcssserver's
 /// motion model: once a cycle the pending accelerations are clamped and added
 /// (vel += accel, speed clamped, noise added), Box2D moves every object by its
 /// velocity in `physics_steps_per_cycle` sub-steps with zero damping and
