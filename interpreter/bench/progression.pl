@@ -11,8 +11,8 @@
                      depends on flag(1) and on count (regression re-enters
                      the history at every affecting action: grows much
                      faster than N).
-    Regression is capped: a test that takes longer than the budget (5 s)
-    is stopped, not run again for larger N, and the table says so.
+    Regression is capped: a test that takes longer than the budget (10 s)
+    is stopped (wall-clock budget 10 s), not run again for larger N, and the table says so.
 */
 :- initialization(main, main).
 
@@ -39,7 +39,7 @@ initial_val(flag(N), false) :- between(1, 10, N).
 test(simple, count >= 0).
 test(conditional, flag(1) = false).
 
-budget(5.0).
+budget(10.0).
 
 main :-
     current_prolog_flag(argv, Argv),
@@ -133,5 +133,5 @@ footer(S) :-
     format(S, "~nsimple: `count >= 0` (tick's effect on count is unconditional).~n", []),
     format(S, "conditional: `flag(1) = false` (toggle's effects on flag(N) are conditional on flag(N) and count).~n", []),
     format(S, "Progression reads the current values (an assoc): its cost does not grow with N.~n", []),
-    format(S, "Regression goes back through the history; a test that takes longer than 5 s is~n", []),
+    format(S, "Regression goes back through the history; a test that takes longer than 10 s (wall clock) is~n", []),
     format(S, "stopped and not run again for larger N (capped).~n", []).
