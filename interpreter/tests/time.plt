@@ -6,6 +6,8 @@
 :- use_module(icp_test_util).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
 
 :- begin_tests(time).
 
@@ -147,5 +149,66 @@ test(poly_roots_cubic) :-
     poly_roots([-6, 11, -6, 1], 0, 10, R0),   % (x-1)(x-2)(x-3)
     include([X]>>( abs(X - 1) < 1.0e-9 ; abs(X - 2) < 1.0e-9 ; abs(X - 3) < 1.0e-9 ), R0, R),
     length(R, 3).
+
+% randomised: the earliest time against closed forms / brute force
+rand_domain(Ctx, PA, VA, PB, VB, Ball, BallV) :-
+    format(string(T),
+           "cont_fluent(a). cont_fluent(b). cont_fluent(ball).~n\
+initial_ll(a, linear(~q, ~q, 0)). initial_ll(b, linear(~q, ~q, 0)).~n\
+initial_ll(ball, decay(~q, ~q, 0, 0.94)).~n", [PA, VA, PB, VB, Ball, BallV]),
+    test_domain(time_rand_dom, T, D),
+    icp_context(D, [horizon(200)], Ctx).
+
+rand_vec(Lo, Hi, [X, Y]) :- random_between(Lo, Hi, X0), random_between(Lo, Hi, Y0),
+    X is X0 / 4, Y is Y0 / 4.
+
+%   closed form: least t > 0 with |dP + dV t| =< R (dP outside the circle)
+meeting(DP, DV, R, T) :-
+    DP = [PX, PY], DV = [VX, VY],
+    A is VX*VX + VY*VY, B is 2*(PX*VX + PY*VY), C is PX*PX + PY*PY - R*R,
+    A > 0, Disc is B*B - 4*A*C, Disc >= 0,
+    T is (-B - sqrt(Disc)) / (2*A), T > 0, T =< 200.
+
+test(random_linear_meetings_exact, [nondet]) :-
+    set_random(seed(7)),
+    forall(between(1, 40, _),
+           (   rand_vec(-40, 40, PA), rand_vec(-8, 8, VA), rand_vec(-8, 8, VB),
+               % B is placed so that the two pass within about 1 m at time Tm
+               random_between(4, 200, Tm4), Tm is Tm4 / 4,
+               rand_vec(-4, 4, E),
+               PA = [AX, AY], VA = [AVX, AVY], VB = [BVX, BVY], E = [EX, EY],
+               BX is AX + (AVX - BVX) * Tm + EX, BY is AY + (AVY - BVY) * Tm + EY,
+               PB = [BX, BY],
+               rand_domain(Ctx, PA, VA, PB, VB, [0, 0], [0, 0]),
+               icp_initial_state(Ctx, S),
+               R = 1.5,
+               maplist([X, Y, Z]>>(Z is X - Y), PA, PB, DP),
+               maplist([X, Y, Z]>>(Z is X - Y), VA, VB, DV),
+               (   DP = [DX, DY], DX*DX + DY*DY =< R*R
+               ->  true
+               ;   meeting(DP, DV, R, Exp)
+               ->  earliest(Ctx, dist(a, b) =< R, S, T),
+                   assertion(abs(T - Exp) < 1.0e-6)
+               ;   assertion(\+ earliest(Ctx, dist(a, b) =< R, S, _))
+               )
+           )).
+
+test(random_decay_targets_exact_cycle, [nondet]) :-
+    set_random(seed(11)),
+    forall(between(1, 40, _),
+           (   rand_vec(-12, 12, V0),
+               random_between(1, 120, D10), Dist is D10 / 2,
+               rand_domain(Ctx, [0, 0], [0, 0], [0, 0], [0, 0], [0, 0], V0),
+               icp_initial_state(Ctx, S),
+               % brute force over whole cycles
+               (   between(1, 200, K),
+                   F is (1 - 0.94**K) / 0.06,
+                   V0 = [VX, VY], X is VX*F, Y is VY*F,
+                   sqrt(X*X + Y*Y) >= Dist
+               ->  earliest(Ctx, dist(ball, [0, 0]) >= Dist, S, T),
+                   assertion(T =:= K)
+               ;   assertion(\+ earliest(Ctx, dist(ball, [0, 0]) >= Dist, S, _))
+               )
+           )).
 
 :- end_tests(time).
