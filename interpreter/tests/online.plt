@@ -8,6 +8,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(pairs)).
 
 :- begin_tests(online).
 
@@ -62,6 +63,21 @@ test(figure2_playmode_change_switches_withctrl_branch) :-
     sends(Evs, Sends),
     assertion(Sends == [0-"move(2)"-true, 1-"move(2)"-true, 2-"move(2)"-true,
                         3-"move(2)"-true, 3.5-"kick(2)"-true]).
+
+test(figure2_playmode_switch_in_projection) :-
+    % off-line, a modelled play-mode change cuts one withCtrl branch off and
+    % lets the next one run
+    dom(D), icp_context(D, [], Ctx),
+    timed_steps(Ctx,
+                pconc([ withCtrl(playmode = before_kick_off,
+                                 [waitFor(now >= 2), move(2), waitFor(now >= 10), move(2)]),
+                        withCtrl(playmode = play_on, kick(2)),
+                        [waitFor(now >= 5), changePlaymode(play_on)] ]),
+                Steps, End),
+    pairs_keys_values(Steps, Times, Acts),
+    assertion(Acts == [move(2), changePlaymode(play_on), kick(2)]),
+    assertion(maplist([T, E]>>(abs(T - E) < 1.0e-9), Times, [2, 5, 5])),
+    assertion(End = blocked(_)).
 
 test(illegal_playmode_is_ignored_by_condition) :-
     dom(D),
