@@ -33,6 +33,12 @@ opt_spec([ [opt(help), type(boolean), default(false), shortflags([h]), longflags
             help('progression (default) or regression')],
            [opt(horizon), type(float), default(1000.0), longflags([horizon]),
             help('projection / waitFor horizon in time units')],
+           [opt(max_idle), type(integer), default(30), longflags(['max-idle']),
+            help('stop as blocked after this many empty waits in a row')],
+           [opt(seed), type(integer), default(42), longflags([seed]),
+            help('seed of the generator choosing prob branches on-line')],
+           [opt(history), type(boolean), default(true), longflags([history]),
+            help('keep the history log (false: constant memory under progression)')],
            [opt(quiet), type(boolean), default(false), shortflags([q]), longflags([quiet]),
             help('no human-readable trace on standard output')]
          ]).
@@ -101,9 +107,12 @@ parse_term(Text, T) :-
     catch(term_string(T, Text), E,
           ( print_message(error, E), domain_error(prolog_term, Text) )).
 
-ctx_options(Opts, [horizon(H), evaluator(E)]) :-
+ctx_options(Opts, [horizon(H), evaluator(E), max_idle(MI), seed(Seed), history(Hist)]) :-
     option(horizon(H), Opts),
-    option(evaluator(E), Opts).
+    option(evaluator(E), Opts),
+    option(max_idle(MI), Opts),
+    option(seed(Seed), Opts),
+    option(history(Hist), Opts).
 
 open_json('', none) :- !.
 open_json(F, S) :- open(F, write, S).
