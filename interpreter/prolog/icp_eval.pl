@@ -243,7 +243,7 @@ apply_fn(*, [A, B], E, V) :- !,
     ).
 apply_fn(/, [A, B], E, V) :- !,
     (   number(B), B =\= 0 -> R is 1/B, vec_scale(A, R, V)
-    ;   number(B) -> evaluation_error(zero_divisor)
+    ;   number(B) -> throw(error(evaluation_error(zero_divisor), context(icp_expression, E)))
     ;   type_error(number, E)
     ).
 apply_fn(dist, [A, B], _, V) :- !, vec_sub(A, B, D), vec_norm(D, V).
