@@ -225,6 +225,21 @@ TEST(Referee, HalvesEndWithFirstHalfOverAndTimeOver) {
   EXPECT_EQ(f.game.outcome()->cycle, 40);
 }
 
+TEST(Say, MessagesUpToTenCharactersAreHeardAndCounted) {
+  Fixture f(scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0));
+  f.game.submit(f.striker, SayCmd{"pass_now"});
+  f.game.submit(f.striker, SayCmd{"much_too_long_message"});
+  f.game.submit(f.striker, TurnNeckCmd{120.0});
+  f.game.step();
+  ASSERT_EQ(f.game.said().size(), 1u);
+  EXPECT_EQ(f.game.said()[0].message, "pass_now");
+  EXPECT_EQ(f.game.said()[0].speaker, f.striker);
+  EXPECT_EQ(f.game.world().player(f.striker).counts.say, 1);
+  EXPECT_DOUBLE_EQ(f.game.world().player(f.striker).neck, 90.0);  // clamped to maxneckang
+  f.game.step();
+  EXPECT_TRUE(f.game.said().empty());
+}
+
 TEST(Referee, GoalieCatchGivesGoalieFreeKick) {
   const char* json = R"({
     "play_mode": "play_on",
