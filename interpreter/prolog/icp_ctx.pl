@@ -40,6 +40,9 @@ between runs.
 %     - history(Bool): keep the history log under progression (true);
 %       `false` keeps memory constant in long runs (regression always keeps it)
 %     - max_idle(N), idle_timeout(T), max_actions(N): see icp_online
+%     - wait_horizon(H): on-line, how far ahead the wake-up time of a blocked
+%       program is predicted (default: the horizon); a real environment that
+%       reports every cycle needs little
 
 icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
     option(mode(Mode), Options, online),
@@ -57,10 +60,11 @@ icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed))))
     option(idle_timeout(IT), Options, 1.0),
     option(max_actions(MA), Options, 1000000),
     option(history(Hist), Options, true),
+    option(wait_horizon(WH), Options, none),
     must_be(boolean, Hist),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
-             max_actions:MA, deadline:none, history:Hist}.
+             max_actions:MA, deadline:none, history:Hist, wait_horizon:WH}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).

@@ -116,7 +116,11 @@ blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Next) :-
         trace_event(Sink, Now, wait(Conds))
     ;   true
     ),
-    ctx_with_mode(Ctx, offline, Off),
+    ctx_with_mode(Ctx, offline, Off0),
+    ctx_opt(Ctx, wait_horizon, WH),
+    (   WH == none -> Off = Off0
+    ;   Deadline is Now + WH, ctx_with_deadline(Off0, Deadline, Off)
+    ),
     (   catch(advance(Off, P, S1, _, T), _, fail)
     ->  Timeout is T - Now
     ;   ctx_opt(Ctx, idle_timeout, Timeout)

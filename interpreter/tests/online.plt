@@ -147,6 +147,14 @@ test(two_identical_exogenous_events_are_two_events) :-
     icp_context(D, [], C), icp_eval(C, S, [temp, now], V),
     assertion(V == [2, 1]).
 
+test(wait_horizon_limits_prediction) :-
+    % beyond the wait horizon the simulated clock moves by idle_timeout steps
+    dom(D),
+    run_json(D, [waitFor(now >= 7.5), kick(2)], [wait_horizon(2), idle_timeout(1)], result(done, _, _), Evs),
+    last(Evs, End), assertion(End.time =:= 7.5),
+    run_json(D, [waitFor(now >= 7.5), kick(2)], [], result(done, _, _), Evs2),
+    last(Evs2, End2), assertion(End2.time =:= 7.5).
+
 test(bad_event_is_ignored_with_warning) :-
     dom(D),
     icp_run_sim(D, [waitFor(owner = 3), kick(2)],
