@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED IMPORTED_TARGET swipl)
 
-add_library(icp_blackboard_core STATIC
+set(ICP_BLACKBOARD_SOURCES
   src/blackboard/futex.cpp
   src/blackboard/shm_segment.cpp
   src/blackboard/robust_mutex.cpp
@@ -12,6 +12,8 @@ add_library(icp_blackboard_core STATIC
   src/blackboard/body_blackboard.cpp
   src/blackboard/controller_blackboard.cpp
 )
+
+add_library(icp_blackboard_core STATIC ${ICP_BLACKBOARD_SOURCES})
 target_include_directories(icp_blackboard_core PUBLIC include)
 target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt)
 
@@ -39,12 +41,19 @@ add_executable(icp_agent app/main.cpp)
 target_link_libraries(icp_agent PRIVATE icp_agent_core CLI11::CLI11)
 
 # The foreign library: loaded into swipl, which provides the PL_* symbols.
+# It compiles the blackboard sources itself, never sanitized: an ASan
+# runtime cannot be loaded into an uninstrumented swipl.
 add_library(icp_blackboard SHARED
   prolog/icp_blackboard.cpp
+  ${ICP_BLACKBOARD_SOURCES}
 )
-target_include_directories(icp_blackboard PRIVATE ${SWIPL_INCLUDE_DIRS})
-target_link_libraries(icp_blackboard PRIVATE icp_blackboard_core)
+target_include_directories(icp_blackboard PRIVATE include ${SWIPL_INCLUDE_DIRS})
+target_link_libraries(icp_blackboard PRIVATE Threads::Threads rt)
 set_target_properties(icp_blackboard PROPERTIES PREFIX "lib" OUTPUT_NAME icp_blackboard)
+if(ICP_SANITIZE)
+  target_compile_options(icp_blackboard PRIVATE -fno-sanitize=all)
+  target_link_options(icp_blackboard PRIVATE -fno-sanitize=all)
+endif()
 
 # A blackboard peer for tests and the round-trip benchmark: answers every
 # command with started/done events and publishes a synthetic world.

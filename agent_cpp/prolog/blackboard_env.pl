@@ -4,7 +4,8 @@
             env_time/2,         % +Handle, -Now
             env_execute/3,      % +Handle, +Action, -Result
             env_wait/3,         % +Handle, +Timeout, -Events
-            soccer_ability/2    % ?Name, ?Arity
+            soccer_ability/2,   % ?Name, ?Arity
+            world_updates//1    % +WorldDict
           ]).
 
 /** <module> The blackboard environment: the interpreter on the basic agent
@@ -222,9 +223,10 @@ translate_one(_, _, restarted(G)) --> !,
 translate_one(_, _, E) -->
     { print_message(warning, blackboard_env(unknown_event(E))) }.
 
-%!  world_updates(+World)// is det.
+%!  world_updates(+World:dict)// is det.
 %
-%   The `set(F, V)` events of one world snapshot.
+%   The `set(F, V)` events of one world snapshot of bb_world/2 (nothing
+%   before the first full state).
 
 world_updates(W) -->
     { W.cycle >= 0 },
