@@ -6,7 +6,8 @@
             effects/4,          % +Ctx, +Action, +State, -Effects
             effect_value/5,     % +Ctx, +Action, +Fluent, +State, -Raw
             state_at/3,         % +State0, +Time, -State
-            expand_def/3        % +Ctx, +Term, -Body
+            expand_def/3,       % +Ctx, +Term, -Body
+            escape_call/3       % +Ctx, +State, :Goal
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -334,7 +335,10 @@ effect_value(Ctx, A, F, S, Raw) :-
 %   S0 with its clock at T (no history entry: for evaluating "what if").
 state_at(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
-%   prolog/1 escapes
+%!  escape_call(+Ctx, +S, +Goal) is nondet.
+%
+%   Call Goal in the domain's module with val/2, now/1 and ll/2 reading S
+%   (prolog/1 escapes, proj_config/2).
 escape_call(Ctx, S, G) :-
     ctx_dom(Ctx, Dom),
     (   nb_current(icp_escape, Old) -> true ; Old = none ),

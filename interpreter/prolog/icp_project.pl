@@ -191,7 +191,10 @@ extend_path(_, _, Path, Path).
 %   The weighted initial configurations for a projection from S.
 initial_configs(Ctx, S, Configs) :-
     ctx_dom(Ctx, Dom),
-    findall(W-Ups, catch(Dom:proj_config(W, Ups), _, fail), Raw),
+    findall(W-Ups,
+            catch(escape_call(Ctx, S, proj_config(W, Ups)), E,
+                  ( print_message(warning, E), fail )),
+            Raw),
     (   Raw == []
     ->  Configs = [1.0-S]
     ;   foldl([W-_, A0, A]>>(A is A0 + W), Raw, 0.0, Total),

@@ -127,6 +127,16 @@ test(weighted_initial_configurations) :-
     assertion(NC =:= 2), assertion(NT =:= 2),
     assertion(abs(Prob - 0.75) < 1.0e-12).
 
+test(initial_configurations_from_the_current_state) :-
+    % proj_config/2 may read the current state with val/2
+    text(T0),
+    string_concat(T0, "proj_config(0.5, [x = V]) :- val(x, X), V is X + 1.
+                       proj_config(0.5, [x = V]) :- val(x, X), V is X - 1.", T),
+    test_domain(prob_cfg_dom2, T, D), icp_context(D, [], Ctx),
+    icp_initial_state(Ctx, S),
+    icp_pproj_stats(Ctx, S, x = 1, [], Prob, stats(2, 2, _)),
+    assertion(abs(Prob - 0.5) < 1.0e-12).
+
 test(pproj_as_expression_and_cache_in_trace) :-
     ctx(Ctx), icp_ctx:ctx_dom(Ctx, D),
     Test = pproj(neg(intercepted), prob_ip),
