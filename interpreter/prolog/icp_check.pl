@@ -557,6 +557,8 @@ icp_subst(X, Y, T0, T) :-
 load_errors([]) --> [].
 load_errors([E|Es]) --> [nl], load_error(E), load_errors(Es).
 
+load_error(load_error(File, Line, syntax, syntax_error(Msg), _)) --> !,
+    [ '  ~w:~w: syntax error: ~w'-[File, Line, Msg] ].
 load_error(load_error(File, Line, Where, Problem, Term)) -->
     [ '  ~w:~w: in ~p: '-[File, Line, Where] ],
     problem(Problem),
@@ -576,4 +578,5 @@ problem(undefined_prolog(N/A)) --> [ 'undefined Prolog predicate ~q in prolog/1 
 problem(not_continuous(F)) --> [ '~q is not a cont_fluent'-[F] ].
 problem(not_a_number(X)) --> [ 'undeclared fluent ~q (an atom used where a number is needed)'-[X] ].
 problem(unknown_model(N/A)) --> [ 'unknown low-level model ~q (no ll_value/3 in the domain)'-[N/A] ].
+problem(syntax_error(Msg)) --> [ 'syntax error: ~w'-[Msg] ].
 problem(P) --> [ '~q'-[P] ].

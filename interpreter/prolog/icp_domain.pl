@@ -79,10 +79,43 @@ icp_load_domain(File0, Dom, Options) :-
     ),
     option(module(Dom), Options, File),
     prepare_module(Dom),
+    setup_call_cleanup(open(File, read, In0),
+                       syntax_check(In0, File, Dom),
+                       close(In0)),
     catch(load_files(Dom:File, [silent(true), if(true)]),
           error(permission_error(load, source, _), _),
           load_copy(Dom, File)),
     finish_module(Dom, File, Options).
+
+%   Read every clause first: a syntax error rejects the domain (instead of
+%   loading the rest of it).
+syntax_check(In, File, Dom) :-
+    findall(E, syntax_error_in(In, File, Dom, E), Errors),
+    (   Errors == [] -> true
+    ;   throw(error(icp_domain_invalid(File, Errors), _))
+    ).
+
+syntax_error_in(In, File, Dom, E) :-
+    repeat,
+    stream_property(In, position(Pos)),
+    stream_position_data(line_count, Pos, Line0),
+    catch(( read_term(In, T, [syntax_errors(error), module(Dom)]), R = term(T) ),
+          error(syntax_error(Msg), Ctx), R = error(Msg, Ctx)),
+    (   R = term(end_of_file)
+    ->  !, fail
+    ;   R = term((:- op(P, Ty, Ns)))
+    ->  catch(Dom:op(P, Ty, Ns), _, true), fail
+    ;   R = error(Msg, Ctx)
+    ->  error_line(Ctx, Line0, Line),
+        E = load_error(File, Line, syntax, syntax_error(Msg), '')
+    ;   fail
+    ).
+
+error_line(Ctx, Default, Line) :-
+    (   sub_term(stream(_, L, _, _), Ctx), integer(L) -> Line = L
+    ;   sub_term(file(_, L, _, _), Ctx), integer(L) -> Line = L
+    ;   Line = Default
+    ).
 
 %   The file is already loaded into another domain module (the same domain
 %   for a second agent): load its text again under an id naming the module.
@@ -103,6 +136,9 @@ icp_load_domain_string(Text, Dom, Options) :-
     option(file(Id), Options, string_domain),
     option(module(Dom), Options, Id),
     prepare_module(Dom),
+    setup_call_cleanup(open_string(Text, In0),
+                       syntax_check(In0, Id, Dom),
+                       close(In0)),
     setup_call_cleanup(
         open_string(Text, In),
         load_files(Dom:Id, [stream(In), silent(true)]),

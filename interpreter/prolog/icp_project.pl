@@ -190,7 +190,6 @@ extend_path(_, _, Path, Path).
 %
 %   The weighted initial configurations for a projection from S.
 initial_configs(Ctx, S, Configs) :-
-    ctx_dom(Ctx, Dom),
     findall(W-Ups,
             catch(escape_call(Ctx, S, proj_config(W, Ups)), E,
                   ( print_message(warning, E), fail )),

@@ -51,6 +51,7 @@ bad(quantifier_not_var,      "proc(p, ?(some(f(x), true))).",       "variable_ex
 bad(initial_ll_discrete,     "initial_ll(n, constant(1)).",         "n is not a cont_fluent", "n").
 bad(ends_when_undeclared,    "ends_when(run, true).",               "undeclared action run/0", "run").
 bad(velocity_of_discrete,    "proc(p, ?(velocity(n) > 1)).",        "n is not a cont_fluent", "velocity(n)").
+bad(syntax_error,            "proc(p, [a, ).",                      "syntax error", "cannot_start_term").
 bad(pproj_bad_program,       "proc(p, ?(pproj(true, [a, zap]) > 0.5)).", "undeclared action_or_procedure zap/0", "zap").
 
 :- begin_tests(load_checks).
