@@ -15,6 +15,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(filesex)).
+:- use_module(library(thread)).
 
 :- dynamic fixture_dir/1, dumped/3.
 
@@ -30,7 +31,21 @@ setup_page :-
     fixture_write_trace(T2, p2),
     fixture_write_trace(T3, p3),
     replay_generate(Rcg, [T2, T3], [out(Html), quiet(true)]),
-    asserta(fixture_dir(Dir)).
+    asserta(fixture_dir(Dir)),
+    % the pages of the tests, two browsers at a time (two cores)
+    findall(F, page_fragment(F), Fragments),
+    concurrent_maplist(prefetch, Fragments).
+
+page_fragment('cycle=12&probe=3,15,36,500').
+page_fragment('cycle=10&keys=ArrowRight,l,Shift+ArrowRight,End,ArrowLeft,j,Home,PageDown,PageUp,1,%2B,%2B,-,n,n,n,p,click:btn-fwd,click:btn-fwd,click:btn-back,click:btn-last,click:btn-first,scrub:25,click:toggle-1,click:btn-help,t').
+page_fragment('cycle=36&zoom=3&hide=p3').
+page_fragment('cycle=5&play=1').
+page_fragment('cycle=20&play=1&speed=4').
+
+% prefetch(+Fragment): the dump is kept; a failure shows in the test
+% that opens the page (open_at/3 runs the browser again then).
+prefetch(Fragment) :-
+    catch(ignore(open_at(Fragment, _, _)), _, true).
 
 cleanup_page :-
     retractall(dumped(_, _, _)),
@@ -229,11 +244,14 @@ test(timeline_follows_the_hidden_agents) :-
     assertion(S.timeline_marks == 8).
 
 test(zoom_follows_the_ball) :-
-    open_at('cycle=12', S1, _),
+    main_page(S1, _),
     open_at('cycle=36&zoom=3&hide=p3', S, _),
     assertion(S.view.zoom =:= 3),
     assertion(S.view.follow == true),
-    assertion(near(S.scale, 3 * S1.scale, 0.001)),
+    % three times the scale at which the field and its surround fit the canvas
+    FitScale is min(S.canvas.w / 115, S.canvas.h / 78),
+    assertion(near(S.scale, 3 * FitScale, 0.001)),
+    assertion(S1.view.zoom =:= 1),
     assertion(near(S.ball.px, S.canvas.w / 2, 0.2)),
     assertion(near(S.ball.py, S.canvas.h / 2, 0.2)),
     fixture_ball(36, BX, BY),
@@ -246,8 +264,14 @@ test(zoom_follows_the_ball) :-
 % Playing: one cycle per 100 ms of (virtual) time at speed 1, four at 4.
 test(play_advances_one_cycle_per_100ms) :-
     open_at('cycle=5&play=1', S, _),
-    assertion(between(14, 16, S.cycle)),
-    assertion(S.playing == true).
+    assertion(S.playing == true),
+    assertion(S.play_started.frame == 5),
+    % the page's (virtual) clock since playing started, against the cycles played
+    Played is S.cycle - 5,
+    Due is floor(S.play_started.ms_ago / 100),
+    assertion(Played >= 5),
+    Lag is Due - Played,                     % the clock is read again after drawing
+    assertion(between(0, 1, Lag)).
 test(play_at_speed_4_stops_at_the_end) :-
     open_at('cycle=20&play=1&speed=4', S, _),
     assertion(S.cycle == 40),

@@ -673,6 +673,9 @@
   function writeState(s) {
     if (view.keyTrace) s.keys_trace = view.keyTrace;
     if (view.renderMs !== undefined) s.last_render_ms = Math.round(view.renderMs * 10) / 10;
+    if (view.playStart) {   // the last start of playing: its frame and the time since (ms)
+      s.play_started = { frame: view.playStart.frame, ms_ago: Math.round(performance.now() - view.playStart.ms) };
+    }
     el('state').textContent = JSON.stringify(s);
   }
 
@@ -713,19 +716,30 @@
 
   function step(d) { pause(); setFrame(view.frame + d); }
 
+  /* Playing follows the clock: the frame shown is the one due
+     (cycles since the start x 100 ms / speed), so slow drawing skips
+     frames instead of slowing the game down. */
   function tick() {
     if (!view.playing) return;
-    view.frame = Math.min(frames.length - 1, view.frame + 1);
+    var ms = CYCLE_MS / view.speed, elapsed = performance.now() - view.playStart.ms;
+    var due = view.playStart.frame + Math.floor(elapsed / ms);
+    view.frame = Math.min(frames.length - 1, Math.max(view.frame, due));
     if (view.frame >= frames.length - 1) pause();   // stop at the last cycle
-    else view.timer = setTimeout(tick, CYCLE_MS / view.speed);
+    else schedule();
     render();
+  }
+  function schedule() {
+    var ms = CYCLE_MS / view.speed;
+    var next = view.playStart.ms + (view.frame - view.playStart.frame + 1) * ms;
+    view.timer = setTimeout(tick, Math.max(1, next - performance.now()));
   }
   function play() {
     if (view.playing || frames.length < 2) return;
     if (view.frame >= frames.length - 1) view.frame = 0;
     view.playing = true;
+    view.playStart = { ms: performance.now(), frame: view.frame };
     render();
-    view.timer = setTimeout(tick, CYCLE_MS / view.speed);
+    schedule();
   }
   function pause() {
     view.playing = false;
@@ -735,6 +749,11 @@
 
   function setSpeed(v) {
     view.speed = v;
+    if (view.playing) {   // go on from here at the new speed
+      if (view.timer) clearTimeout(view.timer);
+      view.playStart = { ms: performance.now(), frame: view.frame };
+      schedule();
+    }
     render();
   }
   function changeSpeed(d) {
