@@ -197,6 +197,7 @@ void Game::execute(std::size_t i, Pending& pending) {
                                                &world_.rng()));
         p.flags |= kStateKick;
         ++p.counts.kick;
+        kick_history_.push_back({time_, p.side, p.unum});
         referee_.on_kick(world_, i, time_);
       } else {
         p.flags |= kStateKickFault;
@@ -291,6 +292,7 @@ void Game::step() {
   std::vector<RefereeCall> calls = referee_.take_calls();
   check_end(calls);
   calls_.insert(calls_.end(), calls.begin(), calls.end());
+  call_history_.insert(call_history_.end(), calls.begin(), calls.end());
 }
 
 std::vector<RefereeCall> Game::take_calls() {

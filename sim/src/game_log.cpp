@@ -114,6 +114,17 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
                        {"kicks", p.counts.kick}});
   }
   j["players"] = players;
+  json kicks = json::array();
+  for (const KickEvent& k : game.kick_history()) {
+    kicks.push_back({{"cycle", k.cycle}, {"side", std::string(1, k.side)}, {"unum", k.unum}});
+  }
+  j["kicks"] = kicks;
+  json calls = json::array();
+  for (const RefereeCall& c : game.call_history()) {
+    calls.push_back({{"cycle", c.time}, {"mode", std::string(play_mode_name(c.mode))},
+                     {"message", c.message}});
+  }
+  j["referee"] = calls;
   j["protocol_errors"] = errors;
   j["log"] = log_path;
   return j.dump(2) + "\n";

@@ -139,6 +139,13 @@ TEST(Bots, DoublePassCompletesWhenPlayedWell) {
   }
   ASSERT_TRUE(g.outcome());
   EXPECT_EQ(g.outcome()->name, "controlled") << "at cycle " << g.outcome()->cycle;
+  // Two passes: 2 at cycle 0, then 3.
+  ASSERT_EQ(g.kick_history().size(), 2u);
+  EXPECT_EQ(g.kick_history()[0].cycle, 0);
+  EXPECT_EQ(g.kick_history()[0].unum, 2);
+  EXPECT_EQ(g.kick_history()[1].unum, 3);
+  const std::string json = format_outcome(g, 1, "", 0);
+  EXPECT_NE(json.find("\"kicks\": ["), std::string::npos);
 }
 
 TEST(EndConditions, CycleLimitAndOutcomeJson) {

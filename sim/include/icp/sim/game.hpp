@@ -25,6 +25,13 @@ struct Outcome {
   int cycle = 0;
 };
 
+/// A kick that reached the ball, for the outcome's history.
+struct KickEvent {
+  int cycle = 0;
+  char side = 'l';
+  int unum = 0;
+};
+
 /// A say command heard by the others.
 struct Said {
   std::size_t speaker = 0;
@@ -85,6 +92,9 @@ class Game {
   std::vector<RefereeCall> take_calls();
   /// Say messages of the last step.
   const std::vector<Said>& said() const { return said_; }
+  /// Every kick and every referee call of the game so far.
+  const std::vector<KickEvent>& kick_history() const { return kick_history_; }
+  const std::vector<RefereeCall>& call_history() const { return call_history_; }
 
  private:
   struct Slot {
@@ -114,6 +124,8 @@ class Game {
   std::optional<Outcome> outcome_;
   std::vector<RefereeCall> calls_;
   std::vector<Said> said_;
+  std::vector<KickEvent> kick_history_;
+  std::vector<RefereeCall> call_history_;
   int auto_kick_off_ = 0;
 };
 
