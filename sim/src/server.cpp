@@ -51,8 +51,10 @@ void Server::info(const std::string& line) const {
 }
 
 void Server::add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect) {
+  // done = true: a client joining mid-cycle got no (think) for it yet, so the
+  // cycle does not wait for it; it is waited for from the next cycle on.
   auto c = std::make_unique<Client>(Client{UdpSocket(options_.host, 0), peer, player, version,
-                                           false});
+                                           true});
   const PlayerState& p = game_.world().player(player);
   if (reconnect) {
     c->socket.send_to(peer, format_reconnect_reply(p.side, game_.play_mode()));
@@ -140,6 +142,7 @@ void Server::on_trainer(const Datagram& d) {
   for (const TrainerCommand& cmd : parsed.commands) {
     std::string reply;
     if (std::holds_alternative<TrainerInitCmd>(cmd)) {
+      if (!t.sync) t.done = true;  // waited for from the next cycle on
       t.sync = true;
       reply = "(init ok)";
     } else if (const auto* mb = std::get_if<TrainerMoveBallCmd>(&cmd)) {
