@@ -396,17 +396,22 @@
       ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
       ctx.fillText(obj + ' @' + end[0], px(end[1]) + 5, py(end[2]) - 3);
     });
-    // targets of the last ability sent
+    // targets of the last ability sent, joined to the agent's player
+    var p = findPlayer(fr, agent.player);
     if (o.sends.length) {
       targetsOf(o.sends[0].action).forEach(function (q) {
         var x = px(q[0]), y = py(q[1]);
         ctx.strokeStyle = c; ctx.lineWidth = 2.5;
         ctx.beginPath(); ctx.moveTo(x - 6, y - 6); ctx.lineTo(x + 6, y + 6);
         ctx.moveTo(x - 6, y + 6); ctx.lineTo(x + 6, y - 6); ctx.stroke();
+        if (p) {
+          ctx.lineWidth = 1; ctx.setLineDash([2, 4]);
+          ctx.beginPath(); ctx.moveTo(px(p[4]), py(p[5])); ctx.lineTo(x, y); ctx.stroke();
+          ctx.setLineDash([]);
+        }
       });
     }
     // ring and label at the agent's player
-    var p = findPlayer(fr, agent.player);
     if (p) {
       var x = px(p[4]), y = py(p[5]), r = playerRadiusPx(p);
       ctx.strokeStyle = c; ctx.lineWidth = 2.5;
