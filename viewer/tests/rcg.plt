@@ -45,6 +45,26 @@ test(unbalanced_close, error(syntax_error(sexp(unbalanced_close)))) :-
 test(unterminated_string, error(syntax_error(sexp(unterminated_string)))) :-
     sexp_parse(`(msg 1 "abc)`, _).
 
+% The fast path (the system's term reader) and the tokenizer agree on
+% every line of a log, including hexadecimal states, exponents and names
+% that Prolog would read as variables.
+test(fast_path_agrees_with_the_tokenizer) :-
+    tmp_file(fixture, F),
+    fixture_write_rcg(F, [version(6)]),
+    read_file_to_string(F, Text, []),
+    delete_file(F),
+    split_string(Text, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines1),
+    Extra = [ "(show 7 (pm 3) (tm HELIOS2023 Opp_Team 1 0) ((b) 1e-05 -2.5E+01 0 0) ((l 1) 0 0x1f 0 0 0 0 0 0))",
+              "(team 3 _x Zed 0 0)",
+              "(a (b () c) ((d)))" ],
+    append(Lines1, Extra, Lines),
+    forall(( member(L, Lines), \+ sub_string(L, _, _, _, "\"") ),
+           ( sexp_parse_line(L, Fast),
+             string_codes(L, Cs),
+             sexp_parse(Cs, Slow),
+             assertion(Fast == Slow) )).
+
 :- end_tests(sexp).
 
 :- begin_tests(rcg).
