@@ -38,7 +38,9 @@ opts_spec(
       [opt(at), type(atom), default(''), longflags([at]),
        help('play-mode changes CYCLE:MODE,...')],
       [opt(timeout), type(integer), default(1000), longflags([timeout]),
-       help('ms to wait for a silent agent before passing it over')]
+       help('ms to wait for a silent agent before passing it over')],
+      [opt(first), type(integer), default(0), longflags(['first-cycle']),
+       help('the server cycle of the first (think)')]
     ]).
 
 main(Argv) :-
@@ -54,6 +56,7 @@ main(Argv) :-
     option(at(AtA), Opts),
     parse_changes(AtA, Changes),
     option(timeout(TMs), Opts),
+    option(first(First), Opts),
     Timeout is TMs / 1000.0,
     udp_socket(S),
     tcp_bind(S, ip(127,0,0,1):Port),
@@ -65,8 +68,16 @@ main(Argv) :-
     on_signal(int, _, gate_stop),
     G = gate(S, Server, Agents, Changes, Timeout),
     empty_idle(Agents, Idle),
-    catch(loop(G, st(0, none, Idle, 0, 0)), gate_stop, true),
+    St0 = st(0, First, Idle, 0, 0),
+    nb_setval(gate_state, St0),
+    catch(loop(G, St0), gate_stop, true),
+    nb_getval(gate_state, St),
+    print_stats(St),
     halt(0).
+
+print_stats(st(_, _, _, R, L)) :-
+    format("cycle_gate cycles=~w late=~w~n", [R, L]),
+    flush_output.
 
 gate_stop(_Signal) :- throw(gate_stop).
 
@@ -82,8 +93,10 @@ parse_change(P, C-M) :-
 empty_idle(Agents, Idle) :- maplist([A, A-(-1)]>>true, Agents, Idle).
 
 %   st(Thinks, First, Idle, Released, Late): Thinks is the number of
-%   (think) messages received, First the first agent cycle seen (none
-%   before), Idle the latest idle cycle of every agent.
+%   (think) messages received, First the server cycle of the first one
+%   (the server steps one cycle per (think) after that), Idle the latest
+%   idle cycle of every agent, Released the thinks answered, Late those
+%   answered without every agent.
 loop(G, St0) :-
     G = gate(S, _, _, _, _),
     St0 = st(K, _, _, R, _),
@@ -94,11 +107,10 @@ loop(G, St0) :-
     ;   receive(S, 10.0, Msg)
     ),
     (   Msg == timeout, K =< R
-    ->  arg(5, St0, L),
-        format("cycle_gate cycles=~w late=~w~n", [R, L]),
-        flush_output
+    ->  true                                % the server is gone
     ;   handle(Msg, G, St0, St1),
         release(G, St1, St2),
+        nb_setval(gate_state, St2),
         loop(G, St2)
     ).
 
@@ -114,17 +126,16 @@ handle(timeout, G, st(K, F, Idle, _, L), st(K, F, Idle, R1, L1)) :- !,
 handle(text(T), _, st(K, F, I, R, L), st(K1, F, I, R, L)) :-
     sub_string(T, 0, _, _, "(think"), !,
     K1 is K + 1.
-handle(text(T), _, st(K, F0, I0, R, L), st(K, F, I, R, L)) :-
+handle(text(T), _, st(K, F, I0, R, L), st(K, F, I, R, L)) :-
     catch(term_string(idle(A, C), T), _, fail),
     integer(C), C >= 0, !,
-    (   F0 == none -> F = C ; F = F0 ),
     (   selectchk(A-C0, I0, I1) -> C1 is max(C0, C), I = [A-C1|I1] ; I = I0 ).
 handle(_, _, St, St).
 
 %   Answer the pending think once every agent is idle at its cycle.
 release(G, St0, St) :-
     St0 = st(K, F, Idle, R, L),
-    (   K > R, F \== none,
+    (   K > R,
         Target is F + K - 1,
         forall(member(_-C, Idle), C >= Target)
     ->  send_done(G, K, F),
@@ -133,7 +144,7 @@ release(G, St0, St) :-
     ).
 
 send_done(gate(S, Server, _, Changes, _), K, F) :-
-    (   F == none -> Cycle = -1 ; Cycle is F + K - 1 ),
+    Cycle is F + K - 1,
     forall(member(Cycle-M, Changes),
            ( format(string(Cm), "(change_mode ~w)", [M]),
              udp_send(S, Cm, Server, []),

@@ -80,6 +80,8 @@ run(U, BB, Opts, Status) :-
     option(gate(Gate), Opts),
     (   Gate > 0 -> GateOpt = [gate(Gate)] ; GateOpt = [] ),
     append([[name(BB), agent(U), open_timeout(20)], GateOpt], EnvOpts),
+    format(user_error, "run_agent ~w: ready, attaching to ~w~n", [U, BB]),
+    flush_output(user_error),
     soccer_env:env_open(EnvOpts, H),
     Env = env(soccer_env, H),
     on_signal(term, _, stop_agent),

@@ -176,6 +176,7 @@ snapshot_events(blackboard_env, bb_env(BB, _), [time(C)|Events]) :- !,
     catch(blackboard:bb_world(BB, W), _, fail),
     C = W.cycle,
     C >= 0,
+    get_dict(players, W, Ps), Ps \== [],      % a full state has arrived
     (   get_dict(playmode, W, PM), PM \== unknown
     ->  Events = [exog(changePlaymode(PM))|Ups]
     ;   Events = Ups
