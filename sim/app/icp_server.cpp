@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"icp_server: a soccer server speaking rcssserver's player protocol"};
   icp::sim::ServerOptions opt;
   std::string scenario_path;
-  std::string noise = "on";
+  std::string noise;  // empty: the scenario's "noise" parameter, else on
   int port = 6000;
   int trainer_port = 6001;
   app.add_option("--port", port, "player UDP port (0: any free port)")->check(CLI::Range(0, 65535));
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_flag("--sync", opt.sync, "synchronous mode: next cycle when every client sent (done)");
   app.add_option("--scenario", scenario_path, "scenario JSON file (default: free play)");
   app.add_option("--seed", opt.seed, "random seed for the noise");
-  app.add_option("--noise", noise, "motion, kick and turn noise")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--noise", noise, "motion, kick and turn noise (default: on, or the scenario's)")->check(CLI::IsMember({"on", "off"}));
   app.add_option("--log-dir", opt.log_dir, "directory for the game log (.rcg) and outcome (.json)");
   app.add_option("--log-name", opt.log_name, "base name of the log files (default SCENARIO-SEED)");
   app.add_option("--max-cycles", opt.max_cycles, "end the run after N cycles (outcome cycle_limit)");
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       scenario = icp::sim::load_scenario(scenario_path);
     }
     icp::sim::apply_param_overrides(scenario, params);
-    params.noise = noise == "on";
+    if (!noise.empty()) params.noise = noise == "on";
 
     icp::sim::Server server(opt, params, std::move(scenario));
     std::signal(SIGINT, on_signal);
