@@ -164,3 +164,24 @@ TEST(EndConditions, CycleLimitAndOutcomeJson) {
 
 }  // namespace
 }  // namespace icp::sim
+
+namespace icp::sim {
+namespace {
+
+TEST(Determinism, SameSeedSameShowLinesEveryCycleOtherSeedDiffers) {
+  const Scenario s = load_scenario(kDir + "/bots_match.json");
+  ServerParams sp;  // noise on
+  Game a(sp, s, 11), b(sp, s, 11), c(sp, s, 12);
+  bool differs = false;
+  for (int k = 0; k < 300; ++k) {
+    a.step();
+    b.step();
+    c.step();
+    ASSERT_EQ(format_show(a), format_show(b)) << "cycle " << k;
+    differs = differs || format_show(a) != format_show(c);
+  }
+  EXPECT_TRUE(differs);
+}
+
+}  // namespace
+}  // namespace icp::sim
