@@ -189,6 +189,11 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
       log_.log(Logger::kDebug, "server_param: {} parameters taken", used);
     } else if (const auto* err = std::get_if<msg::Error>(&*m)) {
       log_.log(Logger::kWarn, "server error: {}", err->what);
+    } else if (const auto* hear = std::get_if<msg::HearReferee>(&*m)) {
+      if (hear->message == "time_over") {
+        log_.log(Logger::kInfo, "cycle {}: time over", hear->time);
+        break;
+      }
     }
   }
   socket_.send(cmd::bye());

@@ -23,7 +23,7 @@ main :-
     events_until(H, score_1_0, 50, _),
     env_time(H, T),
     format("goal scored; cycle ~w~n", [T]),
-    process_kill(Pid, term),
+    catch(process_kill(Pid, term), _, true),   % it may have ended at time_over already
     events_until(H, lost, 100, Lost),
     check(memberchk(lost(body_exited), Lost), no_lost(Lost)),
     env_close(H),

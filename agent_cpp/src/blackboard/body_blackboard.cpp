@@ -22,9 +22,14 @@ BodyBlackboard::BodyBlackboard(const std::string& name) {
   shm_ = ShmSegment::create(name, sizeof(Segment), existed);
   if (!existed) {
     seg_ = new (shm_.data()) Segment();
-    detail::init_robust(seg_->live.body_mutex);
-    detail::init_robust(seg_->live.controller_mutex);
-    detail::lock_for(seg_->live.body_mutex, 0);
+    try {
+      detail::init_robust(seg_->live.body_mutex);
+      detail::init_robust(seg_->live.controller_mutex);
+      detail::lock_for(seg_->live.body_mutex, 0);
+    } catch (...) {
+      shm_.unlink();  // never leave a half-made segment behind
+      throw;
+    }
     locked_ = true;
     seg_->live.body_generation.store(1);
     seg_->live.controller_generation.store(0);
@@ -67,11 +72,12 @@ BodyBlackboard::BodyBlackboard(const std::string& name) {
 
 BodyBlackboard::~BodyBlackboard() {
   if (seg_ == nullptr) return;
+  // The name goes first: a controller that sees the body exited finds it gone.
+  shm_.unlink();
   seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kExited));
   if (locked_) pthread_mutex_unlock(&seg_->live.body_mutex);
   // Wake a controller blocked on events so that it notices at once.
   seg_->events.wake_consumer();
-  shm_.unlink();
 }
 
 std::uint32_t BodyBlackboard::generation() const { return seg_->live.body_generation.load(); }

@@ -45,8 +45,8 @@ class BasicAgent {
 
   /// Sends init and waits for the server's answer; throws std::runtime_error.
   void connect();
-  /// Runs until `stop` is set or the server falls silent; returns an exit
-  /// code (0 after time_over or stop, 3 when the server went silent first).
+  /// Runs until `stop` is set, the referee calls time_over or the server
+  /// falls silent; returns an exit code (0, or 3 when the server went silent first).
   int run(const std::atomic<bool>& stop);
 
   const WorldModel& world() const { return wm_; }
