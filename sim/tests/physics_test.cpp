@@ -38,17 +38,14 @@ TEST_P(KickTravel, BallTravelMatchesClosedFormWithinOnePercent) {
   const double eff = power * 0.027 * (1.0 - 0.25 * gap / 0.7);
   ASSERT_NEAR(accel.x(), eff, 1e-12);
   const double v0 = std::min(eff, sp.ball_accel_max);
-  // Cycle-by-cycle comparison over 50 cycles.
-  World w2(sp, 1);
-  const std::size_t k2 = w2.add_player(player_at(0.0, 0.0, 0.0));
-  w2.place_ball({0.6, 0.0});
-  w2.push_ball(k2, accel);
+  // Cycle by cycle through Box2D against the closed form, over 50 cycles.
+  world.push_ball(kicker, accel);
   for (int k = 1; k <= 50; ++k) {
-    w2.step();
+    world.step();
     const double expected = decayed_distance(v0, sp.ball_decay, k);
-    const double travelled = w2.ball().pos.x() - 0.6;
+    const double travelled = world.ball().pos.x() - 0.6;
     EXPECT_NEAR(travelled, expected, 0.01 * expected) << "power " << power << " cycle " << k;
-    EXPECT_NEAR(w2.ball().pos.y(), 0.0, 1e-9);
+    EXPECT_NEAR(world.ball().pos.y(), 0.0, 1e-9);
   }
 }
 

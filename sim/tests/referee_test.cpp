@@ -105,7 +105,7 @@ TEST(Referee, DiagonalBallOutIsPlacedAtTheCrossingPoint) {
   // Last touched by nobody: the kick-in goes to the left team.
   for (int k = 0; k < 2; ++k) f.game.step();
   EXPECT_EQ(f.game.play_mode(), PlayMode::KickInL);
-  EXPECT_NEAR(f.game.world().ball().pos.y(), -0.0 + 34.0, 1e-9);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
   EXPECT_NEAR(f.game.world().ball().pos.x(), 0.5, 1e-6);
 }
 
@@ -140,8 +140,7 @@ TEST(Referee, GoalKickClearsTheAreaAndPlayGoesOnWhenTheBallLeavesIt) {
 }
 
 TEST(Referee, DefenderOverItsGoalLineGivesCornerKick) {
-  // The right bot stands at (50.6, -20) facing +x; the ball hits it... instead
-  // the defender is the external player here: put the left 9 over its own line.
+  // The left 9 kicks the ball over its own goal line: corner for the right.
   Fixture f(scenario(-51.0, -20.0, 0.0, 0.0, -50.6, -20.0));
   f.game.world().player(f.striker).body = 180.0;
   f.game.submit(f.striker, KickCmd{50.0, 0.0});
