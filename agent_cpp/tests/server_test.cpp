@@ -325,3 +325,28 @@ TEST(InServer, GoalShotAgainstTheBlockingGoalieOfTheSimScenario) {
   EXPECT_TRUE(p.wait_for(
       [](const bb::Event& e) { return e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0; }, 10));
 }
+
+TEST(InServer, RightSideSeesAndMovesInItsOwnFrame) {
+  ServerProcess server(ICP_SERVER_EXE, scenario("right_side.json"));
+  Player p(server.player_port(), 4);
+  const auto id = p.send("moveToPos", {pt(-15.0, 0.0), num(0.5)});
+  p.connect();
+  p.start();
+  p.wait_cycle(0);
+  const auto w0 = p.world_at(0);
+  ASSERT_TRUE(w0.has_value());
+  EXPECT_EQ(w0->side(), 'r');
+  ASSERT_NE(w0->self(), nullptr);
+  EXPECT_NEAR((w0->self()->pos - Vec2(-10.0, -5.0)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(normalize_angle(w0->self()->body), 0.0, 1e-6);
+  EXPECT_NEAR((w0->ball().pos - Vec2(-20.0, 3.0)).norm(), 0.0, 1e-6);
+  const PlayerState* keeper = w0->find(-1);
+  ASSERT_NE(keeper, nullptr);
+  EXPECT_NEAR(keeper->pos.x(), 52.0, 1e-6);
+  const auto end = p.wait_end(id);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
+  const auto w = p.world_at(static_cast<int>(end->cycle));
+  ASSERT_TRUE(w.has_value());
+  EXPECT_LE((w->self()->pos - Vec2(-15.0, 0.0)).norm(), 0.5);
+}
