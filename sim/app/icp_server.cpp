@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
                  "clients to wait for before cycle 0 (default: every external slot)");
   app.add_option("--connect-timeout", opt.connect_timeout_ms,
                  "milliseconds to wait for them (then outcome missing_clients)");
+  int auto_kick_off = -1;
+  app.add_option("--auto-kick-off", auto_kick_off,
+                 "before_kick_off: the referee kicks off at this cycle (0: only the trainer)");
   std::string see = "off";
   app.add_option("--see", see, "also send (see ...) messages every cycle")
       ->check(CLI::IsMember({"on", "off"}));
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
       scenario = icp::sim::load_scenario(scenario_path);
     }
     icp::sim::apply_param_overrides(scenario, params);
+    if (auto_kick_off >= 0) scenario.auto_kick_off = auto_kick_off;
     if (!noise.empty()) params.noise = noise == "on";
 
     icp::sim::Server server(opt, params, std::move(scenario));
