@@ -1,7 +1,7 @@
 #pragma once
 
 // Test helper: runs the project's soccer server (icp_server) as a child
-// process on free ports, synchronous, without noise, and parses its
+// process on free ports, synchronous (or real-time), without noise, and parses its
 // "icp_server listening player=P trainer=T" line.
 #include <signal.h>
 #include <sys/wait.h>
@@ -17,7 +17,8 @@ namespace icp::agent::testing {
 
 class ServerProcess {
  public:
-  ServerProcess(const std::string& exe, const std::string& scenario, int seed = 1) {
+  /// `sync` false: real-time mode (100 ms cycles).
+  ServerProcess(const std::string& exe, const std::string& scenario, int seed = 1, bool sync = true) {
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe");
     pid_ = fork();
@@ -26,9 +27,11 @@ class ServerProcess {
       close(fds[0]);
       close(fds[1]);
       const std::string seed_s = std::to_string(seed);
-      std::vector<const char*> argv = {exe.c_str(), "--port", "0", "--trainer-port", "0", "--sync",
+      std::vector<const char*> argv = {exe.c_str(), "--port", "0", "--trainer-port", "0",
                                        "--noise", "off", "--seed", seed_s.c_str(), "--quiet",
-                                       "--scenario", scenario.c_str(), nullptr};
+                                       "--scenario", scenario.c_str()};
+      if (sync) argv.push_back("--sync");
+      argv.push_back(nullptr);
       execv(exe.c_str(), const_cast<char* const*>(argv.data()));
       std::perror("execv icp_server");
       _exit(127);

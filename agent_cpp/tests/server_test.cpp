@@ -33,12 +33,12 @@ bb::Param atom(const char* a) { bb::Param p; p.kind = bb::Param::kAtom; std::snp
 /// controller side of its blackboard.
 class Player {
  public:
-  Player(int port, int unum) : log_(Logger::kWarn, "agent") {
+  Player(int port, int unum, bool sync = true) : log_(Logger::kWarn, "agent") {
     AgentConfig cfg;
     cfg.team = "icptest";
     cfg.unum = unum;
     cfg.port = port;
-    cfg.sync = true;
+    cfg.sync = sync;
     cfg.server_timeout_s = 5;
     cfg.blackboard = "/icp_bb_srvtest_" + std::to_string(getpid()) + "_" + std::to_string(unum);
     agent_ = std::make_unique<BasicAgent>(cfg, log_);
@@ -349,4 +349,21 @@ TEST(InServer, RightSideSeesAndMovesInItsOwnFrame) {
   const auto w = p.world_at(static_cast<int>(end->cycle));
   ASSERT_TRUE(w.has_value());
   EXPECT_LE((w->self()->pos - Vec2(-15.0, 0.0)).norm(), 0.5);
+}
+
+TEST(InServer, InterceptInRealTimeMode) {
+  ServerProcess server(ICP_SERVER_EXE, scenario("intercept.json"), 1, /*sync=*/false);
+  Player p(server.player_port(), 7, /*sync=*/false);
+  const auto id = p.send("intercept", {});
+  p.connect();
+  p.start();
+  const auto end = p.wait_end(id);
+  ASSERT_TRUE(end.has_value());
+  ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
+  const auto w = p.world_at(static_cast<int>(end->cycle));
+  ASSERT_TRUE(w.has_value());
+  EXPECT_TRUE(w->self()->kickable);
+  bool cycles_seen = false;
+  for (const auto& e : p.seen()) cycles_seen |= e.kind == bb::Event::kCycle && e.cycle > 0;
+  EXPECT_TRUE(cycles_seen);
 }
