@@ -17,8 +17,9 @@ namespace icp::agent::testing {
 
 class ServerProcess {
  public:
-  /// `sync` false: real-time mode (100 ms cycles).
-  ServerProcess(const std::string& exe, const std::string& scenario, int seed = 1, bool sync = true) {
+  /// `sync` false: real-time mode (100 ms cycles); `noise` true: the server's motion noise.
+  ServerProcess(const std::string& exe, const std::string& scenario, int seed = 1, bool sync = true,
+                bool noise = false) {
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe");
     pid_ = fork();
@@ -28,7 +29,7 @@ class ServerProcess {
       close(fds[1]);
       const std::string seed_s = std::to_string(seed);
       std::vector<const char*> argv = {exe.c_str(), "--port", "0", "--trainer-port", "0",
-                                       "--noise", "off", "--seed", seed_s.c_str(), "--quiet",
+                                       "--noise", noise ? "on" : "off", "--seed", seed_s.c_str(), "--quiet",
                                        "--scenario", scenario.c_str()};
       if (sync) argv.push_back("--sync");
       argv.push_back(nullptr);

@@ -33,8 +33,9 @@ bb::Param atom(const char* a) { bb::Param p; p.kind = bb::Param::kAtom; std::snp
 /// controller side of its blackboard.
 class Player {
  public:
-  Player(int port, int unum, bool sync = true) : log_(Logger::kWarn, "agent") {
+  Player(int port, int unum, bool sync = true, double ball_filter = 1.0) : log_(Logger::kWarn, "agent") {
     AgentConfig cfg;
+    cfg.ball_filter = ball_filter;
     cfg.team = "icptest";
     cfg.unum = unum;
     cfg.port = port;
@@ -366,4 +367,17 @@ TEST(InServer, InterceptInRealTimeMode) {
   bool cycles_seen = false;
   for (const auto& e : p.seen()) cycles_seen |= e.kind == bb::Event::kCycle && e.cycle > 0;
   EXPECT_TRUE(cycles_seen);
+}
+
+TEST(InServer, InterceptWithServerNoiseAndTheBallFilter) {
+  for (int seed : {1, 2, 3}) {
+    ServerProcess server(ICP_SERVER_EXE, scenario("intercept.json"), seed, true, /*noise=*/true);
+    Player p(server.player_port(), 7, true, /*ball_filter=*/0.7);
+    const auto id = p.send("intercept", {});
+    p.connect();
+    p.start();
+    const auto end = p.wait_end(id);
+    ASSERT_TRUE(end.has_value());
+    EXPECT_EQ(end->kind, bb::Event::kDone) << "seed " << seed << ": " << reason_of(end);
+  }
 }
