@@ -70,13 +70,22 @@ void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, co
   e.player = player;
   if (text) std::snprintf(e.text, sizeof e.text, "%s", text);
   std::snprintf(e.reason, sizeof e.reason, "%s", reason.c_str());
-  if (!bb_.push_event(e)) log_.log(Logger::kWarn, "event queue full: event {} dropped (reported)", kind);
+  if (bb_.push_event(e)) {
+    dropped_ = 0;
+  } else if (dropped_++ % 100 == 0) {
+    log_.log(Logger::kWarn, "event queue full: {} event(s) dropped (the controller is told)", dropped_);
+  }
 }
 
 void BasicAgent::on_fullstate(const msg::FullState& fs) {
   const auto events = wm_.update(fs);
   acted_ = false;
   bb_.publish(wm_.snapshot());
+  // Events are for an attached controller; a new one starts from the world.
+  if (bb_.controller().state != bb::PeerState::kAttached) {
+    if (hook_) hook_(wm_);
+    return;
+  }
   for (const auto& e : events) {
     switch (e.kind) {
       case WorldEvent::kPlaymode:

@@ -73,7 +73,8 @@ class BasicAgent {
   std::uint32_t current_generation_ = 0;
   bb::PeerState controller_state_ = bb::PeerState::kAbsent;
   bool sync_ = false;
-  bool acted_ = true;  ///< acted on the latest full state (the server's clock may stand still)
+  bool acted_ = true;
+  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)  ///< acted on the latest full state (the server's clock may stand still)
   std::function<void(const WorldModel&)> hook_;
 };
 
