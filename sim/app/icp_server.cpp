@@ -1,8 +1,7 @@
 // icp_server: the soccer server (rcssserver player protocol, Box2D physics).
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "icp/sim/server.hpp"
 
@@ -25,10 +24,12 @@ int main(int argc, char** argv) {
   app.add_flag("--sync", opt.sync, "synchronous mode: next cycle when every client sent (done)");
   app.add_option("--scenario", scenario_path, "scenario JSON file (default: free play)");
   app.add_option("--seed", opt.seed, "random seed for the noise");
-  app.add_option("--noise", noise, "motion, kick and turn noise (default: on, or the scenario's)")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--noise", noise, "motion, kick and turn noise (default: on, or the scenario's)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--log-dir", opt.log_dir, "directory for the game log (.rcg) and outcome (.json)");
   app.add_option("--log-name", opt.log_name, "base name of the log files (default SCENARIO-SEED)");
-  app.add_option("--max-cycles", opt.max_cycles, "end the run after N cycles (outcome cycle_limit)");
+  app.add_option("--max-cycles", opt.max_cycles,
+                 "end the run after N cycles (outcome cycle_limit)");
   app.add_option("--wait-clients", opt.wait_clients,
                  "clients to wait for before cycle 0 (default: every external slot)");
   app.add_option("--connect-timeout", opt.connect_timeout_ms,

@@ -3,14 +3,13 @@
 // Writes a Markdown report (default docs/bench/sim.md). Not a test.
 #include <poll.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "icp/sim/server.hpp"
 
@@ -139,7 +138,8 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     md << "# Soccer server benchmark (icp_sim_bench)\n\n"
        << "Synchronous mode, " << cycles << " cycles per run (a full match is 6000), median of "
-       << reps << " runs, scenario `bots_match.json` (22 built-in bots from a kick-off, noise on).\n"
+       << reps
+       << " runs, scenario `bots_match.json` (22 built-in bots from a kick-off, noise on).\n"
        << "Machine: " << cpu_model() << ", " << std::thread::hardware_concurrency()
        << " hardware threads, shared with other jobs while measured.\n\n"
        << "| configuration | cycles/s | ms/cycle | x real time |\n|---|---:|---:|---:|\n";
@@ -150,8 +150,7 @@ int main(int argc, char** argv) {
     row("Game only (bots, physics, referee; no sockets, no log)", median(g));
     row("icp_server, 22 bots, no client, no log", median(s0));
     row("icp_server, 22 bots, no client, rcg log", median(s0log));
-    row("icp_server, 20 bots + 2 external UDP clients (think/done each cycle), no log",
-        median(s2));
+    row("icp_server, 20 bots + 2 external UDP clients (think/done each cycle), no log", median(s2));
     md << "\nThe first two rows do the same work (the server adds only an empty poll per "
           "cycle); their difference is the noise of a shared machine. Real time is 10 cycles/s "
           "(100 ms per cycle). With clients, every cycle costs a "

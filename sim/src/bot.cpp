@@ -41,8 +41,8 @@ std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerSta
   const Eigen::Vector2d rel = ball.pos - p.pos;
   const double dir_diff = std::fabs(normalize_angle(angle_of(rel) - p.body));
   const double gap = std::max(0.0, rel.norm() - sp.player_size - sp.ball_size);
-  const double rate = sp.kick_power_rate *
-                      (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * gap / sp.kickable_margin);
+  const double rate =
+      sp.kick_power_rate * (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * gap / sp.kickable_margin);
   if (rate <= 0.0) return std::nullopt;
   const Eigen::Vector2d accel = desired - ball.vel;
   const double power = std::min(sp.max_power, accel.norm() / rate);
@@ -82,8 +82,8 @@ std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const
   return {bpos, 60};
 }
 
-std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world,
-                                         std::size_t self, PlayMode mode, bool may_kick) {
+std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world, std::size_t self,
+                                         PlayMode mode, bool may_kick) {
   const ServerParams& sp = world.params();
   const PlayerState& p = world.player(self);
   const BallState& ball = world.ball();
@@ -100,7 +100,8 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
     const bool restart = is_restart(mode) && play_mode_side(mode) == p.side;
     if (restart || spec.kind != BotSpec::Kind::Intercept) {
       const Eigen::Vector2d goal(p.side_sign() * sp.half_length(), 0.0);
-      if (auto k = kick_for_velocity(sp, p, ball, (goal - ball.pos).normalized() * sp.ball_speed_max)) {
+      if (auto k =
+              kick_for_velocity(sp, p, ball, (goal - ball.pos).normalized() * sp.ball_speed_max)) {
         return *k;
       }
     }
@@ -165,8 +166,9 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
       const double len = d.norm();
       Eigen::Vector2d target = ball.pos;
       if (len > 1e-6) {
-        target = spec.from_point ? Eigen::Vector2d(spec.target - d / len * std::min(spec.distance, len))
-                                 : Eigen::Vector2d(ball.pos + d / len * std::min(spec.distance, len));
+        target = spec.from_point
+                     ? Eigen::Vector2d(spec.target - d / len * std::min(spec.distance, len))
+                     : Eigen::Vector2d(ball.pos + d / len * std::min(spec.distance, len));
       }
       auto c = go_to_point(sp, p, target, 0.5);
       return c ? c : face(sp, p, ball.pos);

@@ -129,8 +129,8 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
     }
     return ReconnectCmd{form.items[1].text, static_cast<int>(unum)};
   }
-  static const char* const kIgnored[] = {"sense_body", "score",     "attentionto", "pointto",
-                                         "tackle",     "ear",       "synch_see",   "compression",
+  static const char* const kIgnored[] = {"sense_body", "score",        "attentionto", "pointto",
+                                         "tackle",     "ear",          "synch_see",   "compression",
                                          "clang",      "gaussian_see", "change_focus"};
   for (const char* ign : kIgnored) {
     if (name == ign) return IgnoredCmd{name};
@@ -193,8 +193,8 @@ std::variant<TrainerCommand, Failure> trainer_command(const SExp& form) {
       if (nums.size() != 2 && nums.size() != 3 && nums.size() != 5) {
         return bad("expects (move (player TEAM UNUM) X Y [BODY [VX VY]])");
       }
-      TrainerMovePlayerCmd c{obj.items[1].text, static_cast<int>(unum), nums[0], nums[1],
-                             {}, {}, {}};
+      TrainerMovePlayerCmd c{
+          obj.items[1].text, static_cast<int>(unum), nums[0], nums[1], {}, {}, {}};
       if (nums.size() >= 3) c.body = nums[2];
       if (nums.size() == 5) {
         c.vx = nums[3];
@@ -280,8 +280,8 @@ std::string num(double v) { return format_number(v); }
 
 struct PlayerPrinter {
   std::string operator()(const InitCmd& c) const {
-    return "(init " + c.team + " (version " + num(c.version) + ")" +
-           (c.goalie ? " (goalie)" : "") + ")";
+    return "(init " + c.team + " (version " + num(c.version) + ")" + (c.goalie ? " (goalie)" : "") +
+           ")";
   }
   std::string operator()(const ReconnectCmd& c) const {
     return "(reconnect " + c.team + " " + std::to_string(c.unum) + ")";
@@ -298,9 +298,7 @@ struct PlayerPrinter {
     return "(move " + num(c.x) + " " + num(c.y) + ")";
   }
   std::string operator()(const CatchCmd& c) const { return "(catch " + num(c.dir) + ")"; }
-  std::string operator()(const TurnNeckCmd& c) const {
-    return "(turn_neck " + num(c.moment) + ")";
-  }
+  std::string operator()(const TurnNeckCmd& c) const { return "(turn_neck " + num(c.moment) + ")"; }
   std::string operator()(const SayCmd& c) const { return "(say \"" + c.message + "\")"; }
   std::string operator()(const DoneCmd&) const { return "(done)"; }
   std::string operator()(const ChangeViewCmd& c) const {
@@ -319,8 +317,8 @@ struct TrainerPrinter {
     return s + ")";
   }
   std::string operator()(const TrainerMovePlayerCmd& c) const {
-    std::string s = "(move (player " + c.team + " " + std::to_string(c.unum) + ") " + num(c.x) +
-                    " " + num(c.y);
+    std::string s =
+        "(move (player " + c.team + " " + std::to_string(c.unum) + ") " + num(c.x) + " " + num(c.y);
     if (c.body) s += " " + num(*c.body);
     if (c.body && c.vx && c.vy) s += " " + num(*c.vx) + " " + num(*c.vy);
     return s + ")";

@@ -193,8 +193,8 @@ void Game::execute(std::size_t i, Pending& pending) {
       ++p.counts.turn;
     } else if (const auto* k = std::get_if<KickCmd>(&c)) {
       if (referee_.may_kick(world_, i) && is_kickable(params_, p, world_.ball())) {
-        world_.push_ball(i, kick_acceleration(params_, p, world_.ball(), k->power, k->dir,
-                                               &world_.rng()));
+        world_.push_ball(
+            i, kick_acceleration(params_, p, world_.ball(), k->power, k->dir, &world_.rng()));
         p.flags |= kStateKick;
         ++p.counts.kick;
         kick_history_.push_back({time_, p.side, p.unum});

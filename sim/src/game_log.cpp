@@ -1,10 +1,10 @@
 #include "icp/sim/game_log.hpp"
 
-#include <cmath>
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "icp/sim/command_parser.hpp"
 #include "icp/sim/param_table.hpp"
@@ -40,11 +40,13 @@ std::string format_show(const Game& game) {
   for (const PlayerState& p : w.players()) {
     const CommandCounts& c = p.counts;
     fmt::format_to(it, " (({} {}) 0 {} {:g} {:g} {:g} {:g} {:g} {:g}", p.side, p.unum,
-                   hex_state(p.enabled ? p.flags : 0u), r4(p.pos.x()), r4(p.pos.y()),
-                   r4(p.vel.x()), r4(p.vel.y()), r3(p.body), r3(p.neck));
+                   hex_state(p.enabled ? p.flags : 0u), r4(p.pos.x()), r4(p.pos.y()), r4(p.vel.x()),
+                   r4(p.vel.y()), r3(p.body), r3(p.neck));
     fmt::format_to(it, " (v {} {}) (s {:g} {:g} {:g} {:g})", p.high_quality ? 'h' : 'l',
-                   p.view_width == 0 ? 60 : p.view_width == 2 ? 180 : 90, r3(p.stamina),
-                   r4(p.effort), r4(p.recovery), r3(p.capacity));
+                   p.view_width == 0   ? 60
+                   : p.view_width == 2 ? 180
+                                       : 90,
+                   r3(p.stamina), r4(p.effort), r4(p.recovery), r3(p.capacity));
     fmt::format_to(it, " (c {} {} {} {} {} {} {} {} 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
                    c.move, c.turn_neck, c.change_view, c.say);
   }
@@ -121,8 +123,8 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   j["kicks"] = kicks;
   json calls = json::array();
   for (const RefereeCall& c : game.call_history()) {
-    calls.push_back({{"cycle", c.time}, {"mode", std::string(play_mode_name(c.mode))},
-                     {"message", c.message}});
+    calls.push_back(
+        {{"cycle", c.time}, {"mode", std::string(play_mode_name(c.mode))}, {"message", c.message}});
   }
   j["referee"] = calls;
   j["protocol_errors"] = errors;

@@ -135,10 +135,9 @@ std::string format_look(const Game& game) {
   for (const PlayerState& p : w.players()) {
     if (!p.enabled) continue;
     const std::string& team = game.team_name(p.side);
-    s += " ((p \"" + (team.empty() ? std::string("null") : team) + "\" " +
-         std::to_string(p.unum) + (p.goalie ? " goalie" : "") + ") " + num(p.pos.x()) + " " +
-         num(p.pos.y()) + " " + num(p.vel.x()) + " " + num(p.vel.y()) + " " + num(p.body) + " " +
-         num(p.neck) + ")";
+    s += " ((p \"" + (team.empty() ? std::string("null") : team) + "\" " + std::to_string(p.unum) +
+         (p.goalie ? " goalie" : "") + ") " + num(p.pos.x()) + " " + num(p.pos.y()) + " " +
+         num(p.vel.x()) + " " + num(p.vel.y()) + " " + num(p.body) + " " + num(p.neck) + ")";
   }
   return s + ")";
 }

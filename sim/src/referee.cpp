@@ -103,7 +103,8 @@ void Referee::reset_for_kick_off(World& world) {
     const PlayerState& p = world.player(i);
     if (!p.enabled) continue;
     const double own = -p.side_sign();  // sign of x in the own half
-    if (p.pos.x() * own < 0.0) world.place_player(i, {-p.pos.x(), p.pos.y()}, Eigen::Vector2d{0, 0});
+    if (p.pos.x() * own < 0.0)
+      world.place_player(i, {-p.pos.x(), p.pos.y()}, Eigen::Vector2d{0, 0});
   }
 }
 
@@ -116,8 +117,8 @@ void Referee::clear_opponents(World& world) {
     for (std::size_t i = 0; i < world.player_count(); ++i) {
       const PlayerState& p = world.player(i);
       if (!p.enabled || p.side == side || !in_penalty_area(side, p.pos)) continue;
-      const double edge = (side == 'l' ? -1.0 : 1.0) *
-                          (params_.half_length() - params_.penalty_area_length - 0.5);
+      const double edge =
+          (side == 'l' ? -1.0 : 1.0) * (params_.half_length() - params_.penalty_area_length - 0.5);
       world.place_player(i, {edge, p.pos.y()}, Eigen::Vector2d{0.0, 0.0});
     }
   }
@@ -179,8 +180,8 @@ void Referee::check_ball(World& world, int time) {
                         ys * (hw - params_.corner_kick_margin)});
     } else {
       call(defender == 'l' ? PlayMode::GoalKickL : PlayMode::GoalKickR, time);
-      world.place_ball({sign(b.pos.x()) * (hl - params_.goal_area_length),
-                        ys * params_.goal_area_width / 2.0});
+      world.place_ball(
+          {sign(b.pos.x()) * (hl - params_.goal_area_length), ys * params_.goal_area_width / 2.0});
     }
     world.clear_last_toucher();
     clear_opponents(world);
@@ -220,7 +221,8 @@ void Referee::judge(World& world, int time) {
     case PlayMode::GoalL:
     case PlayMode::GoalR:
       if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL, time);
+        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL,
+                    time);
       }
       break;
     case PlayMode::FirstHalfOver:

@@ -1,9 +1,8 @@
 #include "icp/sim/scenario.hpp"
 
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "icp/sim/param_table.hpp"
 
@@ -81,12 +80,12 @@ BotSpec bot_spec(const json& j, const std::string& origin, const std::string& wh
     b.distance = number(j, "distance", 3.0, origin, where + ".bot");
     if (j.contains("from")) {
       const std::string from = j["from"].is_string() ? j["from"].get<std::string>() : "";
-      if (from != "ball" && from != "point") fail(origin, where + ".bot.from must be \"ball\" or \"point\"");
+      if (from != "ball" && from != "point")
+        fail(origin, where + ".bot.from must be \"ball\" or \"point\"");
       b.from_point = from == "point";
     }
   } else {
-    fail(origin, where + ".bot.type '" + type +
-                     "' unknown (stand, goto, intercept, mark, block)");
+    fail(origin, where + ".bot.type '" + type + "' unknown (stand, goto, intercept, mark, block)");
   }
   return b;
 }
@@ -97,11 +96,16 @@ Region region(const json& j, const std::string& origin, const std::string& where
   for (const auto& [key, val] : j.items()) {
     if (!val.is_number()) fail(origin, where + "." + key + " must be a number");
     const double v = val.get<double>();
-    if (key == "x_min") r.x_min = v;
-    else if (key == "x_max") r.x_max = v;
-    else if (key == "y_min") r.y_min = v;
-    else if (key == "y_max") r.y_max = v;
-    else fail(origin, where + ": unknown key '" + key + "' (x_min, x_max, y_min, y_max)");
+    if (key == "x_min")
+      r.x_min = v;
+    else if (key == "x_max")
+      r.x_max = v;
+    else if (key == "y_min")
+      r.y_min = v;
+    else if (key == "y_max")
+      r.y_max = v;
+    else
+      fail(origin, where + ": unknown key '" + key + "' (x_min, x_max, y_min, y_max)");
   }
   return r;
 }

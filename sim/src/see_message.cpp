@@ -81,8 +81,11 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
   const World& w = game.world();
   const PlayerState& me = w.player(self);
   const double head = me.body + me.neck;
-  const double half_angle =
-      vp.visible_angle * (me.view_width == 0 ? 0.5 : me.view_width == 2 ? 2.0 : 1.0) / 2.0;
+  const double half_angle = vp.visible_angle *
+                            (me.view_width == 0   ? 0.5
+                             : me.view_width == 2 ? 2.0
+                                                  : 1.0) /
+                            2.0;
   std::string s = "(see " + std::to_string(game.time());
 
   // Relative direction (degrees, from the head) and distance of a point.
@@ -157,8 +160,8 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
       changes(p.pos, p.vel, dist, q, dc, ac);
       s += " ((p \"" + team + "\" " + std::to_string(p.unum) + (p.goalie ? " goalie" : "") + ") " +
            num(q) + " " + deg(dir) + " " + num(dc) + " " + num(ac) + " " +
-           deg(normalize_angle(p.body - head)) + " " + deg(normalize_angle(p.body + p.neck - head)) +
-           ")";
+           deg(normalize_angle(p.body - head)) + " " +
+           deg(normalize_angle(p.body + p.neck - head)) + ")";
     } else if (dist <= vp.visible_distance) {
       s += " ((P) " + num(q) + " " + deg(dir) + ")";
     }

@@ -53,8 +53,8 @@ void Server::info(const std::string& line) const {
 void Server::add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect) {
   // done = true: a client joining mid-cycle got no (think) for it yet, so the
   // cycle does not wait for it; it is waited for from the next cycle on.
-  auto c = std::make_unique<Client>(Client{UdpSocket(options_.host, 0), peer, player, version,
-                                           true});
+  auto c =
+      std::make_unique<Client>(Client{UdpSocket(options_.host, 0), peer, player, version, true});
   const PlayerState& p = game_.world().player(player);
   if (reconnect) {
     c->socket.send_to(peer, format_reconnect_reply(p.side, game_.play_mode()));
@@ -74,7 +74,8 @@ void Server::on_main_port(const Datagram& d) {
   const auto parsed = parse_player_message(d.text);
   if (parsed.commands.empty()) {
     ++errors_;
-    player_socket_.send_to(d.from, format_error(parsed.ok() ? "illegal_command_form" : parsed.error));
+    player_socket_.send_to(d.from,
+                           format_error(parsed.ok() ? "illegal_command_form" : parsed.error));
     return;
   }
   const PlayerCommand& first = parsed.commands.front();
@@ -150,8 +151,10 @@ void Server::on_trainer(const Datagram& d) {
       reply = "(ok move)";
     } else if (const auto* mp = std::get_if<TrainerMovePlayerCmd>(&cmd)) {
       char side = 0;
-      if (game_.team_name('l') == mp->team) side = 'l';
-      else if (game_.team_name('r') == mp->team) side = 'r';
+      if (game_.team_name('l') == mp->team)
+        side = 'l';
+      else if (game_.team_name('r') == mp->team)
+        side = 'r';
       std::optional<Eigen::Vector2d> vel;
       if (mp->vx && mp->vy) vel = Eigen::Vector2d(*mp->vx, *mp->vy);
       if (side != 0 && game_.trainer_move_player(side, mp->unum, {mp->x, mp->y}, mp->body, vel)) {
@@ -227,7 +230,8 @@ void Server::send_cycle_messages() {
   const World& w = game_.world();
   for (const auto& c : clients_) {
     const PlayerState& me = w.player(c->player);
-    for (const RefereeCall& call : calls) c->socket.send_to(c->peer, format_hear_referee(t, call.message));
+    for (const RefereeCall& call : calls)
+      c->socket.send_to(c->peer, format_hear_referee(t, call.message));
     for (const Said& s : game_.said()) {
       if (s.speaker == c->player) continue;
       const PlayerState& sp = w.player(s.speaker);
@@ -253,7 +257,8 @@ void Server::send_cycle_messages() {
         trainer_socket_.send_to(trainer_->peer, format_hear_referee(t, call.message));
       }
     }
-    if (options_.sync && trainer_->sync && !game_.outcome()) trainer_socket_.send_to(trainer_->peer, format_think());
+    if (options_.sync && trainer_->sync && !game_.outcome())
+      trainer_socket_.send_to(trainer_->peer, format_think());
     trainer_->done = false;
   }
   if (log_) log_->write_cycle(game_, calls);
@@ -287,7 +292,8 @@ void Server::finish(const std::string& reason) {
 int Server::run(const std::atomic<bool>& stop) {
   const int want = options_.wait_clients >= 0 ? options_.wait_clients
                                               : static_cast<int>(game_.external_slot_count());
-  const auto connect_deadline = Clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
+  const auto connect_deadline =
+      Clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
   while (static_cast<int>(game_.claimed_slot_count()) < want) {
     if (stop) {
       finish("interrupted");

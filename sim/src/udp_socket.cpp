@@ -75,8 +75,8 @@ std::optional<Datagram> UdpSocket::receive() const {
   char buf[8192];
   Datagram d;
   socklen_t len = sizeof d.from.addr;
-  const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&d.from.addr),
-                               &len);
+  const ssize_t n =
+      ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&d.from.addr), &len);
   if (n < 0) return std::nullopt;
   d.text.assign(buf, static_cast<std::size_t>(n));
   return d;

@@ -67,14 +67,17 @@ World::World(const ServerParams& params, std::uint64_t seed)
     fix.userData.pointer = tag;
     ground->CreateFixture(&fix);
   };
-  const b2Vec2 corners[4] = {{-hl - m, -hw - m}, {hl + m, -hw - m}, {hl + m, hw + m}, {-hl - m, hw + m}};
+  const b2Vec2 corners[4] = {
+      {-hl - m, -hw - m}, {hl + m, -hw - m}, {hl + m, hw + m}, {-hl - m, hw + m}};
   for (int k = 0; k < 4; ++k) add_edge(corners[k], corners[(k + 1) % 4]);
   const float post_y = static_cast<float>(params_.goal_width / 2.0 + params_.goal_post_radius);
   // Goal nets: the side nets from the posts back to goal_depth, and the back.
   const float depth = static_cast<float>(params_.goal_depth);
   for (const float sx : {-1.0f, 1.0f}) {
-    const b2Vec2 net[4] = {{sx * hl, -post_y}, {sx * (hl + depth), -post_y},
-                           {sx * (hl + depth), post_y}, {sx * hl, post_y}};
+    const b2Vec2 net[4] = {{sx * hl, -post_y},
+                           {sx * (hl + depth), -post_y},
+                           {sx * (hl + depth), post_y},
+                           {sx * hl, post_y}};
     for (int k = 0; k < 3; ++k) add_edge(net[k], net[k + 1], kNetTag);
   }
   for (const float x : {-hl, hl}) {
@@ -125,8 +128,8 @@ std::size_t World::add_player(const PlayerState& init) {
   shape.m_radius = static_cast<float>(params_.player_size);
   b2FixtureDef fix;
   fix.shape = &shape;
-  fix.density = static_cast<float>(params_.player_weight /
-                                   (kPi * params_.player_size * params_.player_size));
+  fix.density =
+      static_cast<float>(params_.player_weight / (kPi * params_.player_size * params_.player_size));
   fix.restitution = 0.0f;
   fix.friction = 0.0f;
   body->CreateFixture(&fix);

@@ -13,12 +13,23 @@ namespace icp::sim {
 namespace {
 
 TEST(PlayerCommands, EveryCommandRoundTrips) {
-  const std::vector<PlayerCommand> all = {
-      InitCmd{"ICPGolog", 15.0, false}, InitCmd{"Opp-2", 19.0, true}, ReconnectCmd{"ICPGolog", 3},
-      ByeCmd{}, DashCmd{100.0, 0.0}, DashCmd{-50.5, -45.0}, TurnCmd{-30.25}, KickCmd{80.0, 12.5},
-      MoveCmd{-10.0, 5.5}, CatchCmd{-20.0}, TurnNeckCmd{45.0}, SayCmd{"pass2"}, DoneCmd{},
-      ChangeViewCmd{"wide", "high"}, ChangeViewCmd{"narrow", ""}, IgnoredCmd{"sense_body"},
-      IgnoredCmd{"synch_see"}};
+  const std::vector<PlayerCommand> all = {InitCmd{"ICPGolog", 15.0, false},
+                                          InitCmd{"Opp-2", 19.0, true},
+                                          ReconnectCmd{"ICPGolog", 3},
+                                          ByeCmd{},
+                                          DashCmd{100.0, 0.0},
+                                          DashCmd{-50.5, -45.0},
+                                          TurnCmd{-30.25},
+                                          KickCmd{80.0, 12.5},
+                                          MoveCmd{-10.0, 5.5},
+                                          CatchCmd{-20.0},
+                                          TurnNeckCmd{45.0},
+                                          SayCmd{"pass2"},
+                                          DoneCmd{},
+                                          ChangeViewCmd{"wide", "high"},
+                                          ChangeViewCmd{"narrow", ""},
+                                          IgnoredCmd{"sense_body"},
+                                          IgnoredCmd{"synch_see"}};
   for (const PlayerCommand& c : all) {
     const std::string text = format_command(c);
     const auto parsed = parse_player_message(text);
@@ -44,7 +55,8 @@ TEST(PlayerCommands, RcssserverClientForms) {
   EXPECT_EQ(one("(move +3 -4)"), PlayerCommand(MoveCmd{3.0, -4.0}));
   const auto many = parse_player_message("(turn 10)(turn_neck -20) (done)\n");
   ASSERT_TRUE(many.ok());
-  EXPECT_EQ(many.commands, (std::vector<PlayerCommand>{TurnCmd{10.0}, TurnNeckCmd{-20.0}, DoneCmd{}}));
+  EXPECT_EQ(many.commands,
+            (std::vector<PlayerCommand>{TurnCmd{10.0}, TurnNeckCmd{-20.0}, DoneCmd{}}));
 }
 
 TEST(PlayerCommands, BadInputGivesRcssserverErrors) {
@@ -89,8 +101,13 @@ TEST(TrainerCommands, EveryCommandRoundTrips) {
       TrainerMovePlayerCmd{"ICP", 2, -30.0, -3.0, 90.0, {}, {}},
       TrainerMovePlayerCmd{"ICP", 2, -30.0, -3.0, 90.0, 0.5, -0.5},
       TrainerChangeModeCmd{PlayMode::KickInR},
-      TrainerStartCmd{}, TrainerLookCmd{}, TrainerRecoverCmd{}, TrainerDoneCmd{}, TrainerByeCmd{},
-      TrainerEarCmd{true}, TrainerEyeCmd{false}};
+      TrainerStartCmd{},
+      TrainerLookCmd{},
+      TrainerRecoverCmd{},
+      TrainerDoneCmd{},
+      TrainerByeCmd{},
+      TrainerEarCmd{true},
+      TrainerEyeCmd{false}};
   for (const TrainerCommand& c : all) {
     const std::string text = format_command(c);
     const auto parsed = parse_trainer_message(text);
@@ -147,10 +164,12 @@ TEST(ServerMessages, FullstateHasRcssserverV15Form) {
   auto gp = small_game();
   Game& g = *gp;
   const std::string fs = format_fullstate(g, 0);
-  EXPECT_EQ(fs.rfind("(fullstate 0 (pmode play_on) (vmode high normal) (count 0 0 0 0 0 0 0 0) "
-                     "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 1.5 -2.25 0.5 0) ",
-                     0),
-            0u)
+  EXPECT_EQ(
+      fs.rfind(
+          "(fullstate 0 (pmode play_on) (vmode high normal) (count 0 0 0 0 0 0 0 0) "
+          "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 1.5 -2.25 0.5 0) ",
+          0),
+      0u)
       << fs;
   const auto items = read_one(fs);
   ASSERT_GE(items.size(), 10u);
@@ -205,8 +224,8 @@ TEST(ServerMessages, SenseBodyInitHearAndErrors) {
 TEST(ServerMessages, ParamsAreWellFormedAndCarryTheValuesInForce) {
   ServerParams sp;
   sp.ball_decay = 0.9;
-  for (const std::string& text : {format_server_param(sp, true), format_player_param(PlayerParams{}),
-                                  format_player_type(sp)}) {
+  for (const std::string& text : {format_server_param(sp, true),
+                                  format_player_param(PlayerParams{}), format_player_type(sp)}) {
     const auto items = read_one(text);
     ASSERT_FALSE(items.empty());
     for (std::size_t i = 1; i < items.size(); ++i) {

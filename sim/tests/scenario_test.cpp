@@ -118,7 +118,8 @@ TEST(Bots, DoublePassCompletesWhenPlayedWell) {
     // A pass reaching `target` after about `cycles` cycles, whatever the ball's velocity.
     const auto kick_towards = [&](const PlayerState& p, const Eigen::Vector2d& target, int cycles) {
       const Eigen::Vector2d d = target - w.ball().pos;
-      const double speed = d.norm() * (1.0 - sp.ball_decay) / (1.0 - std::pow(sp.ball_decay, cycles));
+      const double speed =
+          d.norm() * (1.0 - sp.ball_decay) / (1.0 - std::pow(sp.ball_decay, cycles));
       const auto k = kick_for_velocity(sp, p, w.ball(), d.normalized() * speed);
       return k ? *k : KickCmd{0.0, 0.0};
     };
@@ -159,7 +160,11 @@ TEST(EndConditions, CycleLimitAndOutcomeJson) {
   EXPECT_EQ(g.outcome()->name, "cycle_limit");
   EXPECT_EQ(g.outcome()->cycle, 5);
   const std::string json = format_outcome(g, 9, "x.rcg", 0);
-  EXPECT_EQ(json.rfind("{\n  \"scenario\": \"double_pass\",\n  \"seed\": 9,\n  \"outcome\": \"cycle_limit\",\n  \"cycle\": 5,", 0), 0u) << json;
+  EXPECT_EQ(json.rfind("{\n  \"scenario\": \"double_pass\",\n  \"seed\": 9,\n  \"outcome\": "
+                       "\"cycle_limit\",\n  \"cycle\": 5,",
+                       0),
+            0u)
+      << json;
 }
 
 }  // namespace

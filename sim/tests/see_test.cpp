@@ -24,7 +24,8 @@ std::unique_ptr<Game> game_with(const std::string& players_json, Eigen::Vector2d
                            std::to_string(ball.x()) + ", " + std::to_string(ball.y()) +
                            R"(], "vel": [0.5, 0]}, "teams": {"left": {"name": "L", "players": [
       {"unum": 2, "control": "bot", "bot": {"type": "stand"}, "pos": [-10, 0], "body": 0}]},
-      "right": {"name": "R", "players": [)" + players_json + "]}}}";
+      "right": {"name": "R", "players": [)" +
+                           players_json + "]}}}";
   ServerParams sp;
   sp.noise = false;
   return std::make_unique<Game>(sp, parse_scenario(json, "see"), 1);

@@ -12,8 +12,8 @@
 namespace icp::sim {
 
 /// The command of bot `self` (a player index of `world`) with behaviour `spec`.
-std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world,
-                                         std::size_t self, PlayMode mode, bool may_kick);
+std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world, std::size_t self,
+                                         PlayMode mode, bool may_kick);
 
 /// Turn-or-dash towards `target`; nullopt when within `tolerance` metres.
 std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,

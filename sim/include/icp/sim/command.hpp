@@ -71,9 +71,9 @@ struct IgnoredCmd {
   bool operator==(const IgnoredCmd&) const = default;
 };
 
-using PlayerCommand = std::variant<InitCmd, ReconnectCmd, ByeCmd, DashCmd, TurnCmd, KickCmd,
-                                   MoveCmd, CatchCmd, TurnNeckCmd, SayCmd, DoneCmd,
-                                   ChangeViewCmd, IgnoredCmd>;
+using PlayerCommand =
+    std::variant<InitCmd, ReconnectCmd, ByeCmd, DashCmd, TurnCmd, KickCmd, MoveCmd, CatchCmd,
+                 TurnNeckCmd, SayCmd, DoneCmd, ChangeViewCmd, IgnoredCmd>;
 
 // Trainer (offline coach) commands.
 struct TrainerInitCmd {
@@ -123,7 +123,7 @@ struct TrainerEyeCmd {
 
 using TrainerCommand =
     std::variant<TrainerInitCmd, TrainerMoveBallCmd, TrainerMovePlayerCmd, TrainerChangeModeCmd,
-                 TrainerStartCmd, TrainerLookCmd, TrainerRecoverCmd, TrainerDoneCmd,
-                 TrainerByeCmd, TrainerEarCmd, TrainerEyeCmd>;
+                 TrainerStartCmd, TrainerLookCmd, TrainerRecoverCmd, TrainerDoneCmd, TrainerByeCmd,
+                 TrainerEarCmd, TrainerEyeCmd>;
 
 }  // namespace icp::sim

@@ -22,13 +22,15 @@ std::string format_hear_player(int time, double dir, bool teammate, int unum,
                                const std::string& message);
 /// `(sense_body TIME (view_mode ...) (stamina ...) (speed ...) (head_angle ...) counts ...)`
 std::string format_sense_body(int time, const PlayerState& self);
-/// `(fullstate TIME (pmode ...) (vmode ...) (count ...) (arm ...) (score ...) ((b) ...) ((p ...) ...) ...)`
+/// `(fullstate TIME (pmode ...) (vmode ...) (count ...) (arm ...) (score ...) ((b) ...) ((p ...)
+/// ...) ...)`
 std::string format_fullstate(const Game& game, std::size_t self);
 /// `(score TIME OURS THEIRS)`
 std::string format_score(const Game& game, char side);
 /// `(think)`: sync mode, the server waits for (done).
 inline std::string format_think() { return "(think)"; }
-/// Trainer's `(ok look TIME ((g l) x y) ((g r) x y) ((b) x y vx vy) ((p "TEAM" UNUM [goalie]) ...) ...)`
+/// Trainer's `(ok look TIME ((g l) x y) ((g r) x y) ((b) x y vx vy) ((p "TEAM" UNUM [goalie]) ...)
+/// ...)`
 std::string format_look(const Game& game);
 /// The rcssserver play mode string as players see it (goalie_catch_ball_l
 /// while a goalie holds the ball).

@@ -19,8 +19,7 @@ enum PlayerFlags : unsigned {
 };
 
 struct CommandCounts {
-  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0,
-      say = 0;
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0;
 };
 
 struct PlayerState {
@@ -29,7 +28,7 @@ struct PlayerState {
   bool goalie = false;
   bool enabled = true;  ///< false for an external slot no client holds
   Eigen::Vector2d pos{0.0, 0.0};
-  Eigen::Vector2d vel{0.0, 0.0};  ///< metres per cycle
+  Eigen::Vector2d vel{0.0, 0.0};    ///< metres per cycle
   Eigen::Vector2d accel{0.0, 0.0};  ///< pending, applied at the next step
   double body = 0.0;
   double neck = 0.0;
@@ -38,7 +37,7 @@ struct PlayerState {
   double recovery = 1.0;
   double capacity = 130600.0;
   CommandCounts counts;
-  unsigned flags = kStateStand;  ///< this cycle's kick/catch flags for the log
+  unsigned flags = kStateStand;    ///< this cycle's kick/catch flags for the log
   bool body_command_done = false;  ///< one of dash/turn/kick/move/catch this cycle
   bool neck_command_done = false;
   int catch_ban = 0;

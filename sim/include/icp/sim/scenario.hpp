@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "icp/sim/play_mode.hpp"
 #include "icp/sim/server_params.hpp"
@@ -60,13 +59,13 @@ struct PlayerRef {
 struct EndCondition {
   enum class Kind { Goal, Controlled, Intercepted, PlayModeIs };
   Kind kind = Kind::Goal;
-  std::string outcome;          ///< name written to the outcome JSON
-  PlayerRef player;             ///< controlled: who must have the ball
-  char team = 'r';              ///< intercepted: which team must get the ball
-  Region region;                ///< controlled: where the ball must be
+  std::string outcome;                      ///< name written to the outcome JSON
+  PlayerRef player;                         ///< controlled: who must have the ball
+  char team = 'r';                          ///< intercepted: which team must get the ball
+  Region region;                            ///< controlled: where the ball must be
   std::optional<PlayerRef> after_touch_by;  ///< only once this player has had the ball
-  std::vector<PlayMode> modes;  ///< play_mode: any of these
-  int min_cycle = 0;            ///< not before this cycle
+  std::vector<PlayMode> modes;              ///< play_mode: any of these
+  int min_cycle = 0;                        ///< not before this cycle
 };
 
 struct Scenario {

@@ -25,13 +25,13 @@ struct ServerOptions {
   std::uint16_t trainer_port = 6001;  ///< 0: any free port
   bool sync = false;
   std::uint64_t seed = 1;
-  int max_cycles = 0;             ///< 0: no limit beyond the scenario's
-  std::string log_dir;            ///< empty: no log and no outcome file
-  std::string log_name;           ///< base name of the .rcg/.json; default SCENARIO-SEED
+  int max_cycles = 0;    ///< 0: no limit beyond the scenario's
+  std::string log_dir;   ///< empty: no log and no outcome file
+  std::string log_name;  ///< base name of the .rcg/.json; default SCENARIO-SEED
   bool quiet = false;
-  bool see = false;               ///< also send (see ...) messages (partial observability)
-  int wait_clients = -1;          ///< clients to wait for before cycle 0; -1: all external slots
-  int connect_timeout_ms = 30000; ///< then the run ends with outcome "missing_clients"
+  bool see = false;                ///< also send (see ...) messages (partial observability)
+  int wait_clients = -1;           ///< clients to wait for before cycle 0; -1: all external slots
+  int connect_timeout_ms = 30000;  ///< then the run ends with outcome "missing_clients"
 };
 
 class Server {

@@ -11,8 +11,8 @@ namespace icp::sim {
 struct SExp {
   enum class Kind { Atom, String, List };
   Kind kind = Kind::Atom;
-  std::string text;          ///< atom or string contents (without quotes)
-  std::vector<SExp> items;   ///< list elements
+  std::string text;         ///< atom or string contents (without quotes)
+  std::vector<SExp> items;  ///< list elements
 
   bool is_atom() const { return kind == Kind::Atom; }
   bool is_list() const { return kind == Kind::List; }
