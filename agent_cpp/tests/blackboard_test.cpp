@@ -381,3 +381,33 @@ TEST(BlackboardLiveness, BodySeesControllerKilledAndNewOne) {
   }
   EXPECT_EQ(body.controller().state, PeerState::kAbsent);
 }
+
+TEST(BlackboardWorld, WriterDeadMidWriteDoesNotHangReaders) {
+  const auto name = unique_name("midwrite");
+  Signal ready;
+  const pid_t child = fork();
+  if (child == 0) {
+    BodyBlackboard body(name);
+    WorldSnapshot w;
+    w.cycle = 41;
+    body.publish(w);
+    // Simulate death in the middle of the next write: the sequence stays odd.
+    auto& seq = *reinterpret_cast<std::atomic<std::uint32_t>*>(&body.segment().world);
+    seq.fetch_add(1);
+    ready.post();
+    pause();
+    _exit(0);
+  }
+  ready.await();
+  ControllerBlackboard ctl(name);
+  kill(child, SIGKILL);
+  wait_child(child);
+  EXPECT_EQ(ctl.body().state, PeerState::kDied);
+  EXPECT_EQ(ctl.world().cycle, -1);  // nothing consistent was read before: the default
+  // A restarted body repairs the sequence and publishes again.
+  BodyBlackboard body(name);
+  WorldSnapshot w;
+  w.cycle = 42;
+  body.publish(w);
+  EXPECT_EQ(ctl.world().cycle, 42);
+}

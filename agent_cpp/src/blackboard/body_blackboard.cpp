@@ -66,6 +66,7 @@ BodyBlackboard::BodyBlackboard(const std::string& name) {
   locked_ = true;
   seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
   seg_->commands.clear();
+  seg_->world.repair();
   seg_->live.body_generation.fetch_add(1);
   seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
 }

@@ -49,7 +49,18 @@ ControllerBlackboard::~ControllerBlackboard() {
   pthread_mutex_unlock(&seg_->live.controller_mutex);
 }
 
-WorldSnapshot ControllerBlackboard::world() const { return seg_->world.read(); }
+WorldSnapshot ControllerBlackboard::world() const {
+  for (;;) {
+    for (int i = 0; i < 100000; ++i) {
+      if (seg_->world.try_read(last_world_)) return last_world_;
+#if defined(__x86_64__)
+      __builtin_ia32_pause();
+#endif
+    }
+    // A writer that died mid-write leaves the sequence odd: give the last good one.
+    if (body().state != PeerState::kAttached) return last_world_;
+  }
+}
 
 bool ControllerBlackboard::send(Command command) {
   command.controller_generation = generation_;

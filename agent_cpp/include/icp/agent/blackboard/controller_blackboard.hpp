@@ -25,6 +25,8 @@ class ControllerBlackboard {
   const std::string& name() const { return shm_.name(); }
   std::uint32_t generation() const { return generation_; }
 
+  /// The latest snapshot, never torn; if the body died in the middle of a
+  /// write, the last one read before.
   WorldSnapshot world() const;
   /// Stamps the controller generation; false when the command queue is full.
   bool send(Command command);
@@ -46,6 +48,7 @@ class ControllerBlackboard {
   ShmSegment shm_;
   Segment* seg_ = nullptr;
   std::uint32_t generation_ = 0;
+  mutable WorldSnapshot last_world_;
 };
 
 }  // namespace icp::agent::bb

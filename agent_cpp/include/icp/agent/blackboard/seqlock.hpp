@@ -54,6 +54,13 @@ class Seqlock {
     return out;
   }
 
+  /// For a new writer taking over from one that died mid-write: makes the
+  /// sequence even again so that its writes are seen as writes.
+  void repair() {
+    const std::uint32_t s = seq_.load(std::memory_order_relaxed);
+    if (s & 1u) seq_.store(s + 1, std::memory_order_release);
+  }
+
   /// Number of completed writes times two.
   std::uint32_t sequence() const { return seq_.load(std::memory_order_acquire); }
 
