@@ -418,7 +418,10 @@
       ctx.beginPath(); ctx.arc(x, y, r + 4, 0, 2 * Math.PI); ctx.stroke();
       var label = [];
       if (o.projection && typeof o.projection.prob === 'number') label.push('P=' + o.projection.prob.toFixed(2));
-      if (o.sends.length) label.push(o.sends[0].action.replace(/\(.*$/, '') + (o.sends[0].own ? '' : ' (for ' + (o.sends[0].actor || '?') + ')'));
+      if (o.sends.length) {
+        var s0 = o.sends[0];
+        label.push(s0.action.replace(/\(.*$/, '') + (s0.own ? '' : s0.actor ? ' (for ' + s0.actor + ')' : ' (not executed)'));
+      }
       if (label.length) {
         ctx.font = 'bold 12px system-ui, "DejaVu Sans", sans-serif';
         ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
@@ -592,8 +595,9 @@
         li.appendChild(ts); li.appendChild(document.createTextNode(clip(s.action, 200)));
         if (!s.own) {
           li.classList.add('other');
-          li.title = 'planned for ' + (s.actor || 'a teammate') + ', not executed by this agent';
-          li.appendChild(document.createTextNode('  (for ' + (s.actor || 'teammate') + ')'));
+          li.title = s.actor ? 'planned for ' + s.actor + ', not executed by this agent'
+                             : 'not executed by this agent\'s body';
+          li.appendChild(document.createTextNode(s.actor ? '  (for ' + s.actor + ')' : '  (not executed here)'));
         }
         ol.appendChild(li);
       });
