@@ -157,13 +157,13 @@ poss(moveToPos(_, _), true).
 causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
            prolog(run_delay(P, Pos, D))).
 ends_when(moveToPos(P, Pos),
-          or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), ball_lost])).
+          or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), kickable(P), ball_lost])).
 
 prim_action(receivePass(_P)).
 poss(receivePass(_), true).
 causes_val(receivePass(P), playerPos(P), run(playerPos(P), Pos, 1, now),
            and(neg(lastKicker = P), prolog(own_intercept_point(P, Pos)))).
-ends_when(receivePass(P), or(ball_near_player(P), ball_far(P))).
+ends_when(receivePass(P), or([ball_near_player(P), kickable(P), ball_far(P)])).
 
 prim_action(intercept(_P)).
 poss(intercept(_), true).
