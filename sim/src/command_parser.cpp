@@ -79,6 +79,21 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
     if (!arity(form, 1, 1) || !all_numbers(form, nums)) return bad("expects (turn_neck MOMENT)");
     return TurnNeckCmd{nums[0]};
   }
+  if (name == "tackle") {
+    double v = 0.0;
+    if (!arity(form, 1, 2) || !number_at(form, 1, v)) {
+      return bad("expects (tackle POWER_OR_ANGLE [on|off])");
+    }
+    bool foul = false;
+    if (form.items.size() == 3) {
+      const std::string& f = form.items[2].text;
+      if (form.items[2].is_list() || (f != "on" && f != "off" && f != "true" && f != "false")) {
+        return bad("the foul flag must be on, off, true or false");
+      }
+      foul = f == "on" || f == "true";
+    }
+    return TackleCmd{v, foul};
+  }
   if (name == "say") {
     if (!arity(form, 1, 1) || form.items[1].is_list()) return bad("expects (say MESSAGE)");
     return SayCmd{form.items[1].text};
@@ -129,9 +144,9 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
     }
     return ReconnectCmd{form.items[1].text, static_cast<int>(unum)};
   }
-  static const char* const kIgnored[] = {"sense_body", "score",        "attentionto", "pointto",
-                                         "tackle",     "ear",          "synch_see",   "compression",
-                                         "clang",      "gaussian_see", "change_focus"};
+  static const char* const kIgnored[] = {"sense_body",   "score",       "attentionto", "pointto",
+                                         "ear",          "synch_see",   "compression", "clang",
+                                         "gaussian_see", "change_focus"};
   for (const char* ign : kIgnored) {
     if (name == ign) return IgnoredCmd{name};
   }
@@ -299,6 +314,9 @@ struct PlayerPrinter {
   }
   std::string operator()(const CatchCmd& c) const { return "(catch " + num(c.dir) + ")"; }
   std::string operator()(const TurnNeckCmd& c) const { return "(turn_neck " + num(c.moment) + ")"; }
+  std::string operator()(const TackleCmd& c) const {
+    return "(tackle " + num(c.power_or_angle) + (c.foul ? " on)" : ")");
+  }
   std::string operator()(const SayCmd& c) const { return "(say \"" + c.message + "\")"; }
   std::string operator()(const DoneCmd&) const { return "(done)"; }
   std::string operator()(const ChangeViewCmd& c) const {

@@ -20,7 +20,7 @@ std::vector<SlotSpec> ordered(std::vector<SlotSpec> slots) {
 bool is_body(const PlayerCommand& c) {
   return std::holds_alternative<DashCmd>(c) || std::holds_alternative<TurnCmd>(c) ||
          std::holds_alternative<KickCmd>(c) || std::holds_alternative<MoveCmd>(c) ||
-         std::holds_alternative<CatchCmd>(c);
+         std::holds_alternative<CatchCmd>(c) || std::holds_alternative<TackleCmd>(c);
 }
 
 }  // namespace
@@ -183,7 +183,8 @@ void Game::trainer_recover() {
 void Game::execute(std::size_t i, Pending& pending) {
   PlayerState& p = world_.player(i);
   if (!p.enabled) return;
-  if (pending.body) {
+  // A tackler is frozen for tackle_cycles: its body commands are ignored.
+  if (pending.body && p.tackle_cycles == 0) {
     const PlayerCommand& c = *pending.body;
     if (const auto* d = std::get_if<DashCmd>(&c)) {
       world_.push_player(i, dash_acceleration(params_, p, d->power, d->dir));
@@ -208,6 +209,25 @@ void Game::execute(std::size_t i, Pending& pending) {
         world_.place_player(i, to, Eigen::Vector2d{0.0, 0.0});
         if (referee_.ball_catcher() && *referee_.ball_catcher() == i) ++p.goalie_moves;
         ++p.counts.move;
+      }
+    } else if (const auto* tk = std::get_if<TackleCmd>(&c)) {
+      p.tackle_cycles = params_.tackle_cycles;
+      ++p.counts.tackle;
+      const BallState& b = world_.ball();
+      const double fail = tackle_fail_probability(params_, p, b);
+      // The draw is part of the rules (like catch_probability): with noise
+      // off a tackle succeeds when its success probability is at least 1/2.
+      const bool success =
+          fail < 1.0 && (params_.noise ? world_.rng().uniform(0.0, 1.0) < 1.0 - fail : fail <= 0.5);
+      if (success && referee_.may_kick(world_, i)) {
+        p.flags |= kStateTackle;
+        world_.push_ball(
+            i, tackle_acceleration(params_, p, b, tk->power_or_angle, fail, &world_.rng()));
+        kick_history_.push_back({time_, p.side, p.unum});
+        referee_.on_kick(world_, i, time_);
+        if (tk->foul) p.tackle_cycles = 0;
+      } else {
+        p.flags |= kStateTackle | kStateTackleFault;
       }
     } else if (const auto* ca = std::get_if<CatchCmd>(&c)) {
       const BallState& b = world_.ball();
@@ -275,6 +295,7 @@ void Game::step() {
     PlayerState& p = world_.player(i);
     if (!p.enabled) continue;
     if (p.catch_ban > 0) --p.catch_ban;
+    if (p.tackle_cycles > 0) --p.tackle_cycles;
     update_stamina(params_, p);
   }
   ++time_;

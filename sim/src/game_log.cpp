@@ -47,8 +47,8 @@ std::string format_show(const Game& game) {
                    : p.view_width == 2 ? 180
                                        : 90,
                    r3(p.stamina), r4(p.effort), r4(p.recovery), r3(p.capacity));
-    fmt::format_to(it, " (c {} {} {} {} {} {} {} {} 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
-                   c.move, c.turn_neck, c.change_view, c.say);
+    fmt::format_to(it, " (c {} {} {} {} {} {} {} {} {} 0 0))", c.kick, c.dash, c.turn, c.catch_,
+                   c.move, c.turn_neck, c.change_view, c.say, c.tackle);
   }
   out.push_back(')');
   return fmt::to_string(out);

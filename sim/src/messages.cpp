@@ -75,7 +75,8 @@ std::string format_sense_body(int time, const PlayerState& p) {
   s += " (change_view " + std::to_string(c.change_view) + ")";
   s += " (arm (movable 0) (expires 0) (target 0 0) (count 0))";
   s += " (focus (target none) (count 0))";
-  s += " (tackle (expires 0) (count 0))";
+  s += " (tackle (expires " + std::to_string(p.tackle_cycles) + ") (count " +
+       std::to_string(c.tackle) + "))";
   s += " (collision none)";
   s += " (foul (charged 0) (card none))";
   s += ")";
@@ -109,7 +110,11 @@ std::string format_fullstate(const Game& game, std::size_t self) {
          num(p.vel.y()) + " " + num(p.body) + " " + num(p.neck);
     s += " (stamina " + num(p.stamina) + " " + num(p.effort) + " " + num(p.recovery) + " " +
          num(p.capacity) + ")";
-    if ((p.flags & kStateKick) != 0) s += " k";
+    if (p.tackle_cycles > 0) {
+      s += " t";
+    } else if ((p.flags & kStateKick) != 0) {
+      s += " k";
+    }
     s += ")";
   }
   s += ")";

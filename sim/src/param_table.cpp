@@ -52,6 +52,15 @@ const std::vector<ParamEntry>& server_param_table() {
       {"effort_inc", &S::effort_inc},
       {"effort_min", &S::effort_min},
       {"effort_max", &S::effort_max},
+      {"tackle_dist", &S::tackle_dist},
+      {"tackle_back_dist", &S::tackle_back_dist},
+      {"tackle_width", &S::tackle_width},
+      {"tackle_exponent", &S::tackle_exponent},
+      {"tackle_cycles", &S::tackle_cycles},
+      {"tackle_power_rate", &S::tackle_power_rate},
+      {"max_tackle_power", &S::max_tackle_power},
+      {"max_back_tackle_power", &S::max_back_tackle_power},
+      {"tackle_rand_factor", &S::tackle_rand_factor},
       {"catchable_area_l", &S::catchable_area_l},
       {"catchable_area_w", &S::catchable_area_w},
       {"catch_probability", &S::catch_probability},
@@ -132,8 +141,6 @@ std::string format_server_param(const ServerParams& p, bool sync_mode) {
   add(out, "send_step", 150.0);
   add(out, "sense_body_step", 100.0);
   add(out, "player_speed_max_min", p.player_speed_max);
-  add(out, "max_tackle_power", 100.0);
-  add(out, "tackle_dist", 2.0);
   add(out, "offside_active_area_size", 2.5);
   add(out, "use_offside", 0.0);
   add(out, "hear_max", 1.0);

@@ -96,6 +96,40 @@ void update_stamina(const ServerParams& sp, PlayerState& p) {
   p.stamina = std::min(sp.stamina_max, p.stamina + std::max(0.0, inc));
 }
 
+double tackle_fail_probability(const ServerParams& sp, const PlayerState& player,
+                               const BallState& ball) {
+  const Eigen::Vector2d rel = ball.pos - player.pos;
+  const double th = -deg2rad(player.body);
+  const double x = rel.x() * std::cos(th) - rel.y() * std::sin(th);
+  const double y = rel.x() * std::sin(th) + rel.y() * std::cos(th);
+  const double reach = x > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
+  if (std::fabs(reach) <= 1.0e-5) return 1.0;
+  return std::pow(std::fabs(x) / reach, sp.tackle_exponent) +
+         std::pow(std::fabs(y) / sp.tackle_width, sp.tackle_exponent);
+}
+
+Eigen::Vector2d tackle_acceleration(const ServerParams& sp, const PlayerState& player,
+                                    const BallState& ball, double angle, double fail_prob,
+                                    Rng* rng) {
+  angle = std::clamp(angle, sp.min_moment, sp.max_moment);
+  const Eigen::Vector2d rel = ball.pos - player.pos;
+  const double ball_dir =
+      std::fabs(normalize_angle(rad2deg(std::atan2(rel.y(), rel.x())) - player.body));
+  double eff = (sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power) *
+                                               (1.0 - std::fabs(angle) / 180.0)) *
+               sp.tackle_power_rate;
+  eff *= 1.0 - 0.5 * ball_dir / 180.0;
+  Eigen::Vector2d accel = polar(eff, normalize_angle(player.body + angle));
+  if (rng != nullptr && sp.noise) {
+    const double pos_rate = 0.5 + 0.5 * (1.0 - fail_prob);
+    const double speed_rate = 0.5 + 0.5 * ball.vel.norm() / (sp.ball_speed_max * sp.ball_decay);
+    const double max_rand = sp.kick_rand * sp.tackle_rand_factor * (pos_rate + speed_rate);
+    const double r = rng->uniform(0.0, max_rand);
+    accel += polar(r, rng->uniform(-180.0, 180.0));
+  }
+  return accel;
+}
+
 bool in_catch_area(const ServerParams& sp, const PlayerState& player, const BallState& ball,
                    double dir) {
   const Eigen::Vector2d rel = ball.pos - player.pos;

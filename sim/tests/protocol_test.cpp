@@ -24,6 +24,8 @@ TEST(PlayerCommands, EveryCommandRoundTrips) {
                                           MoveCmd{-10.0, 5.5},
                                           CatchCmd{-20.0},
                                           TurnNeckCmd{45.0},
+                                          TackleCmd{30.0, false},
+                                          TackleCmd{-45.0, true},
                                           SayCmd{"pass2"},
                                           DoneCmd{},
                                           ChangeViewCmd{"wide", "high"},
@@ -76,6 +78,8 @@ TEST(PlayerCommands, BadInputGivesRcssserverErrors) {
       {"(init ICP (version x))", "illegal_command_form"},
       {"(reconnect ICP 12)", "illegal_command_form"},
       {"(change_view huge)", "illegal_command_form"},
+      {"(tackle)", "illegal_command_form"},
+      {"(tackle 10 maybe)", "illegal_command_form"},
       {"(fly 10)", "unknown_command"},
   };
   for (const auto& [text, word] : cases) {

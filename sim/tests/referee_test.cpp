@@ -224,6 +224,39 @@ TEST(Referee, HalvesEndWithFirstHalfOverAndTimeOver) {
   EXPECT_EQ(f.game.outcome()->cycle, 40);
 }
 
+TEST(Tackle, HitsABallInReachAndFreezesTheTackler) {
+  // Left 9 at (0, 0) facing +x, the ball 1.5 m ahead: fail probability
+  // (1.5 / 2)^6 = 0.178, success; accel 100 * 0.027 * (1 - 0) = 2.7 forward.
+  Fixture f(scenario(1.5, 0.0, 0.0, 0.0, 0.0, 0.0));
+  f.game.submit(f.striker, TackleCmd{0.0, false});
+  f.game.step();
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 1.5 + 2.7, 1e-6);
+  EXPECT_EQ(f.game.world().player(f.striker).counts.tackle, 1);
+  EXPECT_EQ(f.game.world().player(f.striker).tackle_cycles, 9);
+  // Frozen: dashes do nothing for the rest of tackle_cycles.
+  for (int k = 0; k < 9; ++k) {
+    f.game.submit(f.striker, DashCmd{100.0, 0.0});
+    f.game.step();
+  }
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), 0.0, 1e-9);
+  EXPECT_EQ(f.game.world().player(f.striker).counts.dash, 0);
+  f.game.submit(f.striker, DashCmd{100.0, 0.0});
+  f.game.step();
+  EXPECT_EQ(f.game.world().player(f.striker).counts.dash, 1);
+}
+
+TEST(Tackle, BehindOrOutOfReachFails) {
+  Fixture f(scenario(-1.0, 0.0, 0.0, 0.0, 0.0, 0.0));  // behind: tackle_back_dist 0
+  f.game.submit(f.striker, TackleCmd{0.0, false});
+  f.game.step();
+  EXPECT_NEAR(f.game.world().ball().pos.x(), -1.0, 1e-9);
+  EXPECT_NE(f.game.world().player(f.striker).flags & kStateTackleFault, 0u);
+  Fixture g(scenario(1.9, 0.0, 0.0, 0.0, 0.0, 0.0));  // (1.9/2)^6 = 0.735: fails with noise off
+  g.game.submit(g.striker, TackleCmd{0.0, false});
+  g.game.step();
+  EXPECT_NEAR(g.game.world().ball().pos.x(), 1.9, 1e-9);
+}
+
 TEST(Say, MessagesUpToTenCharactersAreHeardAndCounted) {
   Fixture f(scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0));
   f.game.submit(f.striker, SayCmd{"pass_now"});

@@ -52,6 +52,11 @@ struct TurnNeckCmd {
   double moment = 0.0;
   bool operator==(const TurnNeckCmd&) const = default;
 };
+struct TackleCmd {
+  double power_or_angle = 0.0;  ///< v12+: the direction, degrees relative to the body
+  bool foul = false;
+  bool operator==(const TackleCmd&) const = default;
+};
 struct SayCmd {
   std::string message;
   bool operator==(const SayCmd&) const = default;
@@ -65,7 +70,7 @@ struct ChangeViewCmd {
   bool operator==(const ChangeViewCmd&) const = default;
 };
 /// A well-formed rcssserver command this server accepts without effect
-/// (attentionto, pointto, tackle, ear, synch_see, compression, clang, ...).
+/// (attentionto, pointto, ear, synch_see, compression, clang, ...).
 struct IgnoredCmd {
   std::string name;
   bool operator==(const IgnoredCmd&) const = default;
@@ -73,7 +78,7 @@ struct IgnoredCmd {
 
 using PlayerCommand =
     std::variant<InitCmd, ReconnectCmd, ByeCmd, DashCmd, TurnCmd, KickCmd, MoveCmd, CatchCmd,
-                 TurnNeckCmd, SayCmd, DoneCmd, ChangeViewCmd, IgnoredCmd>;
+                 TurnNeckCmd, TackleCmd, SayCmd, DoneCmd, ChangeViewCmd, IgnoredCmd>;
 
 // Trainer (offline coach) commands.
 struct TrainerInitCmd {

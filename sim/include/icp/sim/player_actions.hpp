@@ -36,6 +36,19 @@ double turn_angle(const ServerParams& sp, const PlayerState& player, double mome
 /// limited by the stamina capacity.
 void update_stamina(const ServerParams& sp, PlayerState& player);
 
+/// Tackle (rcssserver v12+): the probability that it fails, from the ball's
+/// position in the body frame: (x / tackle_dist)^6 + (y / tackle_width)^6
+/// (tackle_back_dist behind); >= 1 means out of reach.
+double tackle_fail_probability(const ServerParams& sp, const PlayerState& player,
+                               const BallState& ball);
+
+/// The acceleration of a successful tackle towards body + `angle`:
+/// (max_back + (max - max_back)(1 - |angle|/180)) · tackle_power_rate ·
+/// (1 - 0.5 |ball direction in the body frame| / 180), plus noise when `rng`.
+Eigen::Vector2d tackle_acceleration(const ServerParams& sp, const PlayerState& player,
+                                    const BallState& ball, double angle, double fail_prob,
+                                    Rng* rng);
+
 /// True when the ball centre is within the kickable distance of the player.
 bool is_kickable(const ServerParams& sp, const PlayerState& player, const BallState& ball);
 

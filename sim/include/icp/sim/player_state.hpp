@@ -16,10 +16,13 @@ enum PlayerFlags : unsigned {
   kStateGoalie = 0x8,
   kStateCatch = 0x10,
   kStateCatchFault = 0x20,
+  kStateTackle = 0x1000,
+  kStateTackleFault = 0x2000,
 };
 
 struct CommandCounts {
-  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0;
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0,
+      tackle = 0;
 };
 
 struct PlayerState {
@@ -41,7 +44,8 @@ struct PlayerState {
   bool body_command_done = false;  ///< one of dash/turn/kick/move/catch this cycle
   bool neck_command_done = false;
   int catch_ban = 0;
-  int goalie_moves = 0;  ///< moves since the last catch
+  int tackle_cycles = 0;  ///< > 0: frozen after a tackle, no body command works
+  int goalie_moves = 0;   ///< moves since the last catch
   bool high_quality = true;
   int view_width = 1;  ///< 0 narrow, 1 normal, 2 wide
 

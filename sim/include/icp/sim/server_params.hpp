@@ -63,6 +63,17 @@ struct ServerParams {
   double effort_min = 0.6;
   double effort_max = 1.0;
 
+  // tackle
+  double tackle_dist = 2.0;       ///< reach in front of the body
+  double tackle_back_dist = 0.0;  ///< reach behind
+  double tackle_width = 1.25;
+  double tackle_exponent = 6.0;
+  int tackle_cycles = 10;  ///< the tackler cannot act for this long
+  double tackle_power_rate = 0.027;
+  double max_tackle_power = 100.0;
+  double max_back_tackle_power = 0.0;
+  double tackle_rand_factor = 2.0;
+
   // goalie
   double catchable_area_l = 1.2;
   double catchable_area_w = 1.0;
