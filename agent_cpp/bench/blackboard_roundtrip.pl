@@ -72,11 +72,13 @@ write_report(N, stats(Md, P99, Mean, Max), CxxFile) :-
     current_prolog_flag(version_data, swi(Ma, Mi, Pa, _)),
     format(atom(V), "~w.~w.~w", [Ma, Mi, Pa]),
     cpu_count(Cpus),
+    load_average(Load),
     setup_call_cleanup(
         open(Out, write, S),
         ( format(S, "# Blackboard round trip~n~n", []),
-          format(S, "Measured ~w on this machine (~w CPUs, SWI-Prolog ~w), ~D round trips each after a warm-up.~n",
-                 [Date, Cpus, V, N]),
+          format(S, "Measured ~w on this machine (~w CPUs, load average ~w, SWI-Prolog ~w),~n",
+                 [Date, Cpus, Load, V]),
+          format(S, "~D round trips each after a warm-up.~n", [N]),
           format(S, "A round trip is: send a command, the C++ body (`icp_bb_echo`) takes it from the~n", []),
           format(S, "command queue and answers with an event, receive that event. Both sides block on~n", []),
           format(S, "futexes in shared memory (no spinning). Wall-clock times; other jobs shared the~n", []),
@@ -95,6 +97,10 @@ write_report(N, stats(Md, P99, Mean, Max), CxxFile) :-
     format("written ~w~n", [Out]).
 
 cpu_count(N) :- catch(( current_prolog_flag(cpu_count, N) ), _, N = '?').
+
+load_average(L) :-
+    catch(( read_file_to_string('/proc/loadavg', S, []),
+            split_string(S, " ", "", [L|_]) ), _, L = "?").
 
 cxx_row(_, none) :- !.
 cxx_row(S, File) :-
