@@ -104,7 +104,9 @@ test(body_lost_fails_running_actions) :-
     assertion(Es == [failed(holding(me), body_lost), lost(body_died)]),
     env_execute(H, dash(me, 10), R),
     assertion(R == failed(body_lost)),
-    env_close(H).
+    env_close(H),
+    atom_concat('/dev/shm', Name, File),   % a killed body leaves its segment
+    (   exists_file(File) -> delete_file(File) ; true ).
 
 :- end_tests(blackboard_env).
 
