@@ -287,7 +287,7 @@ padd([], B, B) :- !.
 padd(A, [], A) :- !.
 padd([A|As], [B|Bs], [C|Cs]) :- C is A + B, padd(As, Bs, Cs).
 psub(A, B, C) :- pscale(B, -1, NB), padd(A, NB, C).
-pscale(A, K, B) :- maplist([X, Y]>>(Y is X*K), A, B).
+pscale(A, K, B) :- maplist({K}/[X, Y]>>(Y is X*K), A, B).
 pmul([], _, []) :- !.
 pmul([A|As], B, C) :-
     pscale(B, A, AB),
@@ -322,7 +322,7 @@ poly_roots(C0, Lo, Hi, Roots) :-
     length(C, N),
     Deg is N - 1,
     roots_deg(Deg, C, Lo, Hi, R0),
-    include([X]>>(X > Lo, X =< Hi), R0, R1),
+    include({Lo, Hi}/[X]>>(X > Lo, X =< Hi), R0, R1),
     sort(R1, Roots).
 
 trim(C0, C) :-
@@ -389,7 +389,7 @@ bisect(C, A, B, FA, N, X) :-
 search(info(_, _, _, true), Ctx, C, S, Now, End, T) :- !,
     numeric_search(Ctx, C, S, Now, End, T).
 search(info(Roots, Steps, Mixed, false), Ctx, C, S, Now, End, T) :-
-    maplist([R, X]>>(X is Now + R), Roots, Times),
+    maplist({Now}/[R, X]>>(X is Now + R), Roots, Times),
     segment_search(Times, Steps, Mixed, Ctx, C, S, Now, End, T).
 
 %   Walk time segment by segment: a segment ends at the next cycle boundary
@@ -400,7 +400,7 @@ segment_search(Times, Steps, Mixed, Ctx, C, S, T0, End, T) :-
     next_boundary(Steps, T0, B0),
     B is min(B0, End),
     seg_roots(Mixed, Ctx, S, T0, B, MR),
-    include([X]>>(X > T0, X =< B), Times, TS),
+    include({T0, B}/[X]>>(X > T0, X =< B), Times, TS),
     append(TS, MR, C0),
     sort(C0, Cands),
     (   first_holding(Cands, B, Ctx, C, S, T1)
