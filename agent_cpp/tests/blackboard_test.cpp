@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <string>
 
 #include "icp/agent/blackboard/body_blackboard.hpp"
@@ -148,20 +149,23 @@ TEST(BlackboardWorld, NoTornReadsUnderAWriterInAnotherProcess) {
   const auto name = unique_name("torn");
   BodyBlackboard body(name);
   ControllerBlackboard ctl(name);
-  constexpr int kWrites = 200000;
+  // The writer runs until the reader has seen enough different snapshots.
+  auto* stop = static_cast<std::atomic<int>*>(
+      mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+  new (stop) std::atomic<int>(0);
   const pid_t child = fork();
   if (child == 0) {
     // Every field of snapshot k is a function of k.
     WorldSnapshot w;
-    for (int k = 1; k <= kWrites; ++k) {
+    for (std::int64_t k = 1; stop->load() == 0; ++k) {
       w.cycle = k;
-      w.ball_x = k;
-      w.ball_vy = -k;
-      w.score_own = k;
+      w.ball_x = static_cast<double>(k);
+      w.ball_vy = -static_cast<double>(k);
+      w.score_own = static_cast<std::int32_t>(k);
       for (auto& p : w.players) {
-        p.x = k;
-        p.unum = k;
-        p.stamina = 2.0 * k;
+        p.x = static_cast<double>(k);
+        p.unum = static_cast<std::int32_t>(k);
+        p.stamina = 2.0 * static_cast<double>(k);
       }
       body.publish(w);
     }
@@ -169,25 +173,23 @@ TEST(BlackboardWorld, NoTornReadsUnderAWriterInAnotherProcess) {
   }
   std::int64_t last = 0;
   int distinct = 0;
-  long reads = 0;
   bool torn = false;
-  while (last < kWrites) {
+  for (long reads = 0; reads < 20'000'000 && distinct < 200 && !torn; ++reads) {
     const WorldSnapshot w = ctl.world();
-    ++reads;
     const auto k = w.cycle;
     if (k <= 0) continue;
     bool ok = w.ball_x == k && w.ball_vy == -k && w.score_own == k;
     for (const auto& p : w.players) ok = ok && p.x == k && p.unum == k && p.stamina == 2.0 * k;
-    if (!ok) torn = true;
+    torn = !ok;
     EXPECT_GE(k, last);
     if (k != last) ++distinct;
     last = k;
-    if (torn) break;
   }
-  EXPECT_FALSE(torn);
+  stop->store(1);
   EXPECT_EQ(WEXITSTATUS(wait_child(child)), 0);
-  EXPECT_GT(distinct, 1);
-  EXPECT_GT(reads, distinct / 2);
+  munmap(stop, sizeof(std::atomic<int>));
+  EXPECT_FALSE(torn);
+  EXPECT_GE(distinct, 200);  // reads and writes really overlapped
 }
 
 TEST(BlackboardQueues, EventsCrossProcessesInOrderNoneLost) {
