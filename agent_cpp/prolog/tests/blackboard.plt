@@ -116,7 +116,7 @@ test(timeout_returns_empty) :-
 test(overflow_reported) :-
     with_echo(flood, [], [BB, _, _]>>(
         bb_send(BB, flood, [400], _),
-        sleep(0.2),
+        overflows_reach(BB, 146, 100),
         bb_wait_event(BB, 0.5, Es),
         assertion(memberchk(overflow(events, _), Es)),
         memberchk(overflow(events, N), Es),
@@ -178,6 +178,16 @@ test(body_restarted) :-
     kill_echo(Pid2, term).
 
 :- end_tests(blackboard_liveness).
+
+%  Waits (at most Tries times 50 ms) until the body counted N overflows.
+overflows_reach(BB, N, Tries) :-
+    bb_status(BB, S),
+    (   S.event_overflows >= N
+    ->  true
+    ;   Tries > 0
+    ->  sleep(0.05), T1 is Tries - 1, overflows_reach(BB, N, T1)
+    ;   true
+    ).
 
 %  Sends in batches of 20 (the event queue holds 256) and collects the events.
 send_and_collect(_, [], []) :- !.
