@@ -337,10 +337,13 @@ error_text(_, _, "-").
 % ---------------------------------------------------------------------------
 % agreement of the agents' plans
 
-%   The plans chosen before the run ended, the same for every agent?
+%   The plans chosen before the run ended, the same for every agent? A plan
+%   made in the last two cycles, which the other agent may not have had
+%   the world to make yet, is left out.
 agreement(Traces, End, Agree, Text) :-
+    Last is End - 2,
     maplist([T, Ps]>>( plans(T, Pl),
-                       findall(K-Tm, ( member(plan(_, K, Tm, _, _, _, _), Pl), Tm < End ), Ps) ),
+                       findall(K-Tm, ( member(plan(_, K, Tm, _, _, _, _), Pl), Tm < Last ), Ps) ),
             Traces, PlanLists),
     maplist([L, Ks]>>pairs_keys(L, Ks), PlanLists, KindLists),
     (   KindLists = [K1|_], K1 \== []

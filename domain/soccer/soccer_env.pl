@@ -96,7 +96,7 @@ flush(soccer_env(Inner, IH, _, _, St)) :-
     (   Q == []
     ->  true
     ;   nb_setarg(4, St, []),
-        sleep(0.002),
+        sleep(0.005),
         reverse(Q, As),
         forall(member(A, As),
                ( Inner:env_execute(IH, A, R),
