@@ -171,7 +171,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
       const double silent = std::chrono::duration<double>(clock::now() - last_heard).count();
       if (silent > config_.server_timeout_s) {
         log_.log(Logger::kWarn, "the server was silent for {:.1f} s", silent);
-        return wm_.playmode() == "time_over" ? 0 : 3;
+        return time_over_ || wm_.playmode() == "time_over" ? 0 : 3;
       }
       continue;
     }
@@ -199,9 +199,11 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
     } else if (const auto* err = std::get_if<msg::Error>(&*m)) {
       log_.log(Logger::kWarn, "server error: {}", err->what);
     } else if (const auto* hear = std::get_if<msg::HearReferee>(&*m)) {
-      if (hear->message == "time_over") {
+      // The body stays (its controller may still be finishing) until the
+      // server falls silent or it is stopped.
+      if (hear->message == "time_over" && !time_over_) {
         log_.log(Logger::kInfo, "cycle {}: time over", hear->time);
-        break;
+        time_over_ = true;
       }
     }
   }

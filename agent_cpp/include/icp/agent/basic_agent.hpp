@@ -45,8 +45,8 @@ class BasicAgent {
 
   /// Sends init and waits for the server's answer; throws std::runtime_error.
   void connect();
-  /// Runs until `stop` is set, the referee calls time_over or the server
-  /// falls silent; returns an exit code (0, or 3 when the server went silent first).
+  /// Runs until `stop` is set or the server falls silent; returns an exit
+  /// code (0, or 3 when the server went silent before the referee's time_over).
   int run(const std::atomic<bool>& stop);
 
   const WorldModel& world() const { return wm_; }
@@ -74,6 +74,7 @@ class BasicAgent {
   bb::PeerState controller_state_ = bb::PeerState::kAbsent;
   bool sync_ = false;
   bool acted_ = true;
+  bool time_over_ = false;  ///< the referee called time_over
   std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)  ///< acted on the latest full state (the server's clock may stand still)
   std::function<void(const WorldModel&)> hook_;
 };
