@@ -9,8 +9,13 @@ a="$dir"
 run_case reproducible_b --scenario double_pass
 b="$dir"
 cmp "$a/run.rcg" "$b/run.rcg" || fail "the two game logs differ"
+end=$(sed -E 's/.* cycles=([0-9]+) .*/\1/' <<<"$result")
+end=$((end - 2))   # the last cycles are cut off by the end of the run
+# the traces up to the outcome (after it, the agents run on until stopped)
+upto() { awk -v end="$end" 'match($0, /"time":[0-9.]+/) { t = substr($0, RSTART+7, RLENGTH-7) + 0; if (t < end) print }' "$1"; }
 for p in 2 3; do
-  diff <(cut -c1-400 "$a/trace$p.jsonl") <(cut -c1-400 "$b/trace$p.jsonl") >/dev/null \
-    || fail "player $p's traces differ"
+  [ "$(upto "$a/trace$p.jsonl" | wc -l)" -gt 10 ] || fail "player $p's trace is too short"
+  diff <(upto "$a/trace$p.jsonl") <(upto "$b/trace$p.jsonl") >/dev/null \
+    || fail "player $p's traces differ before cycle $end"
 done
 echo "PASS: identical game logs and traces ($(wc -l <"$a/run.rcg") log lines)"
