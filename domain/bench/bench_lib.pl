@@ -11,9 +11,6 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 
-%   The interpreter is loaded before library(yall): icp_wait's pscale/3
-%   lambda shares a variable without declaring it, which is only right
-%   when yall's compile-time expansion is not active yet.
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/../../interpreter/prolog/icpgolog'], Icp),
    use_module(Icp),

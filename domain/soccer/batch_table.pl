@@ -111,7 +111,7 @@ first_agent_arrivals(S, As) :-
     findall(Ag, ( member(A, S.arrivals), Ag = A.agent ), Ags),
     (   Ags = [] -> As = []
     ;   min_list(Ags, First),
-        include([A]>>(get_dict(agent, A, First)), S.arrivals, As)
+        include({First}/[A]>>(get_dict(agent, A, First)), S.arrivals, As)
     ).
 
 arrival_row(Noise, Leg, Vs) :-

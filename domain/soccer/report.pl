@@ -342,7 +342,7 @@ error_text(_, _, "-").
 %   the world to make yet, is left out.
 agreement(Traces, End, Agree, Text) :-
     Last is End - 2,
-    maplist([T, Ps]>>( plans(T, Pl),
+    maplist({Last}/[T, Ps]>>( plans(T, Pl),
                        findall(K-Tm, ( member(plan(_, K, Tm, _, _, _, _), Pl), Tm < Last ), Ps) ),
             Traces, PlanLists),
     maplist([L, Ks]>>pairs_keys(L, Ks), PlanLists, KindLists),
