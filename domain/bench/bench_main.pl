@@ -28,7 +28,9 @@
    atomic_list_concat([Dir, '/../../interpreter/prolog/icpgolog'], Icp),
    use_module(Icp),
    atomic_list_concat([Dir, '/../../interpreter/prolog/icp_state'], St),
-   use_module(St, [state_set/5]).
+   use_module(St, [state_set/5]),
+   atomic_list_concat([Dir, '/../../interpreter/bench/test_timing'], Tm),
+   use_module(Tm).
 :- use_module(library(yall)).
 
 :- initialization(main, main).
@@ -246,12 +248,12 @@ history_row(Dom, P, R, NN, N, I-Prev, I1-Cur) :-
     progress("[~d/~d] progression vs regression after ~D actions", [I, NN, N]),
     hist_test(C),
     hist_state(Dom, P, N, SP),
-    per_test(P, C, SP, TP, VP),
+    time_per_test(P, C, SP, TP, VP),
     hist_budget(B),
     (   Prev = prev(N0, TR0), number(TR0), Est is TR0 * N / N0, Est > B
     ->  TR = capped(Est), Agree = na
     ;   hist_state(Dom, R, N, SR),
-        per_test(R, C, SR, TR, VR),
+        time_per_test(R, C, SR, TR, VR),
         ( VP == VR -> Agree = yes ; Agree = no )
     ),
     ( TR = capped(_) -> Cur = prev(N, none) ; Cur = prev(N, TR) ),
@@ -289,20 +291,6 @@ hist_actions(I, N, Ctx, S0, S) :-
     I1 is I + 1,
     hist_actions(I1, N, Ctx, S2, S).
 
-%   CPU seconds of one test, repeated for at least 0.2 s.
-per_test(Ctx, C, S, T, V) :-
-    ( icp_holds(Ctx, C, S) -> V = true ; V = false ),
-    statistics(cputime, T0),
-    reps(Ctx, C, S, T0, 0, K, T1),
-    T is (T1 - T0) / K.
-
-reps(Ctx, C, S, T0, K0, K, T) :-
-    ignore(icp_holds(Ctx, C, S)),
-    K1 is K0 + 1,
-    statistics(cputime, T1),
-    (   ( T1 - T0 >= 0.2 ; K1 >= 100000 ) -> K = K1, T = T1
-    ;   reps(Ctx, C, S, T0, K1, K, T)
-    ).
 
 % ---------------------------------------------------------------------------
 % output

@@ -21,6 +21,7 @@
    asserta(user:file_search_path(icp, Lib)).
 :- use_module(icp(icpgolog)).
 :- use_module(icp(icp_state)).
+:- use_module(test_timing).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(time)).
@@ -95,20 +96,6 @@ measure(P, R, SP, SR, N, Name-C, Rows0-Capped0, [row(Name, N, TP, TR, Note)|Rows
         )
     ).
 
-%   average CPU time of one test, repeated for at least 0.2 s
-time_per_test(Ctx, C, S, T, V) :-
-    ( icp_holds(Ctx, C, S) -> V = true ; V = false ),
-    statistics(cputime, T0),
-    reps(Ctx, C, S, T0, 0, K, T1),
-    T is (T1 - T0) / K.
-
-reps(Ctx, C, S, T0, K0, K, T) :-
-    ignore(icp_holds(Ctx, C, S)),
-    K1 is K0 + 1,
-    statistics(cputime, T1),
-    (   ( T1 - T0 >= 0.2 ; K1 >= 20000 ) -> K = K1, T = T1
-    ;   reps(Ctx, C, S, T0, K1, K, T)
-    ).
 
 table(Rows, ["| test | N actions | progression (µs/test) | regression (µs/test) | note |",
              "|---|---:|---:|---:|---|" | Ls]) :-
