@@ -7,7 +7,7 @@ packages=(
   libbox2d-dev libeigen3-dev libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   clang libclang-rt-14-dev
-  chromium gnuplot-nox
+  chromium fonts-dejavu-core gnuplot-nox
 )
 
 missing=()
