@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  swi-prolog-nox g++ cmake make pkg-config
+  swi-prolog-nox g++ cmake make pkg-config procps
   libbox2d-dev libeigen3-dev libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   clang libclang-rt-14-dev
