@@ -13,9 +13,12 @@ for p in 2 3; do
   has_line "$dir/trace$p.txt" "send(nextSkill(3), receivePass)"
   has_line "$dir/trace$p.txt" "send(setTrySucceeded(true))"
 done
-# the same plan, step by step: the skills both agents attribute to each player
-diff <(grep -F 'nextSkill' "$dir/trace2.txt" | head -8) <(grep -F 'nextSkill' "$dir/trace3.txt" | head -8) \
-  || fail "the agents' plans differ"
+# the same plan, step by step: the six skills of the double pass both agents
+# attribute to each player (what they decide after the outcome, while the
+# run is being stopped, depends on when each one is stopped)
+plan() { grep -F 'nextSkill' "$1" | head -6; }
+[ "$(plan "$dir/trace2.txt" | wc -l)" -eq 6 ] || fail "player 2's plan has fewer than six skills"
+diff <(plan "$dir/trace2.txt") <(plan "$dir/trace3.txt") || fail "the agents' plans differ"
 # each agent executed only its own part
 grep -q '"action":"kickTo(3' "$dir/trace3.jsonl" || fail "player 3 did not play the ball back"
 grep '"kind":"send"' "$dir/trace2.jsonl" | grep -q '"action":"kickTo(3.*"own":true' && fail "player 2 sent player 3's kick"

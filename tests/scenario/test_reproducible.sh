@@ -11,8 +11,10 @@ b="$dir"
 cmp "$a/run.rcg" "$b/run.rcg" || fail "the two game logs differ"
 end=$(sed -E 's/.* cycles=([0-9]+) .*/\1/' <<<"$result")
 end=$((end - 2))   # the last cycles are cut off by the end of the run
-# the traces up to the outcome (after it, the agents run on until stopped)
-upto() { awk -v end="$end" 'match($0, /"time":[0-9.]+/) { t = substr($0, RSTART+7, RLENGTH-7) + 0; if (t < end) print }' "$1"; }
+# the traces up to the outcome (after it, the agents run on until stopped),
+# without the waits: whether an agent blocks once more before a world update
+# arrives depends on process scheduling, what it decides and sends does not
+upto() { awk -v end="$end" '/"kind":"wait"/ { next } match($0, /"time":[0-9.]+/) { t = substr($0, RSTART+7, RLENGTH-7) + 0; if (t < end) print }' "$1"; }
 for p in 2 3; do
   [ "$(upto "$a/trace$p.jsonl" | wc -l)" -gt 10 ] || fail "player $p's trace is too short"
   diff <(upto "$a/trace$p.jsonl") <(upto "$b/trace$p.jsonl") >/dev/null \
