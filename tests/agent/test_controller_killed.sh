@@ -3,30 +3,9 @@
 # icp_agent is killed with SIGKILL while moveToPos runs; the agent notices
 # it at its next cycle and stops the ability.
 #   tests/agent/test_controller_killed.sh BUILD_DIR
-set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-build}" && pwd)
-work=$(mktemp -d)
-bb="/icp_bb_kill_$$"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-  rm -f "/dev/shm$bb"
-}
-trap cleanup EXIT
-
-"$build/sim/icp_server" --port 0 --trainer-port 0 --sync --noise off --seed 1 --quiet \
-  --scenario "$root/agent_cpp/tests/scenarios/move_to_pos.json" >"$work/server.out" 2>"$work/server.err" &
-pids+=($!)
-port=""
-for _ in $(seq 100); do
-  port=$(sed -n 's/^icp_server listening player=\([0-9]*\).*/\1/p' "$work/server.out")
-  [ -n "$port" ] && break
-  sleep 0.05
-done
-[ -n "$port" ] || { echo "server did not start"; exit 1; }
+kill_signal=KILL
+source "$(dirname "$0")/lib.sh" "${1:-build}" kill
+start_server "$root/agent_cpp/tests/scenarios/move_to_pos.json"
 
 "$build/agent_cpp/icp_agent" --team kill --unum 7 --port "$port" --sync --blackboard "$bb" \
   --await-controller 10 --wait-controller-ms 300 --log-level debug 2>"$work/agent.log" &

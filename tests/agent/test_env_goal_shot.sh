@@ -4,30 +4,8 @@
 # back as exog(changePlaymode(goal_own)) and set(score, [1, 0]); stopping the
 # agent with SIGTERM removes its segment and the controller reports lost(body_exited).
 #   tests/agent/test_env_goal_shot.sh BUILD_DIR
-set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-build}" && pwd)
-work=$(mktemp -d)
-bb="/icp_bb_e2e_$$"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-  rm -f "/dev/shm$bb"
-}
-trap cleanup EXIT
-
-"$build/sim/icp_server" --port 0 --trainer-port 0 --sync --noise off --seed 1 --quiet \
-  --scenario "$root/agent_cpp/tests/scenarios/goal_shot.json" >"$work/server.out" 2>"$work/server.err" &
-pids+=($!)
-port=""
-for _ in $(seq 100); do
-  port=$(sed -n 's/^icp_server listening player=\([0-9]*\).*/\1/p' "$work/server.out")
-  [ -n "$port" ] && break
-  sleep 0.05
-done
-[ -n "$port" ] || { echo "server did not start"; cat "$work/server.err"; exit 1; }
+source "$(dirname "$0")/lib.sh" "${1:-build}" e2e
+start_server "$root/agent_cpp/tests/scenarios/goal_shot.json"
 
 "$build/agent_cpp/icp_agent" --team e2e --unum 9 --port "$port" --sync --blackboard "$bb" \
   --await-controller 10 --wait-controller-ms 2000 --log-level info 2>"$work/agent.log" &
