@@ -19,6 +19,18 @@ b2Vec2 to_b2(const Eigen::Vector2d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
 }
 
+/// A frictionless disc of the given radius (m) and mass (kg) on `body`.
+void add_disc(b2Body* body, double radius, double mass, float restitution) {
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(radius);
+  b2FixtureDef fix;
+  fix.shape = &shape;
+  fix.density = static_cast<float>(mass / (kPi * radius * radius));
+  fix.restitution = restitution;
+  fix.friction = 0.0f;
+  body->CreateFixture(&fix);
+}
+
 }  // namespace
 
 /// Records which player last touched the ball.
@@ -100,15 +112,7 @@ World::World(const ServerParams& params, std::uint64_t seed)
   ball_def.linearDamping = 0.0f;
   ball_def.userData.pointer = kBallTag;
   ball_body_ = world_->CreateBody(&ball_def);
-  b2CircleShape ball_shape;
-  ball_shape.m_radius = static_cast<float>(params_.ball_size);
-  b2FixtureDef ball_fix;
-  ball_fix.shape = &ball_shape;
-  ball_fix.density =
-      static_cast<float>(params_.ball_weight / (kPi * params_.ball_size * params_.ball_size));
-  ball_fix.restitution = 0.1f;
-  ball_fix.friction = 0.0f;
-  ball_body_->CreateFixture(&ball_fix);
+  add_disc(ball_body_, params_.ball_size, params_.ball_weight, 0.1f);
 }
 
 World::~World() = default;
@@ -124,15 +128,7 @@ std::size_t World::add_player(const PlayerState& init) {
   def.userData.pointer = kPlayerTagBase + index;
   def.enabled = init.enabled;
   b2Body* body = world_->CreateBody(&def);
-  b2CircleShape shape;
-  shape.m_radius = static_cast<float>(params_.player_size);
-  b2FixtureDef fix;
-  fix.shape = &shape;
-  fix.density =
-      static_cast<float>(params_.player_weight / (kPi * params_.player_size * params_.player_size));
-  fix.restitution = 0.0f;
-  fix.friction = 0.0f;
-  body->CreateFixture(&fix);
+  add_disc(body, params_.player_size, params_.player_weight, 0.0f);
   player_bodies_.push_back(body);
   players_.push_back(init);
   return index;
