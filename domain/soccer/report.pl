@@ -88,7 +88,10 @@ report(Dir, Opts, Code) :-
     format("~nGame log: ~w~n", [Log]),
     (   Replay == none -> true ; format("Replay:   ~w~n", [Replay]) ),
     format("Traces:   ~w/trace<N>.txt, ~w/trace<N>.jsonl~n", [Dir, Dir]),
-    write_summary(Dir, Name, Cycle, Success, Agree, PlanText, Arrivals),
+    decisions(Traces, Frames, Cycle, Decisions),
+    (   stale_end(Name, Cycle, Decisions) -> Stale = 1 ; Stale = 0 ),
+    print_decisions(Decisions),
+    write_summary(Dir, Name, Cycle, Success, Agree, PlanText, Arrivals, Decisions, Stale),
     format("RESULT outcome=~w success=~w cycles=~w agree=~w plans=~w dir=~w~n",
            [Name, Success, Cycle, Agree, PlanText, Dir]),
     (   Status =:= 0, Name \== none -> Code = 0 ; Code = 1 ).
@@ -194,6 +197,8 @@ plans_([E|Es], P, Proj, Paths, Plans) :-
     Kind = E.get(kind),
     (   Kind == "project", E.get(cached) == false
     ->  plans_(Es, P, proj(E.time, E.prob), [], Plans)
+    ;   Kind == "send", chosen_prob(E.action, Pr)
+    ->  plans_(Es, P, proj(E.time, Pr), Paths, Plans)
     ;   Kind == "path"
     ->  plans_(Es, P, Proj, [E.object-E.points|Paths], Plans)
     ;   Kind == "print", plan_kind(E.text, PK)
@@ -207,13 +212,24 @@ plans_([E|Es], P, Proj, Paths, Plans) :-
 plan_kind("PLANNED DOUBLE PASS.", double_pass).
 plan_kind("PLANNED DIRECT PASS.", direct_pass).
 plan_kind("PLANNED GOAL SHOT.", goal_shot).
+plan_kind("PLANNED HOLD.", hold).
+
+%   The domain's choosePlan(Plan, Prob) names the projected probability of
+%   the plan it chose (ranked choice); older traces have only pproj events.
+chosen_prob(Action, Prob) :-
+    sub_string(Action, 0, _, _, "choosePlan("),
+    catch(term_string(choosePlan(_, Prob0), Action), _, fail),
+    number(Prob0),
+    Prob = Prob0.
 
 %   Own and Partner from the first pass or shot sent after the plan.
 plan_actors(Es, Kind, Own, Partner) :-
     member(E, Es), E.get(kind) == "send",
     term_string(A, E.action),
-    (   A = directPass(Own, Partner, _), Kind \== goal_shot
+    (   A = directPass(Own, Partner, _), memberchk(Kind, [double_pass, direct_pass])
     ;   A = goalShot(Own), Kind == goal_shot, Partner = none
+    ;   A = holdBall(Own, _), Kind == hold, Partner = none
+    ;   A = holdBall(Own), Kind == hold, Partner = none
     ),
     !.
 plan_actors(_, _, none, none).
@@ -335,6 +351,76 @@ error_text(at(T1, X1, Y1), at(T2, X2, Y2), S) :- !,
 error_text(_, _, "-").
 
 % ---------------------------------------------------------------------------
+% decisions and what became of them
+
+%!  decisions(+Traces, +Frames, +End, -Decisions) is det.
+%
+%   The plans of the first agent that made any (both agents decide from
+%   the ball holder's view, so one agent's plans are the team's), each as
+%   decision(Kind, Time, Prob, Success): Success 1 when the game log shows
+%   the plan's goal reached before an opponent had the ball and before the
+%   next decision: the partner, then the ball holder, controls the ball
+%   (double pass); the partner controls it (direct pass); the ball crosses
+%   the goal line between the posts (shot); the ball holder still has it at
+%   the next decision or at the end (hold).
+decisions(Traces, Frames, End, Ds) :-
+    (   member(T, Traces), plans(T, Ps0), Ps0 \== []
+    ->  include([P]>>(arg(3, P, T0), T0 < End), Ps0, Ps)
+    ;   Ps = []
+    ),
+    decisions_(Ps, Frames, End, Ds).
+
+decisions_([], _, _, []).
+decisions_([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
+    (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
+    window(Frames, T0, Until, W),
+    (   plan_reached(K, Own, Partner, W) -> S = 1 ; S = 0 ),
+    decisions_(Ps, Frames, End, Ds).
+
+window(Frames, T0, Until, W) :-
+    include([F]>>(get_dict(t, F, T), T > T0 + 1, T =< Until), Frames, W).
+
+plan_reached(double_pass, Own, Partner, W) :-
+    first_control(W, [Partner], Rest), Rest = [_|_],
+    first_control(Rest, [Own], _).
+plan_reached(direct_pass, _, Partner, W) :-
+    first_control(W, [Partner], _).
+plan_reached(goal_shot, _, _, W) :-
+    member(F, W),
+    (   opp_controls(F) -> !, fail
+    ;   frame_ball(F, X, Y), X >= 52.5, abs(Y) =< 7.01 -> !
+    ).
+plan_reached(hold, Own, _, W) :-
+    \+ ( member(F, W), opp_controls(F) ),
+    (   last(W, F) -> controls(F, Own) ; true ).
+
+%   The frames from the first at which one of Ps controls the ball, if no
+%   opponent controlled it before.
+first_control([F|Fs], Ps, Rest) :-
+    (   opp_controls(F) -> fail
+    ;   member(P, Ps), controls(F, P) -> Rest = [F|Fs]
+    ;   first_control(Fs, Ps, Rest)
+    ).
+
+controls(F, P) :-
+    frame_ball(F, X, Y), frame_player(F, P, PX, PY),
+    sqrt((X-PX)**2 + (Y-PY)**2) =< 1.085.
+
+opp_controls(F) :-
+    frame_ball(F, X, Y),
+    member([S, _, _, _, PX, PY|_], F.players),
+    ( S == "r" ; S == r ),
+    sqrt((X-PX)**2 + (Y-PY)**2) =< 1.2, !.
+
+decision_json(decision(K, T, P, S), _{plan:K, t:T, prob:P, success:S}).
+
+%   A run that ended at the cycle limit with no decision in its last 20
+%   cycles: the agents were stuck.
+stale_end("cycle_limit", End, Ds) :- !,
+    \+ ( member(decision(_, T, _, _), Ds), T >= End - 20 ).
+stale_end(cycle_limit, End, Ds) :- !, stale_end("cycle_limit", End, Ds).
+
+% ---------------------------------------------------------------------------
 % agreement of the agents' plans
 
 %   The plans chosen before the run ended, the same for every agent? A plan
@@ -378,12 +464,20 @@ replay(Dir, Out) :-
     ;   Out = none
     ).
 
-write_summary(Dir, Name, Cycle, Success, Agree, Plans, Arrivals) :-
+print_decisions([]) :- !.
+print_decisions(Ds) :-
+    format("~nDECISIONS (projected probability of the chosen plan, reached?):~n", []),
+    forall(member(decision(K, T, P, S), Ds),
+           ( ( S =:= 1 -> R = yes ; R = no ),
+             format("  cycle ~w~t~12|~w~t~26|~3f  ~w~n", [T, K, P, R]) )).
+
+write_summary(Dir, Name, Cycle, Success, Agree, Plans, Arrivals, Decisions, Stale) :-
     maplist(arrival_json, Arrivals, AJ),
+    maplist(decision_json, Decisions, DJ),
     format(atom(F), '~w/summary.json', [Dir]),
     (   Agree == '-' -> AgreeJ = null ; AgreeJ = Agree ),
     D = _{outcome:Name, cycle:Cycle, success:Success, agree:AgreeJ,
-          plans:Plans, arrivals:AJ},
+          plans:Plans, arrivals:AJ, decisions:DJ, stale_end:Stale},
     setup_call_cleanup(open(F, write, Out),
                        json_write_dict(Out, D, [width(0)]),
                        close(Out)).
