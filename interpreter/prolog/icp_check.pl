@@ -48,6 +48,7 @@ construct(pi, 3).
 construct(star, 1).
 construct(waitFor, 1).
 construct(withCtrl, 2).
+construct(abortIf, 2).
 construct(pconc, 1).
 construct(pconc, 2).
 construct(conc, 2).
@@ -287,6 +288,7 @@ check_construct(pi(V, D, P), Ctx, E) :-
 check_construct(star(P), Ctx, E) :- check_program(P, Ctx, E).
 check_construct(waitFor(C), Ctx, E) :- check_cond(C, Ctx, E).
 check_construct(withCtrl(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(abortIf(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
 check_construct(pconc(L), Ctx, E) :- check_program_list(pconc, L, Ctx, E).
 check_construct(conc(L), Ctx, E) :- check_program_list(conc, L, Ctx, E).
 check_construct(pconc(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).

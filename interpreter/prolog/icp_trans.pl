@@ -82,6 +82,9 @@ trans(Ctx, star(P), S, P1, S1, St) :- !,
 trans(Ctx, withCtrl(C, P), S, withCtrl(C, P1), S1, St) :- !,
     once(holds(Ctx, C, S)),
     trans(Ctx, P, S, P1, S1, St).
+trans(Ctx, abortIf(C, P), S, abortIf(C, P1), S1, St) :- !,
+    \+ holds(Ctx, C, S),
+    trans(Ctx, P, S, P1, S1, St).
 trans(Ctx, pconc(L), S, P1, S1, St) :- !,
     nest(pconc, L, P), trans(Ctx, P, S, P1, S1, St).
 trans(Ctx, conc(L), S, P1, S1, St) :- !,
@@ -249,6 +252,7 @@ final(Ctx, pi(V, D, P), S) :- !,
     member(X, Vs), icp_subst(V, X, P, P0), final(Ctx, P0, S), !.
 final(_, star(_), _) :- !.
 final(Ctx, withCtrl(_, P), S) :- !, final(Ctx, P, S).
+final(Ctx, abortIf(C, P), S) :- !, ( once(holds(Ctx, C, S)) -> true ; final(Ctx, P, S) ).
 final(Ctx, pconc(L), S) :- !, nest(pconc, L, P), final(Ctx, P, S).
 final(Ctx, conc(L), S) :- !, nest(conc, L, P), final(Ctx, P, S).
 final(Ctx, pconc(A, B), S) :- !, final(Ctx, A, S), final(Ctx, B, S).
@@ -317,6 +321,9 @@ wait_cond(withCtrl(C, P), Ctx, S, D, W) :- !,
     ->  wait_cond(P, Ctx, S, D, W0), W = and(C, W0)
     ;   W = C
     ).
+wait_cond(abortIf(C, P), Ctx, S, D, W) :- !,
+    \+ holds(Ctx, C, S),
+    ( wait_cond(P, Ctx, S, D, W) ; W = C ).
 wait_cond(ndet(A, B), Ctx, S, D, W) :- !,
     ( wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
 wait_cond(conc(A, B), Ctx, S, D, W) :- !,

@@ -62,11 +62,25 @@ earliest(Ctx, C, S, T) :-
 %
 %   The earliest time any of Conds holds, and the first condition
 %   (in list order) that holds then.
+%   The disjunction is searched first: it stops at the first time any of
+%   them holds, which bounds the exact search of each one (a condition that
+%   never holds would otherwise be searched to the horizon).
 earliest_any(Ctx, Conds, S, T, C) :-
-    findall(T0-I, ( nth1(I, Conds, C0), earliest(Ctx, C0, S, T0) ), Ts),
+    (   Conds = [_, _|_], earliest(Ctx, or(Conds), S, TOr)
+    ->  ctx_deadline(Ctx, DL0),
+        (   DL0 == none -> DL = TOr ; DL is min(DL0, TOr) ),
+        ctx_with_deadline(Ctx, DL, Ctx1),
+        findall(T0-I, ( nth1(I, Conds, C0), earliest(Ctx1, C0, S, T0) ), Ts0),
+        (   Ts0 == [] -> Ts = [TOr-0] ; Ts = Ts0 )
+    ;   findall(T0-I, ( nth1(I, Conds, C0), earliest(Ctx, C0, S, T0) ), Ts)
+    ),
     Ts \== [],
-    keysort(Ts, [T-I|_]),
-    nth1(I, Conds, C).
+    keysort(Ts, [T-I0|_]),
+    (   I0 =:= 0
+    ->  state_set_now(S, T, ST),
+        once(( nth1(_, Conds, C), once(holds(Ctx, C, ST)) ))
+    ;   nth1(I0, Conds, C)
+    ).
 
 % ---------------------------------------------------------------------------
 % analysis: info(PolyEvents, StepModels, Numeric)
