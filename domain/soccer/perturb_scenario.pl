@@ -20,7 +20,10 @@
         it started (a double pass, outcome `controlled`), end the run well;
         an opponent with the ball, the ball out of play, or the cycle limit
         (150) end it otherwise. What else a run achieved (a completed direct
-        pass, the ball kept) report.pl reads from the game log.
+        pass, the ball kept) report.pl reads from the game log;
+      - the synchronous server waits up to 4 s a cycle for the agents
+        (run_scenario's cycle gate, 3 s): a run does not depend on how fast
+        the machine deliberates (decision latency is a benchmark).
 
     The description field says what was drawn.
 */
@@ -92,7 +95,9 @@ variant(S0, Seed, M, S) :-
            "Variant ~w of ~w (players moved by at most ~w m): opponent 5 ~w; extra opponents: ~w.",
            [Seed, S0.name, M, OName, EN]),
     format(string(Name), "~w_p~w", [S0.name, Seed]),
+    Params0 = S0.get(params, _{}),
     S = S0.put(_{name:Name, description:Desc, cycle_limit:150,
+                 params:Params0.put(synch_timeout_ms, 4000),
                  ball:_{pos:[BX, BY], vel:[0.0, 0.0]}, end:End})
           .put(teams/left/players, [H, P])
           .put(teams/right/players, Right).

@@ -189,25 +189,38 @@ clip(S, W, C) :-
 % plans and their arrivals
 
 %   plan(Agent, Kind, Time, Prob, Own, Partner, Paths)
+%   The projection of a plan is the last one before its PLANNED line or,
+%   where the domain ranks its candidates (notePlan(Kind, Partner, Prob)
+%   after each projection), the one noted for the chosen kind.
 plans(trace(P, _, Events), Plans) :-
-    plans_(Events, P, none, [], Plans).
+    plans_(Events, P, none, [], [], Plans).
 
-plans_([], _, _, _, []).
-plans_([E|Es], P, Proj, Paths, Plans) :-
+plans_([], _, _, _, _, []).
+plans_([E|Es], P, Proj, Paths, Noted, Plans) :-
     Kind = E.get(kind),
     (   Kind == "project", E.get(cached) == false
-    ->  plans_(Es, P, proj(E.time, E.prob), [], Plans)
+    ->  plans_(Es, P, proj(E.time, E.prob), [], Noted, Plans)
+    ;   Kind == "send", noted_kind(E.action, NK)
+    ->  plans_(Es, P, Proj, Paths, [NK-Paths|Noted], Plans)
+    ;   Kind == "send", sub_string(E.action, 0, _, _, "resetRanking")
+    ->  plans_(Es, P, Proj, Paths, [], Plans)
     ;   Kind == "send", chosen_prob(E.action, Pr)
-    ->  plans_(Es, P, proj(E.time, Pr), Paths, Plans)
+    ->  plans_(Es, P, proj(E.time, Pr), Paths, Noted, Plans)
     ;   Kind == "path"
-    ->  plans_(Es, P, Proj, [E.object-E.points|Paths], Plans)
+    ->  plans_(Es, P, Proj, [E.object-E.points|Paths], Noted, Plans)
     ;   Kind == "print", plan_kind(E.text, PK)
     ->  plan_actors(Es, PK, Own, Partner),
         (   Proj = proj(_, Prob) -> true ; Prob = 0 ),
-        Plans = [plan(P, PK, E.time, Prob, Own, Partner, Paths)|More],
-        plans_(Es, P, Proj, Paths, More)
-    ;   plans_(Es, P, Proj, Paths, Plans)
+        (   memberchk(PK-NP, Noted) -> PlanPaths = NP ; PlanPaths = Paths ),
+        Plans = [plan(P, PK, E.time, Prob, Own, Partner, PlanPaths)|More],
+        plans_(Es, P, Proj, Paths, Noted, More)
+    ;   plans_(Es, P, Proj, Paths, Noted, Plans)
     ).
+
+noted_kind(Action, K) :-
+    sub_string(Action, 0, _, _, "notePlan("),
+    catch(term_string(notePlan(K, _, _), Action), _, fail),
+    atom(K).
 
 plan_kind("PLANNED DOUBLE PASS.", double_pass).
 plan_kind("PLANNED DIRECT PASS.", direct_pass).

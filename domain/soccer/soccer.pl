@@ -25,6 +25,7 @@
 */
 
 :- use_module(soccer_models).
+:- use_module(opponent_belief).
 
 % ===========================================================================
 % Who plays
@@ -322,7 +323,11 @@ proc(wait(N), [startTimer, waitFor(now >= timer + N)]).
 %  Figure 3: selecting a behaviour. The first try that succeeds is
 %  executed, the later ones are skipped. Own is the ball holder: both the
 %  ball holder and its teammates run this from the ball holder's view.
-proc(play_soccer,
+%  The paper's selection, kept for comparison (run_scenario --proc
+%  soccer_agent_figure3): a geometric gate decides whether double passes
+%  are projected at all, and a fixed threshold decides each plan.
+%  play_soccer (below) ranks every candidate by its projected success.
+proc(play_soccer_figure3,
      pi(Own, [ ?(ball_holder(Own)),
                if(neg(has_ball(Own)), intercept(Own)),
                setTrySucceeded(false),
@@ -331,6 +336,11 @@ proc(play_soccer,
                   try_double_passes(Own)),
                if(trySucceeded = false, try_direct_passes(Own)),
                if(trySucceeded = false, keep_ball(Own)) ])).
+
+proc(soccer_agent_figure3,
+     pconc([ withCtrl(playmode = before_kick_off, while(true, place_on_field)),
+             withCtrl(playmode = play_on, while(true, play_soccer_figure3)),
+             withCtrl(play_stopped, while(true, play_interrupted)) ])).
 
 proc(keep_ball(Own), [ if(has_ball(Own), holdBall(Own)), wait(1) ]).
 
@@ -657,3 +667,571 @@ proc(force_double_pass,
                   print('FORCED DOUBLE PASS.'),
                   execute_double_pass(Own, passPartner),
                   while(true, wait(1)) ]))).
+
+% ===========================================================================
+% A projection that predicts
+%
+% The plans of Figures 4-7 project one deterministic opponent: the one
+% closest to each pass, as the shipped pressing bot. Below, every opponent
+% that can reach the ball's ways is projected with the behaviours it may
+% show (opponent_belief.pl), weighted by what the world has shown of it so
+% far; the race for a rolling ball forks when it is close, with the
+% probability that the server's noise turns it; play_soccer ranks every
+% candidate plan by its projected success, and a running plan is
+% re-projected every few cycles and abandoned when it no longer works.
+% docs/DOMAIN.md, "Projection that predicts", gives the models and the
+% numbers.
+
+data_functor(mark/1).
+
+%  The belief about each opponent's behaviour, reported by the world every
+%  cycle (soccer_env.pl); the prior where the world has reported none.
+prim_fluent(oppBelief(O)) :- opponent(O).
+
+%  In projection: the behaviour an opponent is projected with, and the
+%  phase of the play (a count of the plan's actions that change where the
+%  ball or a player goes) it last reacted to.
+prim_fluent(oppBehaviour(O)) :- opponent(O).
+prim_fluent(oppPhase(O)) :- opponent(O).
+initial_val(oppPhase(O), 0) :- opponent(O).
+prim_fluent(playPhase).
+initial_val(playPhase, 0).
+prim_fluent(planDone).
+initial_val(planDone, false).
+%  The opponents a projection plays against (nil for none), nearest first.
+prim_fluent(oppInPlay(I)) :- between(1, 3, I).
+initial_val(oppInPlay(I), nil) :- between(1, 3, I).
+%  Who the ball in flight is meant for.
+prim_fluent(passTarget).
+initial_val(passTarget, nil).
+
+causes_val(directPass(_, Y, _), passTarget, Y, true).
+causes_val(kickTo(_, Pos, _), passTarget, R, prolog(receiver_at(Pos, R))).
+causes_val(directPass(_, _, _), playPhase, playPhase + 1, true).
+causes_val(kickTo(_, _, _), playPhase, playPhase + 1, true).
+causes_val(goalShot(_), playPhase, playPhase + 1, true).
+causes_val(holdBall(_, _), playPhase, playPhase + 1, true).
+causes_val(moveToPos(_, _), playPhase, playPhase + 1, true).
+causes_val(interceptBall(_), playPhase, playPhase + 1, true).
+causes_val(receivePass(_), playPhase, playPhase + 1, true).
+
+prim_action(startProjection(_Kind, _Own, _Partner)).
+poss(startProjection(_, _, _), true).
+causes_val(startProjection(_, _, _), planDone, false, true).
+causes_val(startProjection(K, Own, Partner), oppInPlay(I), O,
+           prolog(opp_in_play(K, Own, Partner, I, O))).
+prim_action(setPlanDone).
+poss(setPlanDone, true).
+causes_val(setPlanDone, planDone, true, true).
+actor(startProjection(_, _, _), none).
+actor(setPlanDone, none).
+
+exog_action(setBehaviour(_Opp, _Behaviour)).
+poss(setBehaviour(_, _), true).
+causes_val(setBehaviour(O, B), oppBehaviour(O), B, true).
+
+%  oppMove(O, Variant): the opponent heads where its behaviour takes it in
+%  the present situation; Variant (nominal, early, late) is the side of a
+%  close race for a rolling ball it is projected on.
+exog_action(oppMove(_Opp, _Variant)).
+poss(oppMove(_, _), true).
+causes_val(oppMove(O, V), playerPos(O), M, prolog(opp_move(O, V, M))).
+causes_val(oppMove(O, _), oppPhase(O), playPhase, true).
+
+%  run_by(P0, Target, T0, TArr): from P0 at T0 to Target at TArr, in equal
+%  steps at whole cycles (the two sides of a close race).
+ll_value(run_by(P0, Target, T0, TArr), T, Pos) :-
+    run_by_at(run_by(P0, Target, T0, TArr), T, Pos).
+ll_steps(run_by(_, _, T0, _), T0, 1).
+
+def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< 1.085).
+
+%  The goals of the plans: the ball with the player that should have it,
+%  and no opponent with it.
+def(keeps_ball(P), and(has_ball(P), neg(ball_lost))).
+
+%  The opponents of a projection, each as one of its likely behaviours.
+proc(opponents_play,
+     pconc([ opponent_plays(oppInPlay(1)),
+             opponent_plays(oppInPlay(2)),
+             opponent_plays(oppInPlay(3)) ])).
+
+proc(opponent_plays(Opp),
+     pi(O, [ ?(O = Opp), if(neg(O = nil), opponent_among(O, 1)) ])).
+
+%  The I-th likeliest behaviour of O with its probability given that none
+%  of the likelier ones is O's (1 for the last one considered).
+proc(opponent_among(O, I),
+     pi(B, pi(W, pi(J, [ ?(prolog(behaviour_choice(O, I, B, W))),
+                         ?(J = I + 1),
+                         if(W >= 1.0, opponent_as(O, B),
+                            prob(W, opponent_as(O, B), opponent_among(O, J))) ])))).
+
+%  An opponent of behaviour B reacts to every new phase of the play, and
+%  takes the ball when it gets within reach of it first.
+proc(opponent_as(O, B),
+     [ setBehaviour(O, B),
+       while(and(neg(ball_lost), planDone = false),
+             [ opponent_moves(O),
+               waitFor(or([ opp_has_reach(O), ball_lost, planDone = true,
+                            playPhase > oppPhase(O) ])),
+               if(and([opp_has_reach(O), neg(ball_lost), planDone = false]),
+                  interceptBall(O)) ]) ]).
+
+%  A close race for a rolling ball forks: with probability P the server's
+%  noise lets the opponent win it (soccer_models:race_win_probability/2).
+proc(opponent_moves(O),
+     pi(P, [ ?(prolog(race_prob(O, P))),
+             if(P < 0, oppMove(O, nominal),
+                prob(P, oppMove(O, early), oppMove(O, late))) ])).
+
+%  The candidate plans, projected against the opponents in play.
+proc(project_double_pass(Own, Partner),
+     [ look_for_free_space(Own, Partner),
+       startProjection(double_pass, Own, Partner),
+       pconc([ directPass(Own, Partner, pass_NORMAL),
+               double_pass_rest(Own, Partner),
+               setPlanDone ],
+             opponents_play) ]).
+
+%  From the first pass under way on: the partner receives it, holds the
+%  ball until the ball holder nears the free position, and passes it back.
+proc(double_pass_rest(Own, Partner),
+     pconc([ if(neg(isBallKickable(Partner)), receivePass(Partner)),
+             if(and(isBallKickable(Partner), neg(ball_lost)),
+                [ holdBall(Partner, 100),
+                  waitFor(or(near_free_position(Own), ball_lost)),
+                  if(neg(ball_lost), [ kickTo(Partner, freePos, 0.8), receivePass(Own) ]) ]) ],
+           moveToPos(Own, freePos))).
+
+proc(project_direct_pass(Own, Partner),
+     [ startProjection(direct_pass, Own, Partner),
+       pconc([ directPass(Own, Partner, pass_NORMAL),
+               receivePass(Partner),
+               setPlanDone ],
+             opponents_play) ]).
+
+%  Keeping the ball for hold_cycles cycles.
+proc(project_hold(Own),
+     [ startProjection(hold, Own, nil),
+       pconc([ holdBall(Own, 100),
+               startTimer,
+               waitFor(or(now >= timer + hold_cycles, ball_lost)),
+               setPlanDone ],
+             opponents_play) ]).
+
+def(hold_cycles, 3).
+
+%  The rest of a running plan, projected from where it stands now.
+proc(rest_double_pass(Own),
+     if(isBallKickable(Own),
+        project_double_pass(Own, passPartner),
+        [ startProjection(double_pass, Own, passPartner),
+          pconc([ if(and(lastKicker = passPartner, neg(isBallKickable(passPartner))),
+                     receivePass(Own),
+                     double_pass_rest(Own, passPartner)),
+                  setPlanDone ],
+                opponents_play) ])).
+
+proc(rest_direct_pass(Own),
+     if(isBallKickable(Own),
+        project_direct_pass(Own, passPartner),
+        [ startProjection(direct_pass, Own, passPartner),
+          pconc([ if(neg(isBallKickable(passPartner)), receivePass(passPartner)),
+                  setPlanDone ],
+                opponents_play) ])).
+
+% ---------------------------------------------------------------------------
+% Ranking: every candidate is projected, the best one is executed
+
+prim_fluent(bestKind).
+initial_val(bestKind, hold).
+prim_fluent(bestPartner).
+initial_val(bestPartner, nil).
+prim_fluent(bestValue).
+initial_val(bestValue, 0).
+prim_fluent(holdsInRow).
+initial_val(holdsInRow, 0).
+
+prim_action(resetRanking).
+poss(resetRanking, true).
+causes_val(resetRanking, bestKind, hold, true).
+causes_val(resetRanking, bestValue, -1, true).
+causes_val(resetRanking, bestPartner, nil, true).
+
+%  notePlan(Kind, Partner, Value): a candidate and its projected success;
+%  it becomes the best when it beats the best so far by the rules of
+%  better_plan/2.
+prim_action(notePlan(_Kind, _Partner, _Value)).
+poss(notePlan(_, _, _), true).
+causes_val(notePlan(K, _, V), bestKind, K, prolog(better_plan(K, V))).
+causes_val(notePlan(K, P, V), bestPartner, P, prolog(better_plan(K, V))).
+causes_val(notePlan(K, _, V), bestValue, V, prolog(better_plan(K, V))).
+
+%  choosePlan(Kind, Value): the decision, as the trace shows it.
+prim_action(choosePlan(_Kind, _Value)).
+poss(choosePlan(_, _), true).
+causes_val(choosePlan(hold, _), holdsInRow, holdsInRow + 1, true).
+causes_val(choosePlan(K, _), holdsInRow, 0, neg(K = hold)).
+
+prim_action(setPassPartner(_P)).
+poss(setPassPartner(_), true).
+causes_val(setPassPartner(P), passPartner, P, true).
+
+actor(resetRanking, none).
+actor(notePlan(_, _, _), none).
+actor(choosePlan(_, _), none).
+actor(setPassPartner(_), none).
+
+%  The selection: the shot, the double passes, the direct passes and
+%  keeping the ball, each projected against every opponent in play, the
+%  one worth most executed (better_plan/2).
+proc(play_soccer,
+     pi(Own, [ ?(ball_holder(Own)),
+               if(neg(has_ball(Own)), intercept(Own)),
+               rank_plans(Own),
+               execute_best(Own) ])).
+
+proc(rank_plans(Own),
+     [ resetRanking,
+       if(shooting_range(Own),
+          notePlan(goal_shot, nil, pproj(goal_reached, project_goal_shot(Own)))),
+       initializePassPartner,
+       search_next_Passpartner(Own),
+       while(neg(passPartner = nil),
+             [ notePlan(double_pass, passPartner,
+                        pproj(keeps_ball(Own), project_double_pass(Own, passPartner))),
+               search_next_Passpartner(Own) ]),
+       initializePassPartner,
+       search_next_Passpartner(Own),
+       while(neg(passPartner = nil),
+             [ notePlan(direct_pass, passPartner,
+                        pproj(keeps_ball(passPartner), project_direct_pass(Own, passPartner))),
+               search_next_Passpartner(Own) ]),
+       notePlan(hold, nil, pproj(keeps_ball(Own), project_hold(Own))) ]).
+
+proc(execute_best(Own),
+     [ choosePlan(bestKind, bestValue),
+       if(bestKind = goal_shot,
+          [ print('PLANNED GOAL SHOT.'), goalShot(Own), setTrySucceeded(true) ],
+       if(bestKind = double_pass,
+          [ print('PLANNED DOUBLE PASS.'), setPassPartner(bestPartner),
+            execute_double_pass_monitored(Own) ],
+       if(bestKind = direct_pass,
+          [ print('PLANNED DIRECT PASS.'), setPassPartner(bestPartner),
+            execute_direct_pass_monitored(Own) ],
+          [ print('PLANNED HOLD.'), keep_ball_for(Own, hold_cycles) ]))) ]).
+
+proc(keep_ball_for(Own, N), [ if(has_ball(Own), holdBall(Own)), wait(N) ]).
+
+% ---------------------------------------------------------------------------
+% Execution monitoring: a running plan is re-projected every
+% monitor_period cycles; below abort_below, or past its deadline, it is
+% abandoned, and play_soccer decides again. Both agents project the same
+% world at the same cycles, so both abandon it together.
+
+prim_fluent(planRunning).
+initial_val(planRunning, false).
+prim_fluent(planAborted).
+initial_val(planAborted, false).
+prim_fluent(monitorNext).
+initial_val(monitorNext, 0).
+prim_fluent(planDeadline).
+initial_val(planDeadline, 0).
+
+def(monitor_period, 3).
+def(abort_below, 0.3).
+
+prim_action(startPlan(_Cycles)).
+poss(startPlan(_), true).
+causes_val(startPlan(_), planRunning, true, true).
+causes_val(startPlan(_), planAborted, false, true).
+causes_val(startPlan(_), monitorNext, now + monitor_period, true).
+causes_val(startPlan(C), planDeadline, now + C, true).
+prim_action(endPlan).
+poss(endPlan, true).
+causes_val(endPlan, planRunning, false, true).
+prim_action(abortPlan).
+poss(abortPlan, true).
+causes_val(abortPlan, planAborted, true, true).
+causes_val(abortPlan, planRunning, false, true).
+prim_action(nextCheck).
+poss(nextCheck, true).
+causes_val(nextCheck, monitorNext, now + monitor_period, true).
+actor(startPlan(_), none).
+actor(endPlan, none).
+actor(abortPlan, none).
+actor(nextCheck, none).
+
+proc(execute_double_pass_monitored(Own),
+     [ look_for_free_space(Own, passPartner),
+       startPlan(45),
+       pconc(monitor_double_pass(Own),
+             abortIf(planAborted = true,
+                     [ directPass(Own, passPartner, pass_NORMAL),
+                       pconc([ receivePass(passPartner),
+                               holdBall(passPartner, 100),
+                               waitFor(or(near_free_position(Own), ball_lost)),
+                               kickTo(passPartner, freePos, 0.8),
+                               receivePass(Own) ],
+                             moveToPos(Own, freePos)),
+                       setPassFinished,
+                       setTrySucceeded(true),
+                       endPlan ])) ]).
+
+proc(monitor_double_pass(Own),
+     while(planRunning = true,
+           [ waitFor(or(now >= monitorNext, planRunning = false)),
+             if(planRunning = true,
+                if(or(now > planDeadline,
+                      pproj(keeps_ball(Own), rest_double_pass(Own)) < abort_below),
+                   [ print('PLAN ABORTED.'), abortPlan ],
+                   nextCheck)) ])).
+
+proc(execute_direct_pass_monitored(Own),
+     [ startPlan(30),
+       pconc(monitor_direct_pass(Own),
+             abortIf(planAborted = true,
+                     [ directPass(Own, passPartner, pass_NORMAL),
+                       receivePass(passPartner),
+                       setPassFinished,
+                       setTrySucceeded(true),
+                       endPlan ])) ]).
+
+proc(monitor_direct_pass(Own),
+     while(planRunning = true,
+           [ waitFor(or(now >= monitorNext, planRunning = false)),
+             if(planRunning = true,
+                if(or(now > planDeadline,
+                      pproj(keeps_ball(passPartner), rest_direct_pass(Own)) < abort_below),
+                   [ print('PLAN ABORTED.'), abortPlan ],
+                   nextCheck)) ])).
+
+% ---------------------------------------------------------------------------
+% Prolog helpers of the predicting projection
+
+%   better_plan(+Kind, +Value): the candidate beats the best so far. Each
+%   candidate is worth its projected success times what reaching its goal
+%   is worth (plan_value/2): a shot 1; a double pass 1 when it takes the
+%   ball past an opponent in front of the ball holder (the paper's gate,
+%   here only a filter on what the plan is worth), else 0.55 (a slower way
+%   to what a direct pass gets); a direct pass 0.6; keeping the ball 0.45
+%   to 0.55 (more the less is known of the nearest opponent: a wait to see
+%   what it does is worth it while the passes are uncertain) less 0.1 for
+%   every hold in a row before (so a stalemate ends). A pass or shot projected below 0.1
+%   is never chosen. Ties go to the candidate projected first.
+better_plan(K, V) :-
+    number(V),
+    ( K == hold -> true ; V >= 0.1 ),          % never a pass that is sure to fail
+    val(bestKind, BK),
+    val(bestValue, BV),
+    plan_value(K, VK),
+    (   BV < 0
+    ->  true
+    ;   plan_value(BK, VB),
+        V * VK > BV * VB + 1.0e-9
+    ).
+
+plan_value(goal_shot, 1.0).
+plan_value(double_pass, V) :-
+    (   ball_holder(Own), opponent_ahead(Own) -> V = 1.0 ; V = 0.55 ).
+plan_value(direct_pass, 0.6).
+plan_value(hold, V) :-
+    val(holdsInRow, H),
+    hold_uncertainty(U),
+    V is max(0.0, 0.45 + 0.1*U - 0.1*H).
+
+%   How little is known of the opponent nearest the ball: the entropy of
+%   its belief, as a share of the prior's (1: nothing is known yet).
+hold_uncertainty(U) :-
+    val(ballPos, B),
+    (   closest_opp_to_point(B, O)
+    ->  (   catch(val(oppBelief(O), Bel), _, fail), is_list(Bel) -> true ; prior_belief(Bel) ),
+        prior_belief(Prior),
+        entropy(Bel, E), entropy(Prior, E0),
+        U is min(1.0, E / E0)
+    ;   U = 0.0
+    ).
+
+entropy(Ps, E) :-
+    foldl([_-P, E0, E1]>>( P > 0 -> E1 is E0 - P*log(P) ; E1 = E0 ), Ps, 0.0, E).
+
+%   The teammate who will be nearest Pos (the receiver of a kick there).
+receiver_at(Pos, R) :-
+    findall(D-T, ( teammate(T), known_dest(T, TP), vec_dist(Pos, TP, D) ), L),
+    keysort(L, [_-R|_]), !.
+receiver_at(_, nil).
+
+%   opp_in_play(+Kind, +Own, +Partner, +I, -Opp): the I-th nearest of the
+%   opponents that can reach the ways of the plan's ball and players
+%   within the plan (nil if fewer): within 12 m of them (a player runs
+%   about 12 m while a pass is under way and held), the goalie only when
+%   it is that near.
+opp_in_play(Kind, Own, Partner, I, Opp) :-
+    plan_ways(Kind, Own, Partner, Ways),
+    findall(D-O, ( opponent(O), known_pos(O, P),
+                   ways_dist(Ways, P, D), D =< 12.0 ), L0),
+    keysort(L0, L),
+    between(1, 3, I),
+    (   nth1(I, L, _-Opp0) -> Opp = Opp0 ; Opp = nil ).
+
+plan_ways(Kind, Own, Partner, Ways) :-
+    val(ballPos, B),
+    (   Kind == hold
+    ->  Ways = [B-B]
+    ;   rest_pos(Partner, PP),
+        (   Kind == double_pass, val(freePos, F), is_list(F)
+        ->  known_pos(Own, OP),
+            Ways = [B-PP, PP-F, OP-F]
+        ;   Ways = [B-PP]
+        )
+    ).
+
+ways_dist(Ways, P, D) :-
+    findall(D0, ( member(A-Bp, Ways), segment_dist(A, Bp, P, D0) ), Ds),
+    min_list(Ds, D).
+
+%   behaviour_choice(+O, +I, -B, -W): the I-th of the behaviours O is
+%   projected with, and the probability of it given that O shows none of
+%   the ones before it (1 for the last). The behaviours are the likeliest
+%   ones of O's belief (the prior if the world has reported none), each with
+%   at least 8 % of the belief, at most 6 for the opponent nearest the
+%   plan, 3 for the second, 2 for the third (the traces multiply), their
+%   weights renormalised.
+behaviour_choice(O, I, B, W) :-
+    projected_behaviours(O, Ps),
+    nth1(I, Ps, B-P),
+    length(Ps, N),
+    (   I =:= N
+    ->  W = 1.0
+    ;   I0 is I - 1, length(Before, I0), append(Before, _, Ps),
+        pairs_values(Before, BWs), sum_list(BWs, S),
+        W is min(1.0, P / max(1.0e-9, 1 - S))
+    ).
+
+projected_behaviours(O, Ps) :-
+    (   catch(val(oppBelief(O), Bel), _, fail), is_list(Bel)
+    ->  true
+    ;   prior_belief(Bel)
+    ),
+    (   between(1, 3, R), val(oppInPlay(R), O0), O0 == O -> true ; R = 3 ),
+    nth1(R, [6, 3, 2], Max),
+    transpose_pairs(Bel, ByW0),
+    sort(1, @>=, ByW0, ByW),
+    include([Wt-_]>>(Wt >= 0.08), ByW, Likely0),
+    (   Likely0 == [] -> ByW = [Top|_], Likely1 = [Top] ; Likely1 = Likely0 ),
+    length(Likely1, NL), K is min(Max, NL),
+    length(Top, K), append(Top, _, Likely1),
+    pairs_keys(Top, Ws), sum_list(Ws, S),
+    findall(B-P, ( member(Wt-B, Top), P is Wt / S ), Ps).
+
+intercepting(intercept).
+intercepting(intercept_late).
+intercepting(press).
+
+%   The opponent model of soccer_models:intercept_point/6 a behaviour runs with.
+intercept_model(intercept_late, 2) :- !.
+intercept_model(_, 1).
+
+%   race_prob(+O, -P): the probability that O wins a close race for the
+%   rolling ball against its receiver; -1 when there is no such race (the
+%   ball is not rolling to a teammate, O does not go for it, or the race
+%   is not close: one side is certain).
+race_prob(O, P) :-
+    (   race(O, TOpp, TRec)
+    ->  race_win_probability(TRec - TOpp, P0),
+        (   P0 > 0.03, P0 < 0.97 -> P = P0 ; P = -1 )
+    ;   P = -1
+    ).
+
+%   race(+O, -TOpp, -TRec): the cycles at which O (by its behaviour's
+%   model) and the ball's receiver first reach the rolling ball.
+race(O, TOpp, TRec) :-
+    val(oppBehaviour(O), B),
+    intercepting(B),
+    now(Now),
+    rolling_ball(Now, Ball, Start),
+    val(passTarget, R), R \== nil, teammate(R),
+    receiver_arrival(R, Ball, Now, TRec),
+    known_pos(O, OP),
+    intercept_model(B, M),
+    intercept_point(M, OP, Ball, Start, TOpp, _).
+
+%   The first cycle at which the ball comes within 1 m of receiver R on the
+%   run the projection has it on (receivePass's; fails while R is not
+%   running for the ball yet: the race is decided when it is).
+receiver_arrival(R, Ball, Now, T) :-
+    catch(ll(playerPos(R), M), _, fail),
+    M = run(_, _, _, _),
+    T0 is ceiling(Now - 1.0e-9),
+    Tmax is T0 + 60,
+    (   between(T0, Tmax, T),
+        decay_at(Ball, T, BP, _),
+        run_at(M, T, RP),
+        vec_dist(BP, RP, D),
+        D =< 1.0
+    ->  true
+    ;   T = 1000
+    ).
+
+%   The ball is rolling, or kicked to roll from Start on (a kick the player
+%   decided now is made a cycle later; players react to it from then).
+rolling_ball(Now, Ball, Start) :-
+    ll(ballPos, Ball0),
+    ball_model(Ball0, Ball),
+    Ball = decay(_, _, T0, _),
+    Start is max(Now, T0),
+    decay_at(Ball, Start + 1, _, V),
+    vec_norm(V, S),
+    S >= 0.3.
+
+%   opp_move(+O, +Variant, -Model): where O runs, by its behaviour.
+opp_move(O, Variant, Model) :-
+    known_pos(O, P0),
+    now(Now),
+    val(oppBehaviour(O), B),
+    (   intercepting(B), rolling_ball(Now, Ball, Start)
+    ->  intercept_run(B, O, P0, Ball, Start, Variant, Model)
+    ;   intercepting(B)
+    ->  val(ballPos, BP),
+        (   B == press, ours_at_ball(BP)
+        ->  press_point(BP, Target)
+        ;   Target = BP
+        ),
+        ( B == intercept_late -> Delay = 3 ; Delay = 1 ),
+        Model = run(P0, Target, Delay, Now)
+    ;   projected_obs(Now, O, Obs),
+        behaviour_target(B, Obs, O, Target),
+        Model = run(P0, Target, 1, Now)
+    ).
+
+intercept_run(B, _O, P0, Ball, Now, Variant, Model) :-
+    intercept_model(B, M),
+    (   intercept_point(M, P0, Ball, Now, TOpp, Pos)
+    ->  (   Variant == nominal
+        ->  TArr = TOpp, Target = Pos
+        ;   val(passTarget, R),
+            receiver_arrival(R, Ball, Now, TRec)
+        ->  (   Variant == early
+            ->  TArr is max(ceiling(Now) + 1, min(TOpp, TRec - 1))
+            ;   TArr is max(TOpp, TRec + 1)
+            ),
+            decay_at(Ball, TArr, Target, _)
+        ;   TArr = TOpp, Target = Pos
+        ),
+        Model = run_by(P0, Target, Now, TArr)
+    ;   Model = run(P0, P0, 1, Now)
+    ).
+
+%   One of ours is at the ball.
+ours_at_ball(BP) :-
+    teammate(T), known_pos(T, TP), vec_dist(BP, TP, D), D =< 1.085, !.
+
+%   The projected situation as opponent O sees it: the ball where it comes
+%   to rest, every other player where its run ends, O where it is.
+projected_obs(Now, O, obs(Now, ball(Rest, [0.0, 0.0]), Ps)) :-
+    ll(ballPos, Ball0),
+    ball_model(Ball0, Ball),
+    decay_at(Ball, 1000000, Rest, _),
+    findall(p(P, Pos, [0.0, 0.0], false),
+            ( player(P), ( P == O -> known_pos(P, Pos) ; known_dest(P, Pos) ) ), Ps).

@@ -9,6 +9,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(socket)).
+:- use_module(opponent_belief).
 
 :- multifile prolog:message//1.
 prolog:message(soccer_env(send_failed(A, R))) -->
@@ -37,14 +38,19 @@ the soccer domain (`soccer.pl`):
   - a player that keeps the ball kicks it every cycle: `exog(ballKicked(P))`
     is passed on only when P is not the last kicker already reported.
 
+  - after each world update, the belief about every opponent's behaviour
+    (opponent_belief.pl) is updated from how it moved, and reported as
+    `set(oppBelief(O), Belief)`: every teammate gets the same world, so
+    the same belief.
+
   - in gated runs the abilities decided in one cycle are sent together
     when the interpreter blocks (a moment after the body has acted on that
     cycle), so that the body starts them in the next cycle, never in the
     same one: the run does not depend on which process was faster.
 
 The handle is `soccer_env(InnerModule, InnerHandle, Agent, Gate, State)`,
-State a mutable record `st(SnapshotSent, Cycle, LastKicker, Pending)`
-changed with nb_setarg/3.
+State a mutable record `st(SnapshotSent, Cycle, LastKicker, Pending,
+bel(LastObservation, Beliefs))` changed with nb_setarg/3.
 */
 
 %!  env_open(+Options, -Handle) is det.
@@ -52,7 +58,7 @@ changed with nb_setarg/3.
 %   Options: inner(Module) (default `blackboard_env`), gate(Port), agent(A),
 %   and the inner environment's own options, passed on.
 
-env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, []))) :-
+env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, [], bel(none, [])))) :-
     option(inner(Inner), Options, blackboard_env),
     option(agent(Agent), Options, self),
     (   option(gate(Port), Options)
@@ -118,15 +124,42 @@ pass_mode(pass_FAST, fast).
 env_wait(H, Timeout, Events) :-
     H = soccer_env(Inner, IH, Agent, Gate, St),
     (   Timeout > 0
-    ->  St = st(_, Cycle, _, _),
+    ->  arg(2, St, Cycle),
         flush(H),
         report_idle(Gate, Agent, Cycle)
     ;   true
     ),
     Inner:env_wait(IH, Timeout, Events0),
     initial_mode(H, Events0, Events1),
-    new_kicks(Events1, St, Events),
-    note_cycle(Events, St).
+    new_kicks(Events1, St, Events2),
+    note_cycle(Events2, St),
+    beliefs(Events2, St, Events).
+
+%   The world of the last time(C) in Events, as an observation, updates the
+%   beliefs; their set/2 events follow the world's.
+beliefs(Events, St, Out) :-
+    (   world_observation(Events, Obs)
+    ->  arg(5, St, bel(Obs0, B0)),
+        belief_step(Obs0, Obs, B0, B),
+        nb_setarg(5, St, bel(Obs, B)),
+        findall(set(oppBelief(O), Bel), member(O-Bel, B), Sets),
+        append(Events, Sets, Out)
+    ;   Out = Events
+    ).
+
+world_observation(Events, Obs) :-
+    last_time(Events, C),
+    reverse(Events, Rev),                      % the latest value of each
+    memberchk(set(ballPos, decay(BP, BV, _, _)), Rev),
+    findall(Id, member(set(playerPos(Id), _), Rev), Ids0),
+    sort(Ids0, Ids),
+    findall(p(Id, P, V, K),
+            ( member(Id, Ids),
+              memberchk(set(playerPos(Id), decay(P, V, _, _)), Rev),
+              ( memberchk(set(kickable(Id), K0), Rev) -> K = K0 ; K = false ) ),
+            Ps),
+    Ps \== [],
+    observation(C, ball(BP, BV), Ps, Obs).
 
 report_idle(none, _, _) :- !.
 report_idle(gate(S, Port), Agent, Cycle) :-

@@ -10,6 +10,8 @@
             dash_distance/2,            % +Cycles, -Metres
             run_at/3,                   % +RunModel, +T, -Pos
             run_cycles/2,               % +Metres, -Cycles
+            run_by_at/3,                % +RunByModel, +T, -Pos
+            race_win_probability/2,     % +Margin, -P
             pass_speed/3,               % +Dist, +EndSpeed, -Speed
             pass_velocity/4,            % +From, +To, +EndSpeed, -Vel
             pass_end_speed/2,           % ?Mode, ?EndSpeed
@@ -71,6 +73,8 @@ soccer_param(kick_delay, 1).              % cycles from the decision to the kick
 soccer_param(return_end_speed, 0.8).      % Figure 5: kickTo(..., freePos, 0.8)
 soccer_param(return_lead, 4.0).           % pass back when Own is this near freePos
 soccer_param(press_distance, 5.0).        % an opponent presses the ball holder at 5 m
+soccer_param(race_bias, 0.0).             % race_win_probability/2: a tie is even
+soccer_param(race_scale, 0.8).            % ... and one cycle of margin is 78 %
 
 %   vector helpers ------------------------------------------------------
 
@@ -221,6 +225,36 @@ run_at(run(P0, Target, Delay, T0), T, Pos) :-
         vec_scale(M, U, Off),
         vec_add(P0, Off, Pos)
     ).
+
+%!  run_by_at(+Model, +T, -Pos) is det.
+%
+%   Position at time T of `run_by(P0, Target, T0, TArr)`: at Target at
+%   TArr, in equal steps at whole cycles from P0, setting off at T0 or, if
+%   it needs less than the time until TArr at 1 m/cycle, as late as that
+%   allows (so a late runner does not cross the ball's way early).
+
+run_by_at(run_by(P0, Target, T0, TArr), T, Pos) :-
+    vec_sub(Target, P0, V),
+    vec_norm(V, Dist),
+    Start is max(T0, TArr - max(1, ceiling(Dist))),   % late: it sets off late
+    K is max(0, floor(T - Start + 1.0e-9)),
+    N is max(1, TArr - Start),
+    F is min(1.0, K / N),
+    vec_scale(F, V, Off),
+    vec_add(P0, Off, Pos).
+
+%!  race_win_probability(+Margin, -P) is det.
+%
+%   The probability that an opponent whose model reaches a rolling ball
+%   Margin cycles before its receiver (negative: after) gets it first,
+%   under the server's noise: a logistic in the margin,
+%   1 / (1 + exp(-(Margin - race_bias) / race_scale)). A tie is even.
+
+race_win_probability(Margin0, P) :-
+    Margin is Margin0,
+    soccer_param(race_bias, B),
+    soccer_param(race_scale, S),
+    P is 1 / (1 + exp(-(Margin - B) / S)).
 
 %!  opponent_model(?Model, -Reaction, -Reach, -SpeedScale) is nondet.
 %

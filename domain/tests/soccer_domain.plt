@@ -145,8 +145,10 @@ test(partner_plans_same_double_pass) :-
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),
     assertion(S2 == S3).
 
+%   The paper's selection (Figure 3): the gate and thresholds; play_soccer
+%   ranks instead (prediction.plt, direct_pass_when_blocked).
 test(direct_pass_when_double_pass_blocked) :-
-    online(2, figure8_blocked, [], play_soccer, Status, Executed, Lines),
+    online(2, figure8_blocked, [], play_soccer_figure3, Status, Executed, Lines),
     assertion(Status == done),
     assertion(Executed == [directPass(2, 3, pass_NORMAL)]),
     assertion(has_line(Lines, "write(PLANNED DIRECT PASS.)")),

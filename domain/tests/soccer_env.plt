@@ -65,4 +65,25 @@ test(gated_actions_wait_for_the_block_and_idle_is_reported) :-
     assertion(Idle2 == idle(2, 5)),
     tcp_close_socket(S).
 
+%   Two world updates in which the opponent runs straight at the ball the
+%   ball holder has: the second one carries the belief about it, which
+%   has moved from the prior towards going for the ball.
+test(opponent_belief_follows_the_world) :-
+    World = [ set(ballPos, decay([0.5, 0.0], [0.0, 0.0], C, 0.94)),
+              set(playerPos(2), decay([0.0, 0.0], [0.0, 0.0], C, 0.4)),
+              set(kickable(2), true),
+              set(playerPos(opp(1)), decay(P, V, C, 0.4)) ],
+    findall(at(C, E), ( member(C-P-V, [1-[6.0, 0.0]-[0.0, 0.0], 2-[5.4, 0.0]-[-0.24, 0.0]]),
+                        member(E, World) ), Script),
+    open_env(Script, [], H),
+    soccer_env:env_wait(H, 1, E1),
+    soccer_env:env_wait(H, 1, E2),
+    assertion(memberchk(set(oppBelief(opp(1)), _), E1)),
+    memberchk(set(oppBelief(opp(1)), B), E2),
+    opponent_belief:prior_belief(Prior),
+    memberchk(intercept-W, B), memberchk(intercept-W0, Prior),
+    assertion(W > W0),
+    memberchk(stand-S, B), memberchk(stand-S0, Prior),
+    assertion(S < S0).
+
 :- end_tests(soccer_env).

@@ -1,0 +1,233 @@
+/*  The projection that predicts: the belief about an opponent's behaviour
+    from its observed motion, the projections against the behaviours it
+    may show, the race for the ball, the ranked choice of a plan, and the
+    monitor that abandons a plan that no longer works.
+
+    run: swipl tests/run_plunit.pl domain/tests/prediction.plt
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(library(pairs)).
+
+:- prolog_load_context(directory, Dir),
+   atomic_list_concat([Dir, '/../../interpreter/prolog/icpgolog'], Icp),
+   use_module(Icp),
+   atomic_list_concat([Dir, '/../soccer/soccer.pl'], Dom),
+   absolute_file_name(Dom, DomAbs),
+   assertz(soccer_file(DomAbs)),
+   atomic_list_concat([Dir, '/soccer_fixtures.pl'], Fix),
+   use_module(Fix),
+   atomic_list_concat([Dir, '/../soccer/opponent_belief'], Bel),
+   use_module(Bel),
+   atomic_list_concat([Dir, '/../soccer/soccer_models'], Mod),
+   use_module(Mod).
+
+soccer(Dom) :-
+    Dom = prediction_test,
+    (   current_module(Dom), current_predicate(Dom:'$icp_decl'/3)
+    ->  true
+    ;   soccer_file(F), icp_load_domain(F, Dom, [module(Dom)])
+    ).
+
+state_of(Updates, Ctx, S) :-
+    soccer(Dom),
+    icp_context(Dom, [], Ctx),
+    icp_initial_state(Ctx, S0),
+    foldl(set_update(Ctx), Updates, S0, S).
+
+set_update(Ctx, F = V, S0, S) :- icp_state:state_set(Ctx, S0, F, V, S).
+
+%   A projection in a fixture world, the opponents' beliefs given.
+proj(World, Beliefs, Cond, Prog, Prob, Stats) :-
+    world_updates(World, Ups),
+    findall(oppBelief(O) = B, member(O-B, Beliefs), BUps),
+    append(Ups, BUps, All),
+    state_of(All, Ctx, S),
+    icp_pproj_stats(Ctx, S, Cond, Prog, Prob, Stats).
+
+% ---------------------------------------------------------------------------
+% The belief: an opponent moved by the server's dash towards the point of
+% behaviour B, cycle after cycle; after a few cycles B is the likeliest.
+
+%   The fixture of Figure 8: Player 2 holds the ball, the opponent 4 m in
+%   front of it, Player 3 to the side.
+start_obs(obs(0, ball([-27.6, -2.33], [0.0, 0.0]),
+              [ p(2, [-28.34, -2.33], [0.0, 0.0], true),
+                p(3, [-23.27, -11.44], [0.0, 0.0], false),
+                p(opp(1), [-22.5, -2.0], [0.0, 0.0], false) ])).
+
+%   The opponent dashes at full power towards B's point (or stays when it
+%   is there), with the server's velocity decay 0.4.
+move(B, obs(C0, Ball, Ps0), obs(C, Ball, Ps)) :-
+    C is C0 + 1,
+    behaviour_target(B, obs(C0, Ball, Ps0), opp(1), T),
+    select(p(opp(1), P0, V0, K), Ps0, Rest),
+    vec_sub(T, P0, D), vec_norm(D, Dist),
+    (   Dist =< 0.5 -> A = [0.0, 0.0]
+    ;   vec_unit(D, U), Pw is 0.006 * max(10.0, min(100.0, Dist * 50.0)), vec_scale(Pw, U, A)
+    ),
+    vec_add(V0, A, V1), vec_add(P0, V1, P1), vec_scale(0.4, V1, V2),
+    Ps = [p(opp(1), P1, V2, K)|Rest].
+
+belief_after(B, N, Bel) :-
+    once(belief_after_(B, N, Bel)).
+belief_after_(B, N, Bel) :-
+    start_obs(O0),
+    belief_step(none, O0, [], B0),
+    length(L, N),
+    foldl({B}/[_, O-Bs0, O1-Bs1]>>( move(B, O, O1), belief_step(O, O1, Bs0, Bs1) ),
+          L, O0-B0, _-Bs),
+    memberchk(opp(1)-Bel, Bs).
+
+likeliest(Bel, B) :-
+    transpose_pairs(Bel, T), sort(1, @>=, T, [_-B|_]).
+
+:- begin_tests(opponent_belief).
+
+test(prior_sums_to_one) :-
+    prior_belief(P), pairs_values(P, Ws), sum_list(Ws, S),
+    assertion(abs(S - 1) < 1.0e-9),
+    assertion(length(P, 8)).
+
+%   (Marking the ball holder and going for the ball it holds look alike
+%   from the front: the belief tells them apart only when the holder moves.)
+test(recognised_after_four_cycles, [forall(member(B, [intercept, press, block, drop, mark(3)]))]) :-
+    belief_after(B, 4, Bel),
+    likeliest(Bel, L),
+    assertion(L == B),
+    memberchk(B-W, Bel),
+    assertion(W > 0.3).
+
+%   A player that does not move: standing, or already where it presses.
+test(standing_opponent, [true(memberchk(L, [stand, press]))]) :-
+    belief_after(stand, 4, Bel),
+    once(likeliest(Bel, L)).
+
+%   The mixing with the prior keeps every behaviour possible.
+test(no_behaviour_ruled_out) :-
+    once(belief_after(intercept, 10, Bel)),
+    forall(member(_-W, Bel), assertion(W > 0.001)).
+
+:- end_tests(opponent_belief).
+
+% ---------------------------------------------------------------------------
+% The projections against the behaviours
+
+:- begin_tests(predicting_projection).
+
+test(race_probability_logistic) :-
+    race_win_probability(0, P0), assertion(abs(P0 - 0.5) < 1.0e-9),
+    race_win_probability(2, P2), assertion(P2 > 0.9),
+    race_win_probability(-2, Pm), assertion(abs(Pm - (1 - P2)) < 1.0e-9).
+
+%   Figure 8: the double pass beats a presser, but not an interceptor that
+%   goes for the ball at once; under the prior it is in between, and the
+%   traces are one per projected behaviour of the one opponent in play.
+test(double_pass_against_presser, [true(P =:= 1.0)]) :-
+    proj(figure8, [opp(1)-[press-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
+
+test(double_pass_against_interceptor, [true(P =:= 0.0)]) :-
+    proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
+
+test(double_pass_under_prior) :-
+    proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), P, stats(1, N, _)),
+    assertion(P > 0.3), assertion(P < 0.9),
+    assertion(N =:= 6).
+
+%   The belief weights the behaviours: 70 % presser, 30 % interceptor.
+test(double_pass_weighted_by_belief, [true(abs(P - 0.7) < 1.0e-6)]) :-
+    proj(figure8, [opp(1)-[press-0.7, intercept-0.3]], keeps_ball(2),
+         project_double_pass(2, 3), P, stats(1, 2, _)).
+
+%   A second opponent at the free position is in play too: the traces
+%   multiply, and the pass back is lost whatever the first one does.
+test(second_opponent_in_play) :-
+    proj(figure8_blocked, [opp(1)-[press-1.0], opp(2)-[stand-1.0]], keeps_ball(2),
+         project_double_pass(2, 3), P, _),
+    assertion(P =:= 0.0),
+    proj(figure8_blocked, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N, _)),
+    assertion(N > 6).
+
+%   An opponent beside the way of a direct pass: a close race, both sides
+%   of which are projected.
+test(close_race_forks) :-
+    proj(side_opponent(4.5), [opp(1)-[intercept-1.0]], keeps_ball(3),
+         project_direct_pass(2, 3), P, stats(1, N, _)),
+    assertion(N =:= 2),
+    assertion(P > 0.0), assertion(P < 1.0).
+
+test(far_opponent_not_in_play, [true(P =:= 1.0)]) :-
+    proj(side_opponent(9.0), [opp(1)-[intercept-1.0]], keeps_ball(3),
+         project_direct_pass(2, 3), P, _).
+
+:- end_tests(predicting_projection).
+
+% ---------------------------------------------------------------------------
+% The choice and the monitor, on-line in the simulated environment
+
+online(Ag, World, Extra, Prog, Status, Executed, Lines) :-
+    soccer(Dom),
+    world_script(World, Script0),
+    append(Script0, Extra, Script),
+    with_output_to(string(Text),
+                   icp_run_sim(Dom, Prog, [agent(Ag), script(Script), human(current_output),
+                                           max_idle(5)],
+                               result(Status, _, Executed))),
+    split_string(Text, "\n", "", Lines).
+
+has_line(Lines, Sub) :- member(L, Lines), sub_string(L, _, _, _, Sub), !.
+
+:- begin_tests(ranked_choice).
+
+%   (The simulated environment does not move the opponent as a presser
+%   would; the complete double pass against one is tests/scenario's.)
+test(double_pass_against_known_presser) :-
+    online(2, figure8, [at(0, set(oppBelief(opp(1)), [press-1.0]))], play_soccer,
+           _, Executed, Lines),
+    assertion(Executed = [directPass(2, 3, pass_NORMAL), moveToPos(2, _)|_]),
+    assertion(has_line(Lines, "choosePlan(double_pass,1.0)")),
+    assertion(has_line(Lines, "PLANNED DOUBLE PASS.")).
+
+%   Against an opponent that goes for the ball the double pass is
+%   worthless; the direct pass to the free partner is certain.
+test(direct_pass_against_known_interceptor) :-
+    online(2, figure8, [at(0, set(oppBelief(opp(1)), [intercept-1.0]))], play_soccer,
+           Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(Executed == [directPass(2, 3, pass_NORMAL)]),
+    assertion(has_line(Lines, "PLANNED DIRECT PASS.")).
+
+%   Not knowing the opponents, with the double pass blocked (under the
+%   prior, 0.17) and the direct pass certain: the direct pass.
+test(direct_pass_when_blocked) :-
+    online(2, figure8_blocked, [], play_soccer, Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(Executed = [directPass(2, 3, pass_NORMAL)|_]),
+    assertion(has_line(Lines, "PLANNED DIRECT PASS.")),
+    assertion(\+ has_line(Lines, "PLANNED DOUBLE PASS.")).
+
+%   Every pass is lost and keeping the ball is not: the ball holder keeps
+%   it (and a pass that is sure to fail is never chosen).
+test(hold_when_every_pass_fails) :-
+    online(2, figure8, [at(0, set(oppBelief(opp(1)), [intercept-1.0])),
+                        at(0, set(oppBelief(opp(2)), [intercept-1.0])),
+                        at(0, set(playerPos(opp(2)), decay([-25.0, -9.5], [0.0, 0.0], 0, 0.4)))],
+           play_soccer, _, Executed, Lines),
+    assertion(Executed = [holdBall(2)|_]),
+    assertion(has_line(Lines, "PLANNED HOLD.")).
+
+%   The opponent turns out to be an interceptor while the partner holds the
+%   ball: the monitor's next projection of the rest falls below 0.3 and
+%   the double pass is abandoned before the pass back.
+test(monitor_abandons_plan) :-
+    online(3, figure8, [ at(0, set(oppBelief(opp(1)), [press-1.0])),
+                         at(8, set(oppBelief(opp(1)), [intercept-1.0])) ],
+           play_soccer, Status, Executed, Lines),
+    assertion(Status == done),
+    assertion(has_line(Lines, "PLANNED DOUBLE PASS.")),
+    assertion(has_line(Lines, "PLAN ABORTED.")),
+    assertion(\+ memberchk(kickTo(3, _, _), Executed)).
+
+:- end_tests(ranked_choice).
