@@ -2,22 +2,19 @@
           [ icp_check_domain/3,         % +Dom, +File, -Errors
             icp_check_program/3,        % +Dom, +Program, -Errors
             icp_check_condition/3,      % +Dom, +Cond, -Errors
-            construct/2,                % ?Name, ?Arity
-            expr_function/2,            % ?Name, ?Arity
-            cond_operator/2,            % ?Name, ?Arity
-            model_functor/2,            % ?Name, ?Arity
-            icp_subst/4,                % +X, +Y, +Term0, -Term
-            is_condition/1              % +Term
+            load_errors//1              % +Errors
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(icp_syntax).
+:- use_module(icp_domain).
 
-/** <module> Load-time checks of a domain (LANGUAGE.md section 8)
+/** <module> Load-time checks of a domain (docs/LANGUAGE.md section 8)
 
 Every procedure body, definition, precondition and effect axiom is walked
-with the syntax of the language: programs (section 3), conditions and
-expressions (section 2). A term is rejected when it names an undeclared
+with the grammar of icp_syntax: programs (docs/LANGUAGE.md section 3),
+conditions and expressions (section 2). A term is rejected when it names an undeclared
 fluent, action, procedure or definition, when a declared name is used with
 the wrong arity, or when a construct is malformed (`if/1`, `prob/3` with a
 probability outside [0,1], `pconc/1` without a list, ...). Every error is a
@@ -33,92 +30,6 @@ definitions (`nil`, `pass_NORMAL`). A compound term in expression position
 must be a fluent, a definition, a built-in function or a declared data
 functor (`data_functor(opp/1)`).
 */
-
-%!  construct(?Name, ?Arity) is nondet.
-%
-%   The program constructs of LANGUAGE.md section 3.
-
-construct(?, 1).
-construct(if, 2).
-construct(if, 3).
-construct(while, 2).
-construct(ndet, 2).
-construct(pi, 2).
-construct(pi, 3).
-construct(star, 1).
-construct(waitFor, 1).
-construct(withCtrl, 2).
-construct(abortIf, 2).
-construct(pconc, 1).
-construct(pconc, 2).
-construct(conc, 2).
-construct(conc, 1).
-construct(prioritized_interrupts, 1).
-construct(prob, 3).
-construct(search, 1).
-construct(print, 1).
-
-%!  cond_operator(?Name, ?Arity) is nondet.
-cond_operator(true, 0).
-cond_operator(false, 0).
-cond_operator(and, 2).
-cond_operator(and, 1).
-cond_operator(or, 2).
-cond_operator(or, 1).
-cond_operator(neg, 1).
-cond_operator(not, 1).
-cond_operator(some, 2).
-cond_operator(some, 3).
-cond_operator(all, 2).
-cond_operator(all, 3).
-cond_operator(=, 2).
-cond_operator(\=, 2).
-cond_operator(<, 2).
-cond_operator(=<, 2).
-cond_operator(>, 2).
-cond_operator(>=, 2).
-cond_operator(prolog, 1).
-
-%!  expr_function(?Name, ?Arity) is nondet.
-%
-%   Built-in functions of expressions.
-
-expr_function(+, 2).
-expr_function(-, 2).
-expr_function(-, 1).
-expr_function(*, 2).
-expr_function(/, 2).
-expr_function(min, 2).
-expr_function(max, 2).
-expr_function(abs, 1).
-expr_function(sqrt, 1).
-expr_function(sin, 1).
-expr_function(cos, 1).
-expr_function(tan, 1).
-expr_function(atan2, 2).
-expr_function(exp, 1).
-expr_function(log, 1).
-expr_function(**, 2).
-expr_function(^, 2).
-expr_function(floor, 1).
-expr_function(ceiling, 1).
-expr_function(round, 1).
-expr_function(mod, 2).
-expr_function(dist, 2).
-expr_function(norm, 1).
-expr_function(dot, 2).
-expr_function(x_of, 1).
-expr_function(y_of, 1).
-expr_function(velocity, 1).
-expr_function(pproj, 2).
-
-%!  model_functor(?Name, ?Arity) is nondet.
-%
-%   The low-level models the library ships (icp_models).
-
-model_functor(constant, 1).
-model_functor(linear, 3).
-model_functor(decay, 4).
 
 %!  icp_check_domain(+Dom, +File, -Errors) is det.
 
@@ -174,8 +85,8 @@ domain_error_(Dom, File, E) :-
     clause_of(Dom, initial_ll(F, _), File, Line),
     Ctx = c(Dom, File, Line, initial_ll(F)),
     (   check_fluent_head(F, Ctx, E)
-    ;   nonvar(F), \+ icp_domain:dom_fluent_kind(Dom, F, cont),
-        icp_domain:dom_fluent_kind(Dom, F, prim),
+    ;   nonvar(F), \+ dom_fluent_kind(Dom, F, cont),
+        dom_fluent_kind(Dom, F, prim),
         E = load_error(File, Line, initial_ll(F), not_continuous(F), F)
     ).
 domain_error_(Dom, File, E) :-
@@ -189,14 +100,14 @@ domain_error_(Dom, File, E) :-
     Ctx = c(Dom, File, Line, actor(A)),
     check_action_head(A, Ctx, E).
 domain_error_(Dom, File, E) :-
-    icp_domain:dom_decl(Dom, action(prim), N, Ar),
+    dom_decl(Dom, action(prim), N, Ar),
     functor(T, N, Ar),
     \+ clause(Dom:poss(T, _), _),
     E = load_error(File, 0, prim_action(N/Ar), no_poss(N/Ar), T).
 
 conflicting_decl(Dom, File, load_error(File, 0, declarations, conflict(N/A, K1, K2), N/A)) :-
-    icp_domain:dom_decl(Dom, K1, N, A),
-    icp_domain:dom_decl(Dom, K2, N, A),
+    dom_decl(Dom, K1, N, A),
+    dom_decl(Dom, K2, N, A),
     K1 @< K2,
     \+ ( K1 = data ; K2 = data ).
 
@@ -247,15 +158,15 @@ check_program(P, Ctx, E) :-
     (   construct(N, A)
     ->  check_construct(P, Ctx, E)
     ;   Ctx = c(Dom, _, _, _),
-        (   icp_domain:dom_is_action(Dom, P)
+        (   dom_is_action(Dom, P)
         ->  P =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
-        ;   icp_domain:dom_is_proc(Dom, P)
+        ;   dom_is_proc(Dom, P)
         ->  P =.. [_|Args], member(X, Args), check_argument(X, Ctx, E)
         ;   construct(N, _)
         ->  err(Ctx, malformed(N/A, wrong_arity), P, E)
         ;   other_arities(Dom, N, A, [action(_), proc], Decl)
         ->  err(Ctx, wrong_arity(N/A, Decl), P, E)
-        ;   icp_domain:dom_kind(Dom, P, K)
+        ;   dom_kind(Dom, P, K)
         ->  err(Ctx, not_a_program(N/A, K), P, E)
         ;   err(Ctx, undeclared(action_or_procedure, N/A), P, E)
         )
@@ -263,51 +174,52 @@ check_program(P, Ctx, E) :-
 
 other_arities(Dom, N, A, Kinds, Decl) :-
     findall(N/A2-K,
-            ( member(K, Kinds), icp_domain:dom_decl(Dom, K, N, A2), A2 \== A ),
+            ( member(K, Kinds), dom_decl(Dom, K, N, A2), A2 \== A ),
             Decl),
     Decl \== [].
 
-check_construct(?(C), Ctx, E) :- check_cond(C, Ctx, E).
-check_construct(if(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
-check_construct(if(C, P, Q), Ctx, E) :-
+check_construct(?(C), Ctx, E) :- !, check_cond(C, Ctx, E).
+check_construct(if(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(if(C, P, Q), Ctx, E) :- !,
     ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
-check_construct(while(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
-check_construct(ndet(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
-check_construct(pi(V, P), Ctx, E) :-
+check_construct(while(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(ndet(P, Q), Ctx, E) :- !, ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(pi(V, P), Ctx, E) :- !,
     (   \+ pi_var(V)
     ->  err(Ctx, malformed(pi, variable_expected), pi(V, P), E)
     ;   rename_atom_var(V, P, P1), check_program(P1, Ctx, E)
     ).
-check_construct(pi(V, D, P), Ctx, E) :-
+check_construct(pi(V, D, P), Ctx, E) :- !,
     (   \+ pi_var(V)
     ->  err(Ctx, malformed(pi, variable_expected), pi(V, D, P), E)
     ;   nonvar(D), \+ is_list(D)
     ->  err(Ctx, malformed(pi, domain_not_a_list), pi(V, D, P), E)
     ;   rename_atom_var(V, P, P1), check_program(P1, Ctx, E)
     ).
-check_construct(star(P), Ctx, E) :- check_program(P, Ctx, E).
-check_construct(waitFor(C), Ctx, E) :- check_cond(C, Ctx, E).
-check_construct(withCtrl(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
-check_construct(abortIf(C, P), Ctx, E) :- ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
-check_construct(pconc(L), Ctx, E) :- check_program_list(pconc, L, Ctx, E).
-check_construct(conc(L), Ctx, E) :- check_program_list(conc, L, Ctx, E).
-check_construct(pconc(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
-check_construct(conc(P, Q), Ctx, E) :- ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
-check_construct(prioritized_interrupts(L), Ctx, E) :-
+check_construct(star(P), Ctx, E) :- !, check_program(P, Ctx, E).
+check_construct(waitFor(C), Ctx, E) :- !, check_cond(C, Ctx, E).
+check_construct(withCtrl(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(abortIf(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(pconc(L), Ctx, E) :- !, check_program_list(pconc, L, Ctx, E).
+check_construct(conc(L), Ctx, E) :- !, check_program_list(conc, L, Ctx, E).
+check_construct(pconc(P, Q), Ctx, E) :- !, ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(conc(P, Q), Ctx, E) :- !, ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
+check_construct(prioritized_interrupts(L), Ctx, E) :- !,
     (   var(L) -> fail
     ;   \+ is_list(L)
     ->  err(Ctx, malformed(prioritized_interrupts, not_a_list), L, E)
     ;   member(I, L), check_interrupt(I, Ctx, E)
     ).
-check_construct(prob(Pr, P, Q), Ctx, E) :-
+check_construct(prob(Pr, P, Q), Ctx, E) :- !,
     (   number(Pr), ( Pr < 0 ; Pr > 1 )
     ->  err(Ctx, malformed(prob, probability_out_of_range(Pr)), prob(Pr, P, Q), E)
     ;   check_expr(Pr, Ctx, E)
     ;   check_program(P, Ctx, E)
     ;   check_program(Q, Ctx, E)
     ).
-check_construct(search(P), Ctx, E) :- check_program(P, Ctx, E).
-check_construct(print(_), _, _) :- fail.
+check_construct(search(P), Ctx, E) :- !, check_program(P, Ctx, E).
+check_construct(print(_), _, _) :- !, fail.
+check_construct(P, _, _) :- unhandled(check_construct/3, program, P).
 
 check_program_list(Name, L, Ctx, E) :-
     (   var(L) -> fail
@@ -346,7 +258,7 @@ check_argument(X, Ctx, E) :-
 check_action_head(A, _, _) :- var(A), !, fail.
 check_action_head(A, Ctx, E) :-
     Ctx = c(Dom, _, _, _),
-    (   icp_domain:dom_is_action(Dom, A)
+    (   dom_is_action(Dom, A)
     ->  fail
     ;   callable(A), functor(A, N, Ar),
         other_arities(Dom, N, Ar, [action(_)], Decl)
@@ -359,7 +271,7 @@ check_action_head(A, Ctx, E) :-
 check_fluent_head(F, _, _) :- var(F), !, fail.
 check_fluent_head(F, Ctx, E) :-
     Ctx = c(Dom, _, _, _),
-    (   icp_domain:dom_fluent_kind(Dom, F, _)
+    (   dom_fluent_kind(Dom, F, _)
     ->  fail
     ;   callable(F), functor(F, N, Ar),
         other_arities(Dom, N, Ar, [fluent(_)], Decl)
@@ -371,7 +283,7 @@ check_fluent_head(F, Ctx, E) :-
 
 check_effect_value(F, V, Ctx, E) :-
     Ctx = c(Dom, _, _, _),
-    (   nonvar(F), icp_domain:dom_fluent_kind(Dom, F, cont),
+    (   nonvar(F), dom_fluent_kind(Dom, F, cont),
         compound(V), \+ is_list(V)
     ->  check_model(V, Ctx, E)
     ;   check_expr(V, Ctx, E)
@@ -393,14 +305,6 @@ check_cond_or_expr(B, Ctx, E) :-
     ;   check_expr(B, Ctx, E)
     ).
 
-%!  is_condition(+T) is semidet.
-%
-%   T is built with a condition operator (and it is not an expression).
-is_condition(B) :-
-    callable(B),
-    functor(B, N, A),
-    cond_operator(N, A), !.
-
 %   check_cond(+C, +Ctx, -E) is nondet.
 check_cond(C, _, _) :- var(C), !, fail.
 check_cond(C, Ctx, E) :- is_list(C), !, member(X, C), check_cond(X, Ctx, E).
@@ -412,54 +316,54 @@ check_cond(C, Ctx, E) :-
     (   cond_operator(N, A)
     ->  check_cond_op(C, Ctx, E)
     ;   Ctx = c(Dom, _, _, _),
-        (   icp_domain:dom_fluent_kind(Dom, C, _)
+        (   dom_fluent_kind(Dom, C, _)
         ->  C =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
-        ;   icp_domain:dom_is_def(Dom, C)
+        ;   dom_is_def(Dom, C)
         ->  C =.. [_|Args], member(X, Args), check_expr(X, Ctx, E)
         ;   cond_operator(N, _)
         ->  err(Ctx, malformed(N/A, wrong_arity), C, E)
         ;   other_arities(Dom, N, A, [fluent(_), def], Decl)
         ->  err(Ctx, wrong_arity(N/A, Decl), C, E)
-        ;   icp_domain:dom_kind(Dom, C, K)
+        ;   dom_kind(Dom, C, K)
         ->  err(Ctx, not_a_condition(N/A, K), C, E)
         ;   err(Ctx, undeclared(fluent_or_condition, N/A), C, E)
         )
     ).
 
-check_cond_op(true, _, _) :- fail.
-check_cond_op(false, _, _) :- fail.
-check_cond_op(and(L), Ctx, E) :- check_cond_list(and, L, Ctx, E).
-check_cond_op(or(L), Ctx, E) :- check_cond_list(or, L, Ctx, E).
-check_cond_op(and(A, B), Ctx, E) :- ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
-check_cond_op(or(A, B), Ctx, E) :- ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
-check_cond_op(neg(A), Ctx, E) :- check_cond(A, Ctx, E).
-check_cond_op(not(A), Ctx, E) :- check_cond(A, Ctx, E).
-check_cond_op(some(V, C), Ctx, E) :- check_quant(some(V, C), V, C, Ctx, E).
-check_cond_op(all(V, C), Ctx, E) :- check_quant(all(V, C), V, C, Ctx, E).
-check_cond_op(some(V, D, C), Ctx, E) :- check_quant_d(some(V, D, C), V, D, C, Ctx, E).
-check_cond_op(all(V, D, C), Ctx, E) :- check_quant_d(all(V, D, C), V, D, C, Ctx, E).
-check_cond_op(prolog(G), Ctx, E) :-
+check_cond_op(true, _, _) :- !, fail.
+check_cond_op(false, _, _) :- !, fail.
+check_cond_op(and(L), Ctx, E) :- !, check_cond_list(and, L, Ctx, E).
+check_cond_op(or(L), Ctx, E) :- !, check_cond_list(or, L, Ctx, E).
+check_cond_op(and(A, B), Ctx, E) :- !, ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
+check_cond_op(or(A, B), Ctx, E) :- !, ( check_cond(A, Ctx, E) ; check_cond(B, Ctx, E) ).
+check_cond_op(neg(A), Ctx, E) :- !, check_cond(A, Ctx, E).
+check_cond_op(not(A), Ctx, E) :- !, check_cond(A, Ctx, E).
+check_cond_op(some(V, C), Ctx, E) :- !, check_quant(some(V, C), V, C, Ctx, E).
+check_cond_op(all(V, C), Ctx, E) :- !, check_quant(all(V, C), V, C, Ctx, E).
+check_cond_op(some(V, D, C), Ctx, E) :- !, check_quant_d(some(V, D, C), V, D, C, Ctx, E).
+check_cond_op(all(V, D, C), Ctx, E) :- !, check_quant_d(all(V, D, C), V, D, C, Ctx, E).
+check_cond_op(prolog(G), Ctx, E) :- !,
     Ctx = c(Dom, _, _, _),
     (   var(G) -> fail
     ;   \+ callable(G) -> err(Ctx, malformed(prolog, not_callable), G, E)
     ;   prolog_goal_undefined(Dom, G, U) -> err(Ctx, undefined_prolog(U), G, E)
     ).
 check_cond_op(C, Ctx, E) :-
-    C =.. [Op, L, R],
-    memberchk(Op, [=, \=, <, =<, >, >=]),
+    comparison(C, Op, L, R), !,
     (   check_expr(L, Ctx, E)
     ;   check_expr(R, Ctx, E)
     ;   memberchk(Op, [<, =<, >, >=]),
         member(X, [L, R]),
         numeric_operand_error(X, Ctx, E)
     ).
+check_cond_op(C, _, _) :- unhandled(check_cond_op/3, condition, C).
 
 %   An atom where a number is needed must be a fluent, a definition or now.
 numeric_operand_error(X, Ctx, E) :-
     atom(X), X \== now,
     Ctx = c(Dom, _, _, _),
-    \+ icp_domain:dom_fluent_kind(Dom, X, _),
-    \+ icp_domain:dom_is_def(Dom, X),
+    \+ dom_fluent_kind(Dom, X, _),
+    \+ dom_is_def(Dom, X),
     err(Ctx, not_a_number(X), X, E).
 
 check_cond_list(Name, L, Ctx, E) :-
@@ -514,16 +418,16 @@ check_expr(E, Ctx, Err) :-
     compound(E),
     functor(E, N, A),
     Ctx = c(Dom, _, _, _),
-    (   icp_domain:dom_fluent_kind(Dom, E, _)
+    (   dom_fluent_kind(Dom, E, _)
     ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
-    ;   icp_domain:dom_is_def(Dom, E)
+    ;   dom_is_def(Dom, E)
     ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
-    ;   icp_domain:dom_is_data(Dom, E)
+    ;   dom_is_data(Dom, E)
     ->  E =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
     ;   E = pproj(C, P)
     ->  ( check_cond(C, Ctx, Err) ; check_program(P, Ctx, Err) )
     ;   E = velocity(F)
-    ->  (   callable(F), icp_domain:dom_fluent_kind(Dom, F, cont)
+    ->  (   callable(F), dom_fluent_kind(Dom, F, cont)
         ->  F =.. [_|Args], member(X, Args), check_expr(X, Ctx, Err)
         ;   var(F) -> fail
         ;   err(Ctx, not_continuous(F), E, Err)
@@ -539,23 +443,7 @@ check_expr(E, Ctx, Err) :-
     ;   err(Ctx, undeclared(fluent_or_function, N/A), E, Err)
     ).
 
-%!  icp_subst(+X, +Y, +T0, -T) is det.
-%
-%   Replace every occurrence of X (compared with ==) in T0 by Y.
-icp_subst(X, Y, T0, T) :-
-    (   T0 == X
-    ->  T = Y
-    ;   var(T0)
-    ->  T = T0
-    ;   atomic(T0)
-    ->  T = T0
-    ;   T0 =.. [F|As0],
-        maplist(icp_subst(X, Y), As0, As),
-        T =.. [F|As]
-    ).
-
 %!  load_errors(+Errors)// is det.
-:- public load_errors//1.
 load_errors([]) --> [].
 load_errors([E|Es]) --> [nl], load_error(E), load_errors(Es).
 

@@ -1,5 +1,5 @@
 :- module(icp_ctx,
-          [ icp_context/3,      % +Dom, +Options, -Ctx
+          [ ctx_new/3,          % +Dom, +Options, -Ctx
             ctx_dom/2,          % +Ctx, -Dom
             ctx_mode/2,         % +Ctx, -online|offline
             ctx_with_mode/3,    % +Ctx0, +Mode, -Ctx
@@ -10,7 +10,8 @@
             ctx_cache_reset/1,  % +Ctx
             ctx_random/2,       % +Ctx, -Float
             ctx_with_deadline/3,% +Ctx0, +Time, -Ctx
-            ctx_deadline/2      % +Ctx, -Time
+            ctx_deadline/2,     % +Ctx, -Time
+            ctx_projector/2     % +Ctx, -Closure
           ]).
 :- use_module(library(option)).
 :- use_module(library(error)).
@@ -23,9 +24,15 @@ options (see icp_context/3). `Run` is a small mutable record owned by one
 run (the per-decision-step projection cache and the generator used to pick
 `prob` branches on-line); it is changed with nb_setarg/3 and never shared
 between runs.
+
+The context also carries the closure that evaluates `pproj(C, P)`
+expressions (option `projector`): evaluation (icp_eval) sits below
+projection (icp_project) in the module layers, so it receives the
+projector as a value instead of importing it. icpgolog's icp_context/3
+fills it in.
 */
 
-%!  icp_context(+Dom, +Options, -Ctx) is det.
+%!  ctx_new(+Dom, +Options, -Ctx) is det.
 %
 %   Options (all optional):
 %     - horizon(H): how far (time units) projection and waitFor look ahead (1000)
@@ -43,8 +50,11 @@ between runs.
 %     - wait_horizon(H): on-line, how far ahead the wake-up time of a blocked
 %       program is predicted (default: the horizon); a real environment that
 %       reports every cycle needs little
+%     - projector(Closure): called as `call(Closure, Ctx, State, C, P, Prob)`
+%       to evaluate `pproj(C, P)` (default none: such an expression raises
+%       an existence error)
 
-icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
+ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
     option(mode(Mode), Options, online),
     option(sink(Sink), Options, none),
     option(seed(Seed0), Options, 42),
@@ -61,10 +71,12 @@ icp_context(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed))))
     option(max_actions(MA), Options, 1000000),
     option(history(Hist), Options, true),
     option(wait_horizon(WH), Options, none),
+    option(projector(Pj), Options, none),
     must_be(boolean, Hist),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
-             max_actions:MA, deadline:none, history:Hist, wait_horizon:WH}.
+             max_actions:MA, deadline:none, history:Hist, wait_horizon:WH,
+             projector:Pj}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).
@@ -115,3 +127,11 @@ ctx_with_deadline(icx(D, M, O0, R), T, icx(D, M, O, R)) :-
 %
 %   The absolute time limit, or `none`.
 ctx_deadline(icx(_, _, O, _), T) :- get_dict(deadline, O, T).
+
+%!  ctx_projector(+Ctx, -Closure) is det.
+%
+%   The closure that evaluates `pproj(C, P)`; raises
+%   `existence_error(icp_projector, pproj/2)` when the context has none.
+ctx_projector(icx(_, _, O, _), P) :-
+    get_dict(projector, O, P0),
+    (   P0 == none -> existence_error(icp_projector, pproj/2) ; P = P0 ).

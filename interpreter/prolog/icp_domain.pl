@@ -1,7 +1,6 @@
 :- module(icp_domain,
-          [ icp_load_domain/2,          % +File, -Dom
-            icp_load_domain/3,          % +File, -Dom, +Options
-            icp_load_domain_string/3,   % +Text, -Dom, +Options
+          [ dom_load_file/4,            % +File, -Dom, -Path, +Options
+            dom_load_string/3,          % +Text, -Dom, +Options
             dom_kind/3,                 % +Dom, +Term, -Kind
             dom_decl/4,                 % ?Dom, ?Kind, ?Name, ?Arity
             dom_fluent_kind/3,          % +Dom, +Fluent, -prim|cont
@@ -15,23 +14,27 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(option)).
-:- use_module(icp_check).
 
-/** <module> Domains: loading a domain file into its own module
+/** <module> Domains: a domain file in its own module, and its declarations
 
 A domain is a plain Prolog file of declarations (`prim_fluent/1`,
-`causes_val/4`, `proc/2`, ...; see LANGUAGE.md section 1). It is loaded into
-a module of its own, so several domains live in one process without
-clobbering each other. The module name is the domain value `Dom` that every
-other part of the interpreter receives.
+`causes_val/4`, `proc/2`, ...; see docs/LANGUAGE.md section 1). It is
+loaded into a module of its own, so several domains live in one process
+without clobbering each other. The module name is the domain value `Dom`
+that every other part of the interpreter receives.
 
 After loading, the declarations are indexed (name/arity of every fluent,
 action, procedure and definition, stored as `'$icp_decl'/3` and, indexed by
-name, `'$icp_kind'/3` facts inside the domain's module) and the load-time checks of icp_check are run. A domain
-with errors is rejected with `error(icp_domain_invalid(File, Errors), _)`,
-where every error names the file, line, the procedure and the term.
+name, `'$icp_kind'/3` facts inside the domain's module); the dom_*
+predicates answer from that index. A syntax error anywhere in the file
+rejects it with `error(icp_domain_invalid(File, Errors), _)` before any
+clause is loaded.
 
-@see icp_check for the checks, LANGUAGE.md for the declarations.
+This module only reads and indexes: the load-time checks (icp_check) and
+the `val/2` escape of the evaluator (icp_eval) are added by icp_load,
+whose icp_load_domain/3 is what users call.
+
+@see icp_load, icp_check, docs/LANGUAGE.md for the declarations.
 */
 
 %!  dom_hook(?PI) is nondet.
@@ -60,17 +63,14 @@ dom_hook(ll_value/3).
 dom_hook(ll_velocity/3).
 dom_hook(ll_steps/3).
 
-%!  icp_load_domain(+File, -Dom) is det.
-%!  icp_load_domain(+File, -Dom, +Options) is det.
+%!  dom_load_file(+File, -Dom, -Path, +Options) is det.
 %
-%   Load the domain File into a fresh module and check it. Options:
-%     - module(M): the module name (default derived from the absolute path)
-%     - check(Bool): run the load-time checks (default `true`)
+%   Load the domain File (absolute path Path) into a fresh module
+%   (replacing what a module of that name held) and index its
+%   declarations. Options:
+%     - module(M): the module name (default: the absolute path)
 
-icp_load_domain(File, Dom) :-
-    icp_load_domain(File, Dom, []).
-
-icp_load_domain(File0, Dom, Options) :-
+dom_load_file(File0, Dom, File, Options) :-
     must_be(atom, File0),
     (   absolute_file_name(File0, File, [access(read), file_errors(fail),
                                          extensions(['',pl])])
@@ -85,7 +85,7 @@ icp_load_domain(File0, Dom, Options) :-
     catch(load_files(Dom:File, [silent(true), if(true)]),
           error(permission_error(load, source, _), _),
           load_copy(Dom, File)),
-    finish_module(Dom, File, Options).
+    finish_module(Dom).
 
 %   Read every clause first: a syntax error rejects the domain (instead of
 %   loading the rest of it).
@@ -126,13 +126,13 @@ load_copy(Dom, File) :-
         load_files(Dom:Id, [stream(In), silent(true)]),
         close(In)).
 
-%!  icp_load_domain_string(+Text, -Dom, +Options) is det.
+%!  dom_load_string(+Text, -Dom, +Options) is det.
 %
 %   Load a domain from a string (tests, generated domains). Options as
-%   icp_load_domain/3 plus file(Name): the name used in messages and as the
+%   dom_load_file/3 plus file(Name): the name used in messages and as the
 %   default module name (default `string_domain`).
 
-icp_load_domain_string(Text, Dom, Options) :-
+dom_load_string(Text, Dom, Options) :-
     option(file(Id), Options, string_domain),
     option(module(Dom), Options, Id),
     prepare_module(Dom),
@@ -143,7 +143,7 @@ icp_load_domain_string(Text, Dom, Options) :-
         open_string(Text, In),
         load_files(Dom:Id, [stream(In), silent(true)]),
         close(In)),
-    finish_module(Dom, Id, Options).
+    finish_module(Dom).
 
 prepare_module(Dom) :-
     (   current_module(Dom)
@@ -162,37 +162,15 @@ prepare_module(Dom) :-
 abolish_if_possible(PI) :-
     catch(abolish(PI), _, true).
 
-finish_module(Dom, File, Options) :-
+finish_module(Dom) :-
     forall(dom_hook(P/N),
            (   current_predicate(Dom:P/N) -> true
            ;   dynamic(Dom:P/N)
            )),
-    install_val(Dom),
     retractall(Dom:'$icp_decl'(_, _, _)),
     retractall(Dom:'$icp_kind'(_, _, _)),
     index_decls(Dom),
-    forall(Dom:'$icp_decl'(K, N, A), assertz(Dom:'$icp_kind'(N, A, K))),
-    (   option(check(false), Options)
-    ->  true
-    ;   icp_check_domain(Dom, File, Errors),
-        (   Errors == []
-        ->  true
-        ;   throw(error(icp_domain_invalid(File, Errors), _))
-        )
-    ).
-
-%   val/2 (and now/1, ll/2) inside prolog/1 escapes and helper predicates
-%   of the domain read the evaluation context of the running escape.
-install_val(Dom) :-
-    (   current_predicate(Dom:val/2) -> true
-    ;   Dom:assertz((val(F, V) :- icp_eval:escape_val(F, V)))
-    ),
-    (   current_predicate(Dom:now/1) -> true
-    ;   Dom:assertz((now(T) :- icp_eval:escape_now(T)))
-    ),
-    (   current_predicate(Dom:ll/2) -> true
-    ;   Dom:assertz((ll(F, M) :- icp_eval:escape_ll(F, M)))
-    ).
+    forall(Dom:'$icp_decl'(K, N, A), assertz(Dom:'$icp_kind'(N, A, K))).
 
 index_decls(Dom) :-
     forall(decl_source(Kind, Goal, T, Dom), index_kind(Dom, Kind, Goal, T)).
@@ -268,10 +246,3 @@ dom_is_data(Dom, T) :-
 
 dom_fluent_templates(Dom, Fs) :-
     findall(F, ( Dom:prim_fluent(F) ; Dom:cont_fluent(F) ), Fs).
-
-:- multifile prolog:message//1.
-
-prolog:message(error(icp_domain_invalid(File, Errors), _)) -->
-    { length(Errors, N) },
-    [ 'ICPGolog domain ~w rejected: ~d error(s)'-[File, N] ],
-    icp_check:load_errors(Errors).

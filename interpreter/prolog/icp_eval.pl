@@ -5,24 +5,28 @@
             eval_action/4,      % +Ctx, +State, +Action, -GroundAction
             effects/4,          % +Ctx, +Action, +State, -Effects
             effect_value/5,     % +Ctx, +Action, +Fluent, +State, -Raw
-            state_at/3,         % +State0, +Time, -State
             expand_def/3,       % +Ctx, +Term, -Body
-            escape_call/3       % +Ctx, +State, :Goal
+            escape_call/3,      % +Ctx, +State, :Goal
+            install_escapes/1   % +Dom
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(icp_syntax).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_models).
 :- use_module(icp_state).
-:- use_module(icp_check, [icp_subst/4]).
 
-/** <module> Conditions and expressions (LANGUAGE.md section 2)
+/** <module> Conditions and expressions (docs/LANGUAGE.md section 2)
 
 holds/3 decides a condition in a state, eval_value/4 evaluates an
 expression. Both read fluents through icp_state (progression or
 regression alike) at the state's clock `now`.
+
+The expression `pproj(C, P)` is evaluated by the projection layer above
+this one: the context carries it as a closure (ctx_projector/2, set by
+icpgolog's icp_context/3), so this module does not import icp_project.
 
 Resolution of a term in expression position, in this order: a declared
 fluent (its arguments evaluated first), a definition `def/2` (arguments
@@ -65,7 +69,7 @@ holds(Ctx, all(V, D, C), S) :- !,
     \+ ( member(X, Dv), bind_var(V, X, C, C1), \+ holds(Ctx, C1, S) ).
 holds(Ctx, prolog(G), S) :- !, escape_call(Ctx, S, G).
 holds(Ctx, C, S) :-
-    compare_op(C, Op, L, R), !,
+    comparison(C, Op, L, R), !,
     eval_value(Ctx, S, L, Lv),
     eval_value(Ctx, S, R, Rv),
     compare_values(Op, Lv, Rv, C).
@@ -76,21 +80,11 @@ holds(Ctx, C, S) :-
     ;   dom_is_def(Dom, C)
     ->  expand_def(Ctx, S, C, Body),
         holds(Ctx, Body, S)
-    ;   callable(C)
-    ->  functor(C, N, A),
-        existence_error(icp_condition, N/A)
-    ;   type_error(icp_condition, C)
+    ;   unhandled(holds/3, condition, C)
     ).
 
 holds_all([], _, _).
 holds_all([C|Cs], Ctx, S) :- holds(Ctx, C, S), holds_all(Cs, Ctx, S).
-
-compare_op(A = B, =, A, B).
-compare_op(A \= B, \=, A, B).
-compare_op(A < B, <, A, B).
-compare_op(A =< B, =<, A, B).
-compare_op(A > B, >, A, B).
-compare_op(A >= B, >=, A, B).
 
 compare_values(=, L, R, _) :- !,
     (   ( var(L) ; var(R) ) -> L = R
@@ -134,13 +128,13 @@ truth(V, F) :- type_error(boolean, F = V).
 
 %   fresh(+V, +C0, -C): rename the quantified V (atom or variable) apart.
 fresh(V, C0, C) :-
-    (   var(V) -> icp_check:icp_subst(V, _, C0, C)
-    ;   atom(V) -> icp_check:icp_subst(V, _, C0, C)
+    (   var(V) -> icp_subst(V, _, C0, C)
+    ;   atom(V) -> icp_subst(V, _, C0, C)
     ;   type_error(icp_variable, V)
     ).
 bind_var(V, X, C0, C) :-
-    (   var(V) -> icp_check:icp_subst(V, X, C0, C)
-    ;   icp_check:icp_subst(V, X, C0, C)
+    (   var(V) -> icp_subst(V, X, C0, C)
+    ;   icp_subst(V, X, C0, C)
     ).
 
 %!  expand_def(+Ctx, +Term, -Body) is semidet.
@@ -193,10 +187,11 @@ eval_value(Ctx, S, E, V) :-
     ;   dom_is_data(Dom, E)
     ->  eval_args(Ctx, S, E, V)
     ;   E = pproj(C, P)
-    ->  icp_project:pproj_value(Ctx, S, C, P, V)
+    ->  ctx_projector(Ctx, Pj),
+        call(Pj, Ctx, S, C, P, V)
     ;   E = velocity(F)
     ->  velocity(Ctx, S, F, V)
-    ;   functor(E, N, A), icp_check:expr_function(N, A)
+    ;   functor(E, N, A), expr_function(N, A)
     ->  E =.. [N|As0],
         maplist(eval_value(Ctx, S), As0, As),
         apply_fn(N, As, E, V)
@@ -207,7 +202,7 @@ eval_value(Ctx, S, E, V) :-
 %   A def body in expression position may be a condition: its value is
 %   then true or false.
 eval_body(Ctx, S, Body, V) :-
-    (   icp_check:is_condition(Body)
+    (   is_condition(Body)
     ->  ( holds(Ctx, Body, S) -> V = true ; V = false )
     ;   eval_value(Ctx, S, Body, V)
     ).
@@ -330,11 +325,6 @@ effect_value(Ctx, A, F, S, Raw) :-
     F1 == F, !,
     effect_raw(Ctx, Dom, S, F, V0, Raw).
 
-%!  state_at(+S0, +T, -S) is det.
-%
-%   S0 with its clock at T (no history entry: for evaluating "what if").
-state_at(state(M, V, _, H, N), T, state(M, V, T, H, N)).
-
 %!  escape_call(+Ctx, +S, +Goal) is nondet.
 %
 %   Call Goal in the domain's module with val/2, now/1 and ll/2 reading S
@@ -356,6 +346,23 @@ escape_now(T) :-
 escape_ll(F, M) :-
     escape_ctx(Ctx, S),
     state_raw(Ctx, S, F, M).
+
+%!  install_escapes(+Dom) is det.
+%
+%   Define `val/2`, `now/1` and `ll/2` in the domain module Dom (unless
+%   the domain defines them itself), reading the state of the running
+%   escape_call/3.
+
+install_escapes(Dom) :-
+    (   current_predicate(Dom:val/2) -> true
+    ;   Dom:assertz((val(F, V) :- icp_eval:escape_val(F, V)))
+    ),
+    (   current_predicate(Dom:now/1) -> true
+    ;   Dom:assertz((now(T) :- icp_eval:escape_now(T)))
+    ),
+    (   current_predicate(Dom:ll/2) -> true
+    ;   Dom:assertz((ll(F, M) :- icp_eval:escape_ll(F, M)))
+    ).
 
 escape_ctx(Ctx, S) :-
     (   nb_current(icp_escape, esc(Ctx, S)) -> true

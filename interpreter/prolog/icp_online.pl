@@ -7,16 +7,16 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(icp_syntax).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_state).
-:- use_module(icp_eval).
+:- use_module(icp_progress).
 :- use_module(icp_trans).
-:- use_module(icp_wait).
 :- use_module(icp_trace).
-:- use_module(icp_check, [icp_check_program/3]).
+:- use_module(icp_check, [icp_check_program/3, load_errors//1]).
 
-/** <module> On-line execution against an environment (LANGUAGE.md section 7)
+/** <module> On-line execution against an environment (docs/LANGUAGE.md section 7)
 
 IndiGolog-style: every transition found is committed at once (a test is
 a step of its own, a failure later is not undone; `search/1` gives
@@ -57,10 +57,8 @@ icp_run(Ctx, P, Env, Status, S) :-
     state_initial(Ctx, S0),
     Env = env(M, H),
     M:env_time(H, T0),
-    state_at0(S0, T0, S1),
+    state_at(S0, T0, S1),
     icp_run(Ctx, P, Env, S1, Status, S).
-
-state_at0(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
 icp_run(Ctx, P, Env, S0, Status, S) :-
     ctx_dom(Ctx, Dom),
@@ -121,7 +119,7 @@ blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Next) :-
     (   WH == none -> Off = Off0
     ;   Deadline is Now + WH, ctx_with_deadline(Off0, Deadline, Off)
     ),
-    (   catch(advance(Off, P, S1, _, T), _, fail)
+    (   catch(advance(Off, P, S1, _, T), E, unless_unhandled(E))
     ->  Timeout is T - Now
     ;   ctx_opt(Ctx, idle_timeout, Timeout)
     ),
@@ -165,7 +163,14 @@ step(print(Text), Ctx, _, _, S2, S2, NA, NA, none) :- !,
 step(prob(Pr, Sel), Ctx, _, _, S2, S2, NA, NA, none) :- !,
     ctx_random(Ctx, X),
     ( X < Pr -> Sel = left ; Sel = right ).
-step(_, _, _, _, S2, S2, NA, NA, none).
+step(test(_), _, _, _, S2, S2, NA, NA, none) :- !.
+step(St, _, _, _, _, _, _, _, _) :- domain_error(icp_step, St).
+
+%   A prediction that raises (a fluent without a value at a future time,
+%   ...) gives no wake-up time; a construct that the time advance forgot
+%   is an error of the interpreter and is not hidden.
+unless_unhandled(E) :-
+    (   E = error(icp_unhandled_construct(_, _), _) -> throw(E) ; fail ).
 
 %   actor(A, none): nobody's action (the agent's own bookkeeping): its
 %   effects are applied, it is never sent.
@@ -193,8 +198,6 @@ result(sensed(V), Ctx, A, S0, S, none) :- !,
     ).
 result(failed(R), _, A, S, S, failed(A, R)) :- !.
 result(R, _, A, S, S, failed(A, bad_result(R))).
-
-model_term(M) :- compound(M), \+ is_list(M).
 
 %!  own_action(+Ctx, +A, -Actor) is det.
 %
@@ -262,7 +265,7 @@ optional_exog(Ctx, A, S0, S) :-
 prolog:message(error(icp_program_invalid(P, Errors), _)) -->
     { length(Errors, N) },
     [ 'ICPGolog program ~q rejected: ~d error(s)'-[P, N] ],
-    icp_check:load_errors(Errors).
+    load_errors(Errors).
 prolog:message(error(icp_bad_event(E, Err), _)) -->
     [ 'ignored environment event ~q: '-[E] ],
     '$messages':translate_message(Err).

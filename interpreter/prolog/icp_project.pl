@@ -15,7 +15,7 @@
 :- use_module(icp_trans).
 :- use_module(icp_trace).
 
-/** <module> Probabilistic projection: pproj(C, P) (LANGUAGE.md section 5)
+/** <module> Probabilistic projection: pproj(C, P) (docs/LANGUAGE.md section 5)
 
 `pproj(C, P)` simulates P off-line from the current state and returns the
 probability that C holds when P ends. The off-line run uses the shared
@@ -47,7 +47,9 @@ transition semantics (icp_trans) and lets time pass with advance/5.
 
 %!  pproj_value(+Ctx, +S, +C, +P, -Prob) is det.
 %
-%   The value of the expression pproj(C, P) in S.
+%   The value of the expression pproj(C, P) in S: the projector of the
+%   contexts that icpgolog's icp_context/3 makes (ctx_projector/2), which
+%   is how icp_eval evaluates `pproj` without importing this module.
 pproj_value(Ctx, S, C, P, Prob) :-
     ctx_mode(Ctx, Mode),
     state_now(S, Now),
@@ -184,7 +186,9 @@ run_to_fork(Ctx, P, S, N, Max, Path, R) :-
 
 extend_path(act(_), S, Path, [S|Path]) :- !.
 extend_path(time(_), S, Path, [S|Path]) :- !.
-extend_path(_, _, Path, Path).
+extend_path(test(_), _, Path, Path) :- !.
+extend_path(print(_), _, Path, Path) :- !.
+extend_path(St, _, _, _) :- domain_error(icp_step, St).
 
 %!  initial_configs(+Ctx, +S, -Configs) is det.
 %

@@ -1,16 +1,18 @@
 :- module(icp_state,
-          [ state_initial/2,      % +Ctx, -State
+          [ state_empty/1,        % -State
+            state_init/5,         % +Evaluator, +KeepHistory, :Effect, +Pairs, -State
             state_now/2,          % +State, -Now
             state_set_now/3,      % +State0, +Now, -State
+            state_at/3,           % +State0, +Time, -State
             state_raw/4,          % +Ctx, +State, +Fluent, -Raw
             state_value/4,        % +Ctx, +State, +Fluent, -Value
             state_value_at/5,     % +Ctx, +State, +Fluent, +Time, -Value
             state_set/5,          % +Ctx, +State0, +Fluent, +Raw, -State
+            state_do/4,           % +State0, +Action, +Effects, -State
             state_keys/3,         % +Ctx, +State, -Fluents
             state_history/2,      % +State, -History
             state_length/2,       % +State, -NumberOfActions
             state_models/3,       % +Ctx, +State, -Pairs
-            progress/4,           % +Ctx, +State0, +Action, -State
             state_evaluator/2     % +State, -progression|regression
           ]).
 :- use_module(library(assoc)).
@@ -20,68 +22,70 @@
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_models).
-:- use_module(icp_eval).
-:- use_module(icp_regress).
 
-/** <module> The persistent state and set-based progression
+/** <module> The persistent state: fluent values, clock, history
 
-A state is a value
+A state is a value; this module is the only one that knows its term
 
     state(Mode, Values, Now, History, N)
 
+- `Mode`: `prog` (progression) or `regr(Effect)` (regression, with the
+  closure that computes an action's effect on a fluent);
 - `Values`: an assoc from ground fluent terms to their raw values (for a
-  continuous fluent, a model term with its start time embedded);
+  continuous fluent, a model term with its start time embedded); under
+  regression, the initial database;
 - `Now`: the clock;
 - `History`: the log, newest first: `do(A, T)`, `set(F, V, T)`, `time(T)`
   (`nolog` under progression with the option `history(false)`: constant
   memory for long runs);
 - `N`: the number of actions executed.
 
-Under `progression` (LANGUAGE.md section 6) an action's effects are all
-computed in the state before it and applied at once (progress/4), and tests
-read `Values` directly: their cost does not depend on the history length.
-Under `regression` (`Mode = regr`) `Values` stays the initial database and
-every lookup regresses over `History` (icp_regress). States are values:
-projection branches by simply keeping the old one.
+Under progression (docs/LANGUAGE.md section 6) an action's effects are
+computed in the state before it (by icp_progress, with icp_eval) and
+applied at once with state_do/4; a lookup reads `Values` directly, so its
+cost does not depend on the history length. Under regression `Values`
+stays the initial database and every lookup goes back through `History`
+(Reiter's regression of the successor-state axioms built from
+`causes_val/4`): the newest action that affects the fluent, with its
+condition evaluated in the situation just before it (by the `Effect`
+closure, which evaluates with the state it is given, so again by
+regression), gives the value; without one, the initial value. Its cost
+grows with the history; it exists so that progression can be measured
+against it and checked for agreement (interpreter/tests/regress.plt).
+
+States are values: projection branches by simply keeping the old one.
+The evaluator is a closure in the state rather than an import, so this
+module stays below the evaluation layer (icp_eval) that reads it.
 */
 
-%!  state_initial(+Ctx, -State) is det.
-%
-%   The initial state from the domain's initial_val/2 and initial_ll/2.
+:- meta_predicate state_init(+, +, 5, +, -).
 
-state_initial(Ctx, state(Mode, Vals, 0, H0, 0)) :-
-    ctx_dom(Ctx, Dom),
-    ctx_opt(Ctx, evaluator, Ev),
-    ctx_opt(Ctx, history, Keep),
-    (   Ev == regression -> Mode = regr, H0 = []
+%!  state_empty(-S) is det.
+%
+%   A progression state at time 0 with no values (to evaluate the initial
+%   values in).
+
+state_empty(state(prog, E, 0, [], 0)) :-
+    empty_assoc(E).
+
+%!  state_init(+Evaluator, +KeepHistory, :Effect, +Pairs, -S) is det.
+%
+%   The initial state at time 0 holding Pairs (`Fluent-Raw`, the first
+%   pair of a fluent wins). Evaluator is `progression` or `regression`;
+%   KeepHistory `false` keeps no log under progression. Effect is called
+%   as `call(Effect, Ctx, Action, Fluent, StateBefore, Raw)` under
+%   regression: it succeeds with the value Action gives Fluent, if any.
+
+state_init(Ev, Keep, Effect, Pairs, state(Mode, Vals, 0, H0, 0)) :-
+    must_be(oneof([progression, regression]), Ev),
+    (   Ev == regression -> Mode = regr(Effect), H0 = []
     ;   Mode = prog, ( Keep == false -> H0 = nolog ; H0 = [] )
     ),
     empty_assoc(E),
-    S0 = state(prog, E, 0, [], 0),
-    findall(F-V, initial_pair(Ctx, Dom, S0, F, V), Pairs),
     foldl(put_first, Pairs, E, Vals).
-
-initial_pair(Ctx, Dom, S0, F, Raw) :-
-    catch(Dom:initial_val(F, V0), Err, (print_message(error, Err), fail)),
-    ground_fluent(initial_val, F),
-    eval_value(Ctx, S0, V0, V),
-    (   dom_fluent_kind(Dom, F, cont), \+ model_term(V)
-    ->  Raw = constant(V)
-    ;   Raw = V
-    ).
-initial_pair(Ctx, Dom, S0, F, Raw) :-
-    catch(Dom:initial_ll(F, M0), Err, (print_message(error, Err), fail)),
-    ground_fluent(initial_ll, F),
-    eval_model(Ctx, S0, M0, Raw).
-
-ground_fluent(_, F) :- ground(F), !.
-ground_fluent(Where, F) :-
-    throw(error(instantiation_error, context(Where, F))).
 
 put_first(F-V, A0, A) :-
     (   get_assoc(F, A0, _) -> A = A0 ; put_assoc(F, A0, V, A) ).
-
-model_term(M) :- compound(M), \+ is_list(M).
 
 %!  state_now(+S, -Now) is det.
 state_now(state(_, _, Now, _, _), Now).
@@ -91,6 +95,12 @@ state_now(state(_, _, Now, _, _), Now).
 %   Advance the clock (a `time(T)` entry in the history).
 state_set_now(state(M, V, _, H0, N), T, state(M, V, T, H, N)) :-
     log(H0, time(T), H).
+
+%!  state_at(+S0, +T, -S) is det.
+%
+%   S0 with its clock at T, without a history entry (for evaluating what
+%   holds at T under the current models).
+state_at(state(M, V, _, H, N), T, state(M, V, T, H, N)).
 
 %   The history is a list, or `nolog` under the option history(false).
 log(nolog, _, nolog) :- !.
@@ -103,7 +113,7 @@ state_history(state(_, _, _, H0, _), H) :-
 state_length(state(_, _, _, _, N), N).
 %!  state_evaluator(+S, -E) is det.
 state_evaluator(state(prog, _, _, _, _), progression).
-state_evaluator(state(regr, _, _, _, _), regression).
+state_evaluator(state(regr(_), _, _, _, _), regression).
 
 %!  state_raw(+Ctx, +S, +F, -Raw) is semidet.
 %
@@ -112,8 +122,23 @@ state_evaluator(state(regr, _, _, _, _), regression).
 
 state_raw(_, state(prog, Vals, _, _, _), F, Raw) :- !,
     get_assoc(F, Vals, Raw).
-state_raw(Ctx, S, F, Raw) :-
-    regress_raw(Ctx, S, F, Raw).
+state_raw(Ctx, state(regr(Eff), Init, _, H, N), F, Raw) :-
+    regress(H, Ctx, Eff, Init, N, F, Raw).
+
+regress([], _, _, Init, _, F, Raw) :-
+    get_assoc(F, Init, Raw).
+regress([E|H], Ctx, Eff, Init, N, F, Raw) :-
+    (   E = set(F1, V, _), F1 == F
+    ->  Raw = V
+    ;   E = do(A, T),
+        N1 is N - 1,
+        call(Eff, Ctx, A, F, state(regr(Eff), Init, T, H, N1), Raw0)
+    ->  Raw = Raw0
+    ;   E = do(_, _)
+    ->  N1 is N - 1,
+        regress(H, Ctx, Eff, Init, N1, F, Raw)
+    ;   regress(H, Ctx, Eff, Init, N, F, Raw)
+    ).
 
 %!  state_value(+Ctx, +S, +F, -V) is semidet.
 %
@@ -146,7 +171,7 @@ state_set(_, state(M, Vals0, T, H0, N), F, Raw, state(M, Vals, T, H, N)) :-
 %   fluent term).
 state_keys(_, state(prog, Vals, _, _, _), Fs) :- !,
     assoc_to_keys(Vals, Fs).
-state_keys(Ctx, state(regr, Vals, _, H, _), Fs) :-
+state_keys(Ctx, state(regr(_), Vals, _, H, _), Fs) :-
     ctx_dom(Ctx, Dom),
     assoc_to_keys(Vals, F0),
     findall(F, ( member(set(F, _, _), H) ), F1),
@@ -163,17 +188,18 @@ state_models(Ctx, S, Pairs) :-
     findall(F-M, ( member(F, Fs), dom_fluent_kind(Dom, F, cont),
                    state_raw(Ctx, S, F, M) ), Pairs).
 
-%!  progress(+Ctx, +S0, +A, -S) is det.
+%!  state_do(+S0, +A, +Effects, -S) is det.
 %
-%   Set-based progression: every effect of the ground action A is computed
-%   in S0 and all are applied at once.
+%   The state after the ground action A, whose effects (`Fluent-Raw`
+%   pairs, computed in S0) are Effects: all applied at once under
+%   progression; under regression only the history grows (Effects is
+%   ignored: pass `[]`).
 
-progress(Ctx, state(prog, Vals0, T, H0, N0), A, state(prog, Vals, T, H, N)) :- !,
-    effects(Ctx, A, state(prog, Vals0, T, H0, N0), Effects),
+state_do(state(prog, Vals0, T, H0, N0), A, Effects, state(prog, Vals, T, H, N)) :- !,
     log(H0, do(A, T), H),
     foldl(put_effect, Effects, Vals0, Vals),
     N is N0 + 1.
-progress(_, state(regr, Vals, T, H, N0), A, state(regr, Vals, T, [do(A, T)|H], N)) :-
+state_do(state(regr(E), Vals, T, H, N0), A, _, state(regr(E), Vals, T, [do(A, T)|H], N)) :-
     N is N0 + 1.
 
 put_effect(F-V, A0, A) :- put_assoc(F, A0, V, A).

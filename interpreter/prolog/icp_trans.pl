@@ -9,14 +9,15 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(icp_syntax).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_state).
 :- use_module(icp_eval).
+:- use_module(icp_progress).
 :- use_module(icp_wait).
-:- use_module(icp_check, [icp_subst/4]).
 
-/** <module> The transition semantics of every construct (LANGUAGE.md section 3)
+/** <module> The transition semantics of every construct (docs/LANGUAGE.md section 3)
 
 One single-step semantics in the style of ConGolog's Trans and Final,
 shared by on-line execution (icp_online) and off-line projection
@@ -43,6 +44,12 @@ fails. On-line, the environment's clock plays that role.
 is. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
 when both are. Procedure arguments are passed by name (IndiGolog); action
 arguments are evaluated when the action is executed.
+
+trans/6, final/3 and wait_conditions/4 each have one clause per construct
+of icp_syntax; a construct that reaches the last clause of one of them
+(forgotten there) raises `icp_unhandled_construct(Predicate, Name/Arity)`,
+and a term that is neither a construct nor an action or procedure of the
+domain raises `existence_error(icp_program, Name/Arity)`.
 */
 
 %!  trans(+Ctx, +P, +S, -P1, -S1, -Step) is nondet.
@@ -130,12 +137,7 @@ trans(Ctx, A, S, P1, S1, St) :-
     ;   dom_is_proc(Dom, A)
     ->  proc_body(Dom, A, Body),
         trans(Ctx, Body, S, P1, S1, St)
-    ;   unknown_program(Dom, A)
-    ).
-
-unknown_program(_, A) :-
-    (   callable(A) -> functor(A, N, Ar), existence_error(icp_program, N/Ar)
-    ;   type_error(icp_program, A)
+    ;   unhandled(trans/6, program, A)
     ).
 
 pi_variable(V) :-
@@ -274,7 +276,7 @@ final(Ctx, A, S) :-
     ;   dom_is_proc(Dom, A)
     ->  proc_body(Dom, A, Body),
         final(Ctx, Body, S)
-    ;   unknown_program(Dom, A)
+    ;   unhandled(final/3, program, A)
     ).
 
 comp_final(idle(I), Ctx, S) :-
@@ -361,6 +363,7 @@ wait_cond(A, Ctx, S, D, W) :-
     ->  proc_body(Dom, A, Body),
         D1 is D + 1,
         wait_cond(Body, Ctx, S, D1, W)
+    ;   unhandled(wait_conditions/4, program, A)
     ).
 
 %!  advance(+Ctx, +P, +S, -S1, -T) is semidet.

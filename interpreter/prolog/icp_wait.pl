@@ -6,13 +6,14 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
+:- use_module(icp_syntax).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_models).
 :- use_module(icp_state).
 :- use_module(icp_eval).
 
-/** <module> The earliest time a condition holds (LANGUAGE.md section 4)
+/** <module> The earliest time a condition holds (docs/LANGUAGE.md section 4)
 
 earliest/4 finds the least time `t > now` within the horizon at which a
 condition holds under the current low-level models. The condition's
@@ -117,7 +118,7 @@ cond_event(Ctx, S, Now, H, neg(C), E) :- !, cond_event(Ctx, S, Now, H, C, E).
 cond_event(Ctx, S, Now, H, not(C), E) :- !, cond_event(Ctx, S, Now, H, C, E).
 cond_event(Ctx, S, Now, H, some(V, D, C), E) :- !,
     eval_value(Ctx, S, D, Dv),
-    member(X, Dv), icp_check:icp_subst(V, X, C, C1),
+    member(X, Dv), icp_subst(V, X, C, C1),
     cond_event(Ctx, S, Now, H, C1, E).
 cond_event(Ctx, S, Now, H, all(V, D, C), E) :- !,
     cond_event(Ctx, S, Now, H, some(V, D, C), E).
@@ -125,7 +126,7 @@ cond_event(_, _, _, _, some(_, _), _) :- !, throw(icp_numeric).
 cond_event(_, _, _, _, all(_, _), _) :- !, throw(icp_numeric).
 cond_event(_, _, _, _, prolog(_), _) :- !, throw(icp_numeric).
 cond_event(Ctx, S, Now, H, C, E) :-
-    cmp(C, Op, L, R), !,
+    comparison(C, Op, L, R), !,
     comparison_event(Ctx, S, Now, H, Op, L, R, E).
 cond_event(Ctx, S, Now, H, C, E) :-
     ctx_dom(Ctx, Dom),
@@ -136,7 +137,7 @@ cond_event(Ctx, S, Now, H, C, E) :-
     ->  (   Kind == cont -> throw(icp_numeric)
         ;   fail      % a discrete fluent does not change with time
         )
-    ;   fail
+    ;   unhandled(cond_event/6, condition, C)
     ).
 
 def_body(Ctx, S, T0, B) :-
@@ -147,13 +148,6 @@ def_body(Ctx, S, T0, B) :-
     (   Dom:def(T, B) -> true ; throw(icp_numeric) ).
 
 eval1(Ctx, S, E, V) :- once(eval_value(Ctx, S, E, V)).
-
-cmp(A = B, =, A, B).
-cmp(A \= B, \=, A, B).
-cmp(A < B, <, A, B).
-cmp(A =< B, =<, A, B).
-cmp(A > B, >, A, B).
-cmp(A >= B, >=, A, B).
 
 comparison_event(Ctx, S, Now, H, _Op, L, R, E) :-
     deps(Ctx, S, L-R, Deps),
@@ -213,7 +207,7 @@ dep(Ctx, S, E, D) :-
     ).
 
 body_dep(Ctx, S, B, D) :-
-    (   icp_check:is_condition(B) -> throw(icp_numeric) ; dep(Ctx, S, B, D) ).
+    (   is_condition(B) -> throw(icp_numeric) ; dep(Ctx, S, B, D) ).
 
 model_dep(static, _, _) :- !, fail.
 model_dep(poly, FM, poly(FM)) :- !.
@@ -243,7 +237,7 @@ texpr(Ctx, S, Now, Frz, E, T) :-
         )
     ;   dom_is_def(Dom, E)
     ->  def_body(Ctx, S, E, B),
-        (   icp_check:is_condition(B) -> throw(icp_no_poly) ; true ),
+        (   is_condition(B) -> throw(icp_no_poly) ; true ),
         texpr(Ctx, S, Now, Frz, B, T)
     ;   E =.. [Fn|As], length(As, Ar), poly_fn(Fn, Ar)
     ->  maplist(texpr(Ctx, S, Now, Frz), As, Ts),
@@ -516,13 +510,26 @@ margin(Ctx, S, or(L), M) :- !, is_list(L), member(C, L), margin(Ctx, S, C, M).
 margin(Ctx, S, L, M) :- is_list(L), !, member(C, L), margin(Ctx, S, C, M).
 margin(Ctx, S, neg(C), M) :- !, margin(Ctx, S, C, M0), negate(M0, M).
 margin(Ctx, S, not(C), M) :- !, margin(Ctx, S, C, M0), negate(M0, M).
-margin(_, _, C, m(Op, L, R)) :- cmp(C, Op, L, R), !, Op \== (\=).
+margin(_, _, C, m(Op, L, R)) :- comparison(C, Op, L, R), !, Op \== (\=).
+margin(_, _, C, _) :- no_margin(C), !, fail.
 margin(Ctx, S, C, M) :-
-    callable(C),
     ctx_dom(Ctx, Dom),
-    dom_is_def(Dom, C),
-    catch(def_body(Ctx, S, C, B), icp_numeric, fail),
-    margin(Ctx, S, B, M).
+    (   dom_is_def(Dom, C)
+    ->  catch(def_body(Ctx, S, C, B), icp_numeric, fail),
+        margin(Ctx, S, B, M)
+    ;   dom_fluent_kind(Dom, C, _)
+    ->  fail                  % a boolean fluent has no margin
+    ;   unhandled(margin/4, condition, C)
+    ).
+
+%   Condition operators without a numeric margin.
+no_margin(true).
+no_margin(false).
+no_margin(some(_, _)).
+no_margin(some(_, _, _)).
+no_margin(all(_, _)).
+no_margin(all(_, _, _)).
+no_margin(prolog(_)).
 
 negate(m(<, L, R), m(>=, L, R)).
 negate(m(=<, L, R), m(>, L, R)).

@@ -18,14 +18,13 @@
             trace_event/3,           % +Sink, +Time, +Event
             trace_close/1            % +Sink
           ]).
+:- use_module(icp_syntax, [model_term/1]).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
-:- use_module(icp_check).
-:- use_module(icp_models).
+:- use_module(icp_load).
 :- use_module(icp_state).
 :- use_module(icp_eval).
-:- use_module(icp_regress).
-:- use_module(icp_wait).
+:- use_module(icp_progress).
 :- use_module(icp_trans).
 :- use_module(icp_project).
 :- use_module(icp_trace).
@@ -43,8 +42,22 @@ Load this module to use the interpreter from Prolog:
     ?- icp_load_domain('domain/examples/elevator.pl', Dom),
        icp_run_sim(Dom, control, [human(user_output)], R).
 
-@see docs/INTERPRETER.md for the user's guide.
+The top of the interpreter's module layers (docs/ARCHITECTURE.md
+section 4): it imports the layers below and re-exports what users need;
+only the command line (icp_cli) sits above it.
+
+@see docs/INTERPRETER.md for the user's guide, docs/LANGUAGE.md for the
+     language.
 */
+
+%!  icp_context(+Dom, +Options, -Ctx) is det.
+%
+%   The run context for the domain Dom (the options of ctx_new/3 in
+%   icp_ctx: horizon, prune, evaluator, agent, sink, seed, ...), with
+%   projection as the evaluator of `pproj(C, P)` expressions.
+icp_context(Dom, Options, Ctx) :-
+    append(Options, [projector(icp_project:pproj_value)], Options1),
+    ctx_new(Dom, Options1, Ctx).
 
 %!  icp_initial_state(+Ctx, -S) is det.
 icp_initial_state(Ctx, S) :- state_initial(Ctx, S).
@@ -56,6 +69,9 @@ icp_holds(Ctx, C, S) :- once(holds(Ctx, C, S)).
 icp_eval(Ctx, S, E, V) :- once(eval_value(Ctx, S, E, V)).
 
 %!  icp_progress(+Ctx, +S0, +A, -S) is det.
+%
+%   The state after the ground action A (progression or regression, as
+%   the state was made).
 icp_progress(Ctx, S0, A, S) :- progress(Ctx, S0, A, S).
 
 %!  icp_set_fluent(+Ctx, +S0, +F, +V, -S) is det.
@@ -67,7 +83,7 @@ icp_set_fluent(Ctx, S0, F, V, S) :-
     (   dom_fluent_kind(Dom, F, Kind) -> true
     ;   existence_error(icp_fluent, F)
     ),
-    (   Kind == cont, \+ ( compound(V), \+ is_list(V) ) -> Raw = constant(V) ; Raw = V ),
+    (   Kind == cont, \+ model_term(V) -> Raw = constant(V) ; Raw = V ),
     state_set(Ctx, S0, F, Raw, S).
 
 %!  icp_pproj(+Ctx, +S, +C, +P, -Prob) is det.
