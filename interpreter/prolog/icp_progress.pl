@@ -34,7 +34,7 @@ state_initial(Ctx, S) :-
     ctx_opt(Ctx, history, Keep),
     state_empty(S0),
     findall(F-V, initial_pair(Ctx, Dom, S0, F, V), Pairs),
-    state_init(Ev, Keep, effect_value, Pairs, S).
+    state_init(Ev, Keep, icp_eval:effect_value, Pairs, S).
 
 initial_pair(Ctx, Dom, S0, F, Raw) :-
     catch(Dom:initial_val(F, V0), Err, (print_message(error, Err), fail)),
