@@ -1,5 +1,5 @@
 /*  Benchmark (not a test): the cost of one test after N executed actions,
-    under progression and under regression (LANGUAGE.md section 6).
+    under progression and under regression (docs/LANGUAGE.md section 6).
 
         swipl interpreter/bench/progression.pl [OUT.md]
 

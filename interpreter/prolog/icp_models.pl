@@ -11,7 +11,7 @@
 /** <module> Low-level models of continuous fluents
 
 A model term says how a continuous fluent changes with time from the moment
-it was set (LANGUAGE.md section 1, docs/ENVIRONMENT.md):
+it was set (docs/LANGUAGE.md section 4, docs/ENVIRONMENT.md):
 
 | term | value at time t |
 |---|---|

@@ -17,10 +17,9 @@
 The leaf of the interpreter's module graph: it imports no other module of
 the interpreter, and every layer above may use it (the checker, the
 evaluator, the earliest-time search, the transition semantics). It says
-which terms are program constructs (docs/LANGUAGE.md section 5), which are
-condition operators (section 3), which are built-in functions of
-expressions (section 4) and which are the library's low-level models
-(section 6), and it provides the substitution used for quantified and
+which terms are program constructs (docs/LANGUAGE.md section 3), which are
+condition operators and built-in functions of expressions (section 2) and
+which are the library's low-level models (section 4), and it provides the substitution used for quantified and
 `pi` variables.
 
 A predicate that dispatches on the constructs or the condition operators

@@ -208,7 +208,8 @@ interrupt_parts(interrupt(V, C0, P0), C, P) :- !,
 interrupt_parts(I, _, _) :- type_error(icp_interrupt, I).
 
 interrupt_cond(interrupt(C, _), C) :- !.
-interrupt_cond(interrupt(V, C, _), some(V, C)).
+interrupt_cond(interrupt(V, C, _), some(V, C)) :- !.
+interrupt_cond(I, _) :- type_error(icp_interrupt, I).
 
 bind_prob(prob(_, Sel), _) :- !, ( Sel = left ; Sel = right ).
 bind_prob(_, _).

@@ -1,4 +1,4 @@
-% Load-time checks (LANGUAGE.md section 8): malformed domains and programs
+% Load-time checks (docs/LANGUAGE.md section 8): malformed domains and programs
 % are rejected when loaded, with the file, the procedure and the term.
 :- use_module('../prolog/icpgolog').
 :- use_module(library(plunit)).

@@ -1,4 +1,4 @@
-% Every construct of LANGUAGE.md section 3 on its own, and the interplays
+% Every construct of docs/LANGUAGE.md section 3 on its own, and the interplays
 % of pconc (priority, termination), search, interrupts and print.
 :- use_module('../prolog/icpgolog').
 :- use_module(icp_test_util).

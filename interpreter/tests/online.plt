@@ -1,4 +1,4 @@
-% On-line execution (LANGUAGE.md section 7): exogenous play-mode changes
+% On-line execution (docs/LANGUAGE.md section 7): exogenous play-mode changes
 % switching withCtrl branches (the paper's Figure 2 top level), several
 % agents (own actions only, teammates' effects, ends_when), sensing,
 % failures and a lost body.

@@ -1,4 +1,4 @@
-% Probabilistic projection (LANGUAGE.md section 5): exact enumeration of
+% Probabilistic projection (docs/LANGUAGE.md section 5): exact enumeration of
 % prob branches, the paper's Figure 7 opponent models, pruning, weighted
 % initial configurations, the cache and the statistics in the trace.
 :- use_module('../prolog/icpgolog').

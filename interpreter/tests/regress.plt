@@ -1,4 +1,4 @@
-% Progression and regression answer the same queries (LANGUAGE.md section
+% Progression and regression answer the same queries (docs/LANGUAGE.md section
 % 6): random action sequences, with conditional and simultaneous effects,
 % continuous fluents and the passage of time.
 :- use_module('../prolog/icpgolog').

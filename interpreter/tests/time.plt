@@ -1,4 +1,4 @@
-% Time and continuous change (LANGUAGE.md section 4): exact earliest times
+% Time and continuous change (docs/LANGUAGE.md section 4): exact earliest times
 % for linear and per-cycle decaying motion, numeric search for user
 % models, racing waits, withCtrl interruption at the exact time.
 :- use_module('../prolog/icpgolog').

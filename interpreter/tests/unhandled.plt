@@ -134,6 +134,12 @@ test(unknown_program_in_wait_conditions, error(existence_error(icp_program, myst
 test(unknown_program_term_is_a_type_error, error(type_error(icp_program, 42))) :-
     ctx(C, S), wait_conditions(C, 42, S, _).
 
+test(malformed_interrupt_in_final, error(type_error(icp_interrupt, foo))) :-
+    ctx(C, S), final(C, prioritized_interrupts([foo]), S).
+
+test(malformed_interrupt_in_wait_conditions, error(type_error(icp_interrupt, foo))) :-
+    ctx(C, S), wait_conditions(C, prioritized_interrupts([foo]), S, _).
+
 % f > 5 never holds (f is discrete and stays 0): before, the search found
 % no event in `mystery` and failed as if the condition never held.
 test(unknown_condition_in_the_time_advance,
