@@ -4,7 +4,7 @@
             eval_model/4,       % +Ctx, +State, +ModelTerm, -Model
             eval_action/4,      % +Ctx, +State, +Action, -GroundAction
             effects/4,          % +Ctx, +Action, +State, -Effects
-            effect_value/5,     % +Ctx, +Action, +Fluent, +State, -Raw
+            effect_of_clause/7, % +Ctx, +Fluent, +F0, +V0, +Cond, +State, -Raw
             expand_def/3,       % +Ctx, +Term, -Body
             escape_call/3,      % +Ctx, +State, :Goal
             install_escapes/1   % +Dom
@@ -313,16 +313,17 @@ effect_raw(Ctx, Dom, S, F, V0, Raw) :-
     ;   once(eval_value(Ctx, S, V0, Raw))
     ).
 
-%!  effect_value(+Ctx, +A, +F, +S, -Raw) is semidet.
+%!  effect_of_clause(+Ctx, +F, +F0, +V0, +C, +S, -Raw) is semidet.
 %
-%   The value ground fluent F takes after action A in S, if A affects it.
-effect_value(Ctx, A, F, S, Raw) :-
-    ctx_dom(Ctx, Dom),
-    Dom:causes_val(A, F0, V0, C),
-    \+ F0 \= F,
+%   The value Raw that the effect axiom `causes_val(_, F0, V0, C)` gives
+%   the ground fluent F in S: C holds in S and F0, its arguments
+%   evaluated, is F (the closure with which regression states look
+%   values up, icp_state).
+effect_of_clause(Ctx, F, F0, V0, C, S, Raw) :-
     holds(Ctx, C, S),
     eval_args(Ctx, S, F0, F1),
     F1 == F, !,
+    ctx_dom(Ctx, Dom),
     effect_raw(Ctx, Dom, S, F, V0, Raw).
 
 %!  escape_call(+Ctx, +S, +Goal) is nondet.

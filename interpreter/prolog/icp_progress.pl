@@ -17,7 +17,8 @@ state after an action (docs/LANGUAGE.md section 6). Under progression
 every effect of the action is computed in the state before it
 (effects/4 of icp_eval) and all are applied at once; under regression
 the action is only logged, and the state carries icp_eval's
-effect_value/5 as the closure that its lookups regress with (icp_state).
+effect_of_clause/7 as the closure that its lookups regress with
+(icp_state).
 */
 
 %!  state_initial(+Ctx, -State) is det.
@@ -34,7 +35,7 @@ state_initial(Ctx, S) :-
     ctx_opt(Ctx, history, Keep),
     state_empty(S0),
     findall(F-V, initial_pair(Ctx, Dom, S0, F, V), Pairs),
-    state_init(Ev, Keep, icp_eval:effect_value, Pairs, S).
+    state_init(Ev, Keep, icp_eval:effect_of_clause, Pairs, S).
 
 initial_pair(Ctx, Dom, S0, F, Raw) :-
     catch(Dom:initial_val(F, V0), Err, (print_message(error, Err), fail)),

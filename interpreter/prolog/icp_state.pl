@@ -46,10 +46,10 @@ applied at once with state_do/4; a lookup reads `Values` directly, so its
 cost does not depend on the history length. Under regression `Values`
 stays the initial database and every lookup goes back through `History`
 (Reiter's regression of the successor-state axioms built from
-`causes_val/4`): the newest action that affects the fluent, with its
-condition evaluated in the situation just before it (by the `Effect`
-closure, which evaluates with the state it is given, so again by
-regression), gives the value; without one, the initial value. Its cost
+`causes_val/4`): the newest action with an effect axiom for the fluent
+whose condition holds in the situation just before it (decided by the
+`Effect` closure, which evaluates in the state it is given, so again by
+regression) gives the value; without one, the initial value. Its cost
 grows with the history; it exists so that progression can be measured
 against it and checked for agreement (interpreter/tests/regress.plt).
 
@@ -58,7 +58,7 @@ The evaluator is a closure in the state rather than an import, so this
 module stays below the evaluation layer (icp_eval) that reads it.
 */
 
-:- meta_predicate state_init(+, +, 5, +, -).
+:- meta_predicate state_init(+, +, 7, +, -).
 
 %!  state_empty(-S) is det.
 %
@@ -72,9 +72,11 @@ state_empty(state(prog, E, 0, [], 0)) :-
 %
 %   The initial state at time 0 holding Pairs (`Fluent-Raw`, the first
 %   pair of a fluent wins). Evaluator is `progression` or `regression`;
-%   KeepHistory `false` keeps no log under progression. Effect is called
-%   as `call(Effect, Ctx, Action, Fluent, StateBefore, Raw)` under
-%   regression: it succeeds with the value Action gives Fluent, if any.
+%   KeepHistory `false` keeps no log under progression. Under regression
+%   Effect is called as `call(Effect, Ctx, F, F0, V0, C, StateBefore, Raw)`
+%   for each effect axiom `causes_val(A, F0, V0, C)` of an action A of the
+%   history whose head matches the ground fluent F: it succeeds with the
+%   value Raw that the axiom gives F when it applies in StateBefore.
 
 state_init(Ev, Keep, Effect, Pairs, state(Mode, Vals, 0, H0, 0)) :-
     must_be(oneof([progression, regression]), Ev),
@@ -123,21 +125,28 @@ state_evaluator(state(regr(_), _, _, _, _), regression).
 state_raw(_, state(prog, Vals, _, _, _), F, Raw) :- !,
     get_assoc(F, Vals, Raw).
 state_raw(Ctx, state(regr(Eff), Init, _, H, N), F, Raw) :-
-    regress(H, Ctx, Eff, Init, N, F, Raw).
+    ctx_dom(Ctx, Dom),
+    regress(H, Ctx, Dom, Eff, Init, N, F, Raw).
 
-regress([], _, _, Init, _, F, Raw) :-
+%   The newest entry that gives F a value: a world update of F, or an
+%   action with an effect axiom for F (a causes_val/4 clause whose head
+%   matches) that applies in the state before it (the Effect closure
+%   decides, clause by clause, in order).
+regress([], _, _, _, Init, _, F, Raw) :-
     get_assoc(F, Init, Raw).
-regress([E|H], Ctx, Eff, Init, N, F, Raw) :-
+regress([E|H], Ctx, Dom, Eff, Init, N, F, Raw) :-
     (   E = set(F1, V, _), F1 == F
     ->  Raw = V
     ;   E = do(A, T),
         N1 is N - 1,
-        call(Eff, Ctx, A, F, state(regr(Eff), Init, T, H, N1), Raw0)
+        Dom:causes_val(A, F0, V0, C),
+        \+ F0 \= F,
+        call(Eff, Ctx, F, F0, V0, C, state(regr(Eff), Init, T, H, N1), Raw0)
     ->  Raw = Raw0
     ;   E = do(_, _)
     ->  N1 is N - 1,
-        regress(H, Ctx, Eff, Init, N1, F, Raw)
-    ;   regress(H, Ctx, Eff, Init, N, F, Raw)
+        regress(H, Ctx, Dom, Eff, Init, N1, F, Raw)
+    ;   regress(H, Ctx, Dom, Eff, Init, N, F, Raw)
     ).
 
 %!  state_value(+Ctx, +S, +F, -V) is semidet.
