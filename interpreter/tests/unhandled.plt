@@ -34,6 +34,7 @@ program_example(pi(v, [1, 2], ?(v = 1))).
 program_example(star(a)).
 program_example(waitFor(x > 5)).
 program_example(withCtrl(true, a)).
+program_example(abortIf(f > 5, a)).
 program_example(pconc([a, a])).
 program_example(pconc(a, a)).
 program_example(conc([a, a])).
