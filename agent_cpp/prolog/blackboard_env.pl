@@ -45,7 +45,8 @@ owned by the opening thread.
 %
 %   The abilities of the basic agent and the arity of their action terms
 %   (actor included), as in docs/ENVIRONMENT.md; `moveToPos/3` adds a
-%   tolerance, `holdBall/2` a number of cycles.
+%   tolerance, `holdBall/2` a number of cycles, `holdBall/3` the point of the
+%   next kick.
 
 soccer_ability(intercept, 1).
 soccer_ability(directPass, 3).
@@ -59,6 +60,7 @@ soccer_ability(goalShot, 1).
 soccer_ability(dribble, 2).
 soccer_ability(holdBall, 1).
 soccer_ability(holdBall, 2).
+soccer_ability(holdBall, 3).
 soccer_ability(turnToPoint, 2).
 soccer_ability(dashToPoint, 2).
 soccer_ability(kickToPoint, 3).

@@ -73,6 +73,8 @@ std::unique_ptr<Ability> build(std::string_view name, const Args& a, std::string
   } else if (name == "holdBall") {
     if (n == 0) return std::make_unique<HoldBall>(1);
     if (n == 1 && a.is_number(0) && a.num(0) >= 1) return std::make_unique<HoldBall>(static_cast<int>(a.num(0)));
+    if (n == 2 && a.is_number(0) && a.num(0) >= 1 && a.is_point(1))
+      return std::make_unique<HoldBall>(static_cast<int>(a.num(0)), a.point(1));
   } else if (name == "stop") {
     if (n == 0) return std::make_unique<Stop>();
   } else {

@@ -2,7 +2,9 @@
 // motion model (no server): their contracts end as promised.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <optional>
 
 #include "field_sim.hpp"
 #include "icp/agent/abilities/ball_sender.hpp"
@@ -238,6 +240,58 @@ TEST(Coarse, HoldBallKeepsItKickable) {
   }
   EXPECT_EQ(kickable_cycles, 6);
   EXPECT_LT(s.wm.ball().pos.x(), s.wm.self()->pos.x() + 0.2);  // kept away from the opponent at +x
+}
+
+// The partner of a double pass holds the ball with the opponent pressing
+// 5 m in front (+x) and must then pass it back past the opponent (+x): held
+// away from the opponent the ball is behind the partner; held on the side
+// of the next kick, the pass back is one kick.
+TEST(Coarse, HoldBallTowardTheNextKickNeedsOneKick) {
+  const Vec2 next_kick(12, 6);
+  for (const bool toward : {false, true}) {
+    Scene s({0, 0}, 0, {0.7, 0.0}, {0.3, 0});
+    s.f.add_player('r', 3, {5, 0.5});
+    HoldBall hold(5, toward ? std::optional<Vec2>(next_kick) : std::nullopt);
+    for (int i = 0; i < 6; ++i) {
+      s.wm.update(s.f.fs);
+      const auto st = hold.step(s.wm);
+      if (st.status != AbilityStep::kRunning) break;
+      s.f.step(st.command);
+    }
+    s.wm.update(s.f.fs);
+    ASSERT_TRUE(s.wm.self()->kickable);
+    const Vec2 rel = s.wm.ball().pos - s.wm.self()->pos;
+    const double off = std::fabs(normalize_angle(direction_of(rel) - direction_of(next_kick)));
+    KickTo kick(next_kick, 0.8);
+    const AbilityRun r = run(kick, s.f, s.wm, 10);
+    ASSERT_EQ(r.status, AbilityStep::kDone);
+    if (toward) {
+      EXPECT_LT(off, 45.0);
+      EXPECT_EQ(r.cycles, 0) << "one kick";
+    } else {
+      EXPECT_GT(off, 90.0);  // away from the opponent: the wrong side for this kick
+    }
+  }
+}
+
+// An opponent within 3 m on the side of the next kick: the ball is kept 60
+// degrees off that side, away from it.
+TEST(Coarse, HoldBallTowardTheNextKickAvoidsANearOpponent) {
+  Scene s({0, 0}, 0, {0.7, 0.0}, {0.0, 0});
+  s.f.add_player('r', 3, {-2.0, 0.3});
+  HoldBall hold(4, Vec2(-12, 0));
+  for (int i = 0; i < 5; ++i) {
+    s.wm.update(s.f.fs);
+    const auto st = hold.step(s.wm);
+    if (st.status != AbilityStep::kRunning) break;
+    s.f.step(st.command);
+  }
+  s.wm.update(s.f.fs);
+  ASSERT_TRUE(s.wm.self()->kickable);
+  const Vec2 rel = s.wm.ball().pos - s.wm.self()->pos;
+  const double off = std::fabs(normalize_angle(direction_of(rel) - 180.0));
+  EXPECT_GT(off, 40.0);
+  EXPECT_LT(off, 90.0);
 }
 
 TEST(Coarse, InterceptFailsWhenTheBallIsGone) {

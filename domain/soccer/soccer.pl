@@ -134,8 +134,8 @@ ends_when(directPass(X, Y, _), or(ball_left(X), ball_far(Y))).
 %  The other abilities of the basic agent used here.
 prim_action(kickTo(_P, _Pos, _EndSpeed)).
 poss(kickTo(P, _, _), isBallKickable(P)).
-causes_val(kickTo(_, Pos, End), ballPos, decay(ballPos, V, now + D, 0.94),
-           prolog(kick_to(Pos, End, V, D))).
+causes_val(kickTo(P, Pos, End), ballPos, decay(ballPos, V, now + D, 0.94),
+           prolog(kick_to(P, Pos, End, V, D))).
 causes_val(kickTo(P, _, _), kickable(P), false, true).
 causes_val(kickTo(P, _, _), ballOwner(P), false, true).
 causes_val(kickTo(P, _, _), lastKicker, P, true).
@@ -178,6 +178,15 @@ poss(holdBall(P), isBallKickable(P)).
 prim_action(holdBall(_P, _Cycles)).
 poss(holdBall(P, _), isBallKickable(P)).
 causes_val(holdBall(_, _), ballPos, constant(ballPos), true).
+%  holdBall(P, Cycles, Toward): keep it on the side of the next kick, to
+%  Toward (the basic agent's holdBall with a point), where one kick sends
+%  it there.
+prim_action(holdBall(_P, _Cycles, _Toward)).
+poss(holdBall(P, _, _), isBallKickable(P)).
+causes_val(holdBall(P, _, Toward), ballPos, constant(Pos), prolog(held_ball_pos(P, Toward, Pos))).
+causes_val(holdBall(P, _, _), playerPos(P), constant(playerPos(P)), true).
+causes_val(holdBall(P, _, _), kickable(P), true, true).
+causes_val(holdBall(_, _, _), playPhase, playPhase + 1, true).
 
 %  look_for_free_space(Own, Partner) sets freePos: a free point behind the
 %  opponent closest to Own, where Own can receive the pass back.
@@ -515,10 +524,25 @@ pass_kick(Y, Mode, V, Delay) :-
     pass_velocity(B, To, End, V),
     soccer_param(kick_delay, Delay).
 
-kick_to(Pos, End, V, Delay) :-
+%   The basic agent's kickTo: one kick when the ball lies on the side of
+%   the target (within 90 degrees of it, seen from the kicker), else a
+%   placing kick first (soccer_models:kick_cycles/4).
+kick_to(P, Pos, End, V, Delay) :-
     val(ballPos, B),
     pass_velocity(B, Pos, End, V),
-    soccer_param(kick_delay, Delay).
+    soccer_param(kick_delay, D0),
+    (   known_pos(P, PP) -> kick_cycles(PP, B, Pos, K) ; K = 1 ),
+    Delay is D0 + K - 1.
+
+%   Where holdBall(P, _, Toward) keeps the ball: half-way out of the
+%   kickable area towards Toward.
+held_ball_pos(P, Toward, Pos) :-
+    known_pos(P, PP),
+    vec_sub(Toward, PP, D),
+    vec_unit(D, U),
+    soccer_param(hold_distance, R),
+    vec_scale(R, U, Off),
+    vec_add(PP, Off, Pos).
 
 goal_shot_kick(V, Delay) :-
     val(ballPos, B),
@@ -548,10 +572,47 @@ closest_opp_to_pass(T, Opp) :-
 %   Where P will be: the end of its run, or where it is.
 known_dest(P, Pos) :-
     known_pos(P, Pos0),
-    (   catch(ll(playerPos(P), run(_, Target, _, _)), _, fail)
+    (   catch(ll(playerPos(P), M), _, fail),
+        ( M = run(_, Target, _, _) ; M = dash(_, _, Target, _, _) ; M = run_by(_, Target, _, _) )
     ->  Pos = Target
     ;   Pos = Pos0
     ).
+
+%   Where P is and how fast it moves now (the velocity the server would
+%   report: after this cycle's decay).
+known_motion(P, Pos, Vel) :-
+    known_pos(P, Pos),
+    now(Now),
+    (   catch(ll(playerPos(P), M), _, fail), M = decay(_, _, _, _)
+    ->  decay_at(M, Now, _, Vel)
+    ;   catch(ll(playerPos(P), _), _, fail), Now >= 1,
+        Prev is Now - 1,
+        catch(val_at(playerPos(P), Prev, P1), _, fail)
+    ->  vec_sub(Pos, P1, Move),
+        soccer_param(player_decay, D),
+        vec_scale(D, Move, Vel)
+    ;   Vel = [0.0, 0.0]
+    ).
+
+%   The value of a continuous fluent at time T under its model now.
+val_at(F, T, V) :-
+    ll(F, M),
+    (   M = decay(_, _, _, _) -> decay_at(M, T, V, _)
+    ;   M = run(_, _, _, _) -> run_at(M, T, V)
+    ;   M = dash(_, _, _, _, _) -> dash_at(M, T, V)
+    ;   M = run_by(_, _, _, _) -> run_by_at(M, T, V)
+    ;   M = constant(V)
+    ).
+
+%   The opponent's dash to Target: at once if it already moves that way,
+%   else after Delay cycles of turning.
+dash_model(O, Target, Delay0, Now, dash(P0, Along, Target, Delay, Now)) :-
+    known_motion(O, P0, Vel),
+    vec_sub(Target, P0, To),
+    vec_unit(To, [UX, UY]),
+    Vel = [VX, VY],
+    Along0 is VX*UX + VY*UY,
+    (   Along0 >= 0.2 -> Delay = 0, Along = Along0 ; Delay = Delay0, Along = 0.0 ).
 
 opponent_ahead(P) :-
     known_pos(P, [X, Y]),
@@ -740,6 +801,14 @@ causes_val(oppMove(O, _), oppPhase(O), playPhase, true).
 
 %  run_by(P0, Target, T0, TArr): from P0 at T0 to Target at TArr, in equal
 %  steps at whole cycles (the two sides of a close race).
+%  dash(P0, Speed0, Target, Delay, T0): a moving player that dashes
+%  towards Target (soccer_models:dash_at/3); opponents run so in the
+%  projection, with the velocity the world reports.
+ll_value(dash(P0, V0, Target, Delay, T0), T, Pos) :-
+    dash_at(dash(P0, V0, Target, Delay, T0), T, Pos).
+ll_steps(dash(_, _, _, Delay, T0), Phase, 1) :-
+    Phase is T0 + Delay.
+
 ll_value(run_by(P0, Target, T0, TArr), T, Pos) :-
     run_by_at(run_by(P0, Target, T0, TArr), T, Pos).
 ll_steps(run_by(_, _, T0, _), T0, 1).
@@ -799,7 +868,7 @@ proc(project_double_pass(Own, Partner),
 proc(double_pass_rest(Own, Partner),
      pconc([ if(neg(isBallKickable(Partner)), receivePass(Partner)),
              if(and(isBallKickable(Partner), neg(ball_lost)),
-                [ holdBall(Partner, 100),
+                [ holdBall(Partner, 100, freePos),
                   waitFor(or(near_free_position(Own), ball_lost)),
                   if(neg(ball_lost), [ kickTo(Partner, freePos, 0.8), receivePass(Own) ]) ]) ],
            moveToPos(Own, freePos))).
@@ -970,7 +1039,7 @@ proc(execute_double_pass_monitored(Own),
              abortIf(planAborted = true,
                      [ directPass(Own, passPartner, pass_NORMAL),
                        pconc([ receivePass(passPartner),
-                               holdBall(passPartner, 100),
+                               holdBall(passPartner, 100, freePos),
                                waitFor(or(near_free_position(Own), ball_lost)),
                                kickTo(passPartner, freePos, 0.8),
                                receivePass(Own) ],
@@ -1153,9 +1222,13 @@ race(O, TOpp, TRec) :-
     rolling_ball(Now, Ball, Start),
     val(passTarget, R), R \== nil, teammate(R),
     receiver_arrival(R, Ball, Now, TRec),
-    known_pos(O, OP),
-    intercept_model(B, M),
-    intercept_point(M, OP, Ball, Start, TOpp, _).
+    known_motion(O, OP, OV),
+    chase_scale(B, Scale),
+    chase(OP, OV, Scale, Ball, Start, TOpp, _).
+
+%   How hard a behaviour chases the ball (chase/7's share of full dash).
+chase_scale(intercept_late, 0.8) :- !.
+chase_scale(_, 1.0).
 
 %   The first cycle at which the ball comes within 1 m of receiver R on the
 %   run the projection has it on (receivePass's; fails while R is not
@@ -1199,15 +1272,16 @@ opp_move(O, Variant, Model) :-
         ;   Target = BP
         ),
         ( B == intercept_late -> Delay = 3 ; Delay = 1 ),
-        Model = run(P0, Target, Delay, Now)
+        dash_model(O, Target, Delay, Now, Model)
     ;   projected_obs(Now, O, Obs),
         behaviour_target(B, Obs, O, Target),
-        Model = run(P0, Target, 1, Now)
+        dash_model(O, Target, 1, Now, Model)
     ).
 
-intercept_run(B, _O, P0, Ball, Now, Variant, Model) :-
-    intercept_model(B, M),
-    (   intercept_point(M, P0, Ball, Now, TOpp, Pos)
+intercept_run(B, O, P0, Ball, Now, Variant, Model) :-
+    chase_scale(B, Scale),
+    known_motion(O, _, OV),
+    (   chase(P0, OV, Scale, Ball, Now, TOpp, Pos)
     ->  (   Variant == nominal
         ->  TArr = TOpp, Target = Pos
         ;   val(passTarget, R),

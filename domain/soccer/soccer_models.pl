@@ -11,7 +11,12 @@
             run_at/3,                   % +RunModel, +T, -Pos
             run_cycles/2,               % +Metres, -Cycles
             run_by_at/3,                % +RunByModel, +T, -Pos
+            dash_distance_v/3,          % +Cycles, +Speed0, -Metres
+            dash_at/3,                  % +DashModel, +T, -Pos
+            intercept_point_v/7,        % +Model, +Pos, +Vel, +BallModel, +Now, -T, -BallPos
+            chase/7,                    % +Pos, +Vel, +Scale, +BallModel, +Start, -T, -BallPos
             race_win_probability/2,     % +Margin, -P
+            kick_cycles/4,              % +Kicker, +Ball, +Target, -Cycles
             pass_speed/3,               % +Dist, +EndSpeed, -Speed
             pass_velocity/4,            % +From, +To, +EndSpeed, -Vel
             pass_end_speed/2,           % ?Mode, ?EndSpeed
@@ -73,6 +78,7 @@ soccer_param(kick_delay, 1).              % cycles from the decision to the kick
 soccer_param(return_end_speed, 0.8).      % Figure 5: kickTo(..., freePos, 0.8)
 soccer_param(return_lead, 4.0).           % pass back when Own is this near freePos
 soccer_param(press_distance, 5.0).        % an opponent presses the ball holder at 5 m
+soccer_param(hold_distance, 0.735).       % holdBall: (player_size + ball_size + kickable) / 2
 soccer_param(race_bias, 0.0).             % race_win_probability/2: a tie is even
 soccer_param(race_scale, 0.8).            % ... and one cycle of margin is 78 %
 
@@ -226,6 +232,141 @@ run_at(run(P0, Target, Delay, T0), T, Pos) :-
         vec_add(P0, Off, Pos)
     ).
 
+%!  dash_distance_v(+Cycles, +Speed0, -Metres) is det.
+%
+%   Distance a player covers in Cycles cycles of dash 100 towards a point
+%   when its velocity towards it is Speed0 now (as the server reports it,
+%   after this cycle's decay): the movement of cycle k is
+%   1 - (0.4 - Speed0) 0.4^(k-1) / 0.6 (Speed0 + 0.6 in the first), so
+%   the sum is n - (0.4 - Speed0)(1 - 0.4^n)/0.6. From rest this is
+%   dash_distance/2.
+
+dash_distance_v(N, _, 0.0) :- N =< 0, !.
+dash_distance_v(N, V0, M) :-
+    soccer_param(player_decay, D),
+    soccer_param(player_accel, A),
+    Vmax is A/(1-D),
+    U is min(D*Vmax, V0),
+    M is Vmax*N - (D*Vmax - U)*(1 - D**N)/(1 - D).
+
+%!  dash_at(+Model, +T, -Pos) is det.
+%
+%   Position at time T of `dash(P0, Speed0, Target, Delay, T0)`: a player
+%   at P0 moving towards Target at Speed0 (its reported velocity's part in
+%   that direction) that dashes at full power towards Target from T0 +
+%   Delay on (it turns first when Delay is 1) and stops there.
+
+dash_at(dash(P0, V0, Target, Delay, T0), T, Pos) :-
+    N is max(0, floor(T - T0 - Delay + 1.0e-9)),
+    ( Delay > 0 -> U = 0.0 ; U = V0 ),
+    dash_distance_v(N, U, M),
+    vec_sub(Target, P0, V),
+    vec_norm(V, Dist),
+    (   M >= Dist
+    ->  Pos = Target
+    ;   vec_unit(V, Un),
+        vec_scale(M, Un, Off),
+        vec_add(P0, Off, Pos)
+    ).
+
+%!  intercept_point_v(+Model, +Pos, +Vel, +Ball, +Now, -T, -BallPos) is semidet.
+%
+%   intercept_point/6 for a player that is moving: its velocity's part
+%   towards each point of the ball's way counts (a player already running
+%   that way does not lose the reaction cycle of the model).
+
+intercept_point_v(Model, OppPos, Vel, Ball, Now, T, Pos) :-
+    opponent_model(Model, Reaction, Reach, Scale),
+    T0 is ceiling(Now - 1.0e-9),
+    Tmax is T0 + 60,
+    between(T0, Tmax, T),
+    decay_at(Ball, T, Pos, _),
+    vec_sub(Pos, OppPos, To),
+    vec_norm(To, Dist),
+    vec_unit(To, U),
+    Vel = [VX, VY], U = [UX, UY],
+    Along is VX*UX + VY*UY,
+    (   Along >= 0.2 -> R = 0, V0 = Along ; R = Reaction, V0 = 0.0 ),
+    N is T - Now - R,
+    dash_distance_v(N, V0, Run),
+    Dist =< Reach + Scale*Run,
+    !.
+
+%!  chase(+Pos, +Vel, +Scale, +Ball, +Start, -T, -BallPos) is semidet.
+%
+%   The first cycle T at which a player chasing the ball as the server's
+%   intercepting bots do comes within the kickable distance of it, and
+%   where the ball is then. Such a player re-aims every cycle at the first
+%   point of the ball's way it believes it can reach running at 95 % of
+%   the maximal speed at once (less a cycle to turn when the point is more
+%   than 20 degrees off its way), and moves by the server's dash (Scale of
+%   full power) and decay; it turns instead of dashing when the point is
+%   more than 20 degrees off. Optimistic aims make it slower than an
+%   optimal interceptor (intercept_point/6). Fails after 40 cycles.
+
+%   The projection asks twice in a row (the race, then the run): the last
+%   answer is kept (the predicate is a function of its arguments).
+chase(P0, V0, Scale, Ball, Start, T, Pos) :-
+    Key = chase(P0, V0, Scale, Ball, Start),
+    (   nb_current(soccer_models_chase, Key-Answer)
+    ->  Answer = found(T, Pos)
+    ;   T0 is ceiling(Start - 1.0e-9),
+        (   chase_(0, T0, 1, P0, V0, Scale, Ball, T1, Pos1)
+        ->  Answer = found(T1, Pos1)
+        ;   Answer = none
+        ),
+        nb_setval(soccer_models_chase, Key-Answer),
+        Answer = found(T, Pos)
+    ).
+
+chase_(K, T0, J0, P, V, Scale, Ball, T, Pos) :-
+    K =< 40,
+    Tk is T0 + K,
+    decay_at(Ball, Tk, B, _),
+    soccer_param(kickable_distance, R),
+    (   vec_dist(P, B, D), D =< R
+    ->  T = Tk, Pos = B
+    ;   chase_aim(P, V, Ball, Tk, J0, J, Aim),
+        vec_sub(Aim, P, To),
+        vec_unit(To, U),
+        (   turn_needed(V, U) -> Acc = [0.0, 0.0]
+        ;   soccer_param(player_accel, A0), A is A0 * Scale, vec_scale(A, U, Acc)
+        ),
+        vec_add(V, Acc, V1a),
+        cap_speed(V1a, V1),
+        vec_add(P, V1, P1),
+        soccer_param(player_decay, Dec),
+        vec_scale(Dec, V1, V2),
+        K1 is K + 1,
+        J1 is max(1, J - 2),                 % the aim moves little from cycle to cycle
+        chase_(K1, T0, J1, P1, V2, Scale, Ball, T, Pos)
+    ).
+
+%   A player moving slower than 0.1 m/cycle is taken to face its point.
+turn_needed(V, [UX, UY]) :-
+    vec_norm(V, S), S >= 0.1,
+    V = [VX, VY],
+    Cos is (VX*UX + VY*UY) / S,
+    Cos < cos(20 * pi / 180).
+
+chase_aim(P, V, Ball, Tk, J0, J, Aim) :-
+    soccer_param(kickable_distance, R),
+    (   between(J0, 60, J),
+        Tj is Tk + J,
+        decay_at(Ball, Tj, B, _),
+        vec_sub(B, P, To),
+        vec_norm(To, D),
+        vec_unit(To, U),
+        ( turn_needed(V, U), D > 0.8*R -> Turn = 1 ; Turn = 0 ),
+        max(0.0, D - 0.8*R) =< (J - Turn) * 1.05 * 0.95
+    ->  Aim = B
+    ;   J = 60, decay_at(Ball, Tk + 60, Aim, _)
+    ).
+
+cap_speed(V, C) :-
+    vec_norm(V, N),
+    (   N > 1.05 -> K is 1.05 / N, vec_scale(K, V, C) ; C = V ).
+
 %!  run_by_at(+Model, +T, -Pos) is det.
 %
 %   Position at time T of `run_by(P0, Target, T0, TArr)`: at Target at
@@ -255,6 +396,19 @@ race_win_probability(Margin0, P) :-
     soccer_param(race_bias, B),
     soccer_param(race_scale, S),
     P is 1 / (1 + exp(-(Margin - B) / S)).
+
+%!  kick_cycles(+Kicker, +Ball, +Target, -Cycles) is det.
+%
+%   The kicks the basic agent's kickTo needs to send the ball at Ball to
+%   Target: one when the ball lies within 90 degrees of the target's
+%   direction seen from the kicker (it leaves without touching the
+%   player), two (a placing kick first) when it lies behind.
+
+kick_cycles(Kicker, Ball, Target, K) :-
+    vec_sub(Ball, Kicker, A),
+    vec_sub(Target, Kicker, B),
+    A = [AX, AY], B = [BX, BY],
+    (   AX*BX + AY*BY >= 0 -> K = 1 ; K = 2 ).
 
 %!  opponent_model(?Model, -Reaction, -Reach, -SpeedScale) is nondet.
 %

@@ -139,7 +139,7 @@ test(partner_plans_same_double_pass) :-
     online(2, figure8, [], play_soccer, _, Ex2, L2),
     online(3, figure8, [], play_soccer, Status, Ex3, L3),
     assertion(Status == done),
-    assertion(Ex3 = [receivePass(3), holdBall(3, 100), kickTo(3, Free, 0.8)]),
+    assertion(Ex3 = [receivePass(3), holdBall(3, 100, Free), kickTo(3, Free, 0.8)]),
     assertion(memberchk(moveToPos(2, Free), Ex2)),
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L2, S2),
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),

@@ -101,15 +101,27 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
   const Vec2 me_next = s.pos + s.vel;
   double away = me->body;
   double nearest = std::numeric_limits<double>::infinity();
+  const PlayerState* nearest_opp = nullptr;
   for (const auto& p : wm.players()) {
     if (p.own_team) continue;
     const double d = (p.pos - me->pos).norm();
     if (d < nearest) {
       nearest = d;
+      nearest_opp = &p;
       away = direction_of(me->pos - p.pos);
     }
   }
-  const Vec2 q = me_next + polar(0.5 * (sp.player_size + sp.ball_size + sp.kickable_distance()), away);
+  double side = away;
+  if (toward_ && (*toward_ - me->pos).norm() > 0.5) {
+    // The next kick goes to `toward_`: a ball on that side leaves cleanly
+    // in one kick; a ball behind the player needs placing kicks first.
+    side = direction_of(*toward_ - me->pos);
+    if (nearest_opp != nullptr && nearest < 3.0) {
+      const double off = normalize_angle(direction_of(nearest_opp->pos - me->pos) - side);
+      if (std::fabs(off) < 60.0) side += off > 0 ? off - 60.0 : off + 60.0;  // 60 degrees off it
+    }
+  }
+  const Vec2 q = me_next + polar(0.5 * (sp.player_size + sp.ball_size + sp.kickable_distance()), side);
   const Vec2 ball = wm.ball().pos;
   return AbilityStep::running(kick_for_accel(s, ball, (q - ball) - wm.ball().vel, sp).command);
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "icp/agent/abilities/ball_sender.hpp"
 #include "icp/agent/ability.hpp"
 
@@ -65,16 +67,21 @@ class ReceivePass : public Ability {
   int steps_ = 0;
 };
 
-/// holdBall(cycles = 1): keeps the ball kickable, placed on the side away
-/// from the nearest opponent, for `cycles` cycles. Fails `not_kickable`.
+/// holdBall(cycles = 1[, toward]): keeps the ball kickable for `cycles`
+/// cycles, placed on the side away from the nearest opponent or, given the
+/// point of the next kick, on that side (where one kick can send it there)
+/// unless an opponent within 3 m is within 60 degrees of it. Fails
+/// `not_kickable`.
 class HoldBall : public Ability {
  public:
-  explicit HoldBall(int cycles) : cycles_(cycles) {}
+  explicit HoldBall(int cycles, std::optional<Vec2> toward = std::nullopt)
+      : cycles_(cycles), toward_(toward) {}
   const char* name() const override { return "holdBall"; }
   AbilityStep step(const WorldModel& wm) override;
 
  private:
   int cycles_;
+  std::optional<Vec2> toward_;
   int held_ = 0;
 };
 
