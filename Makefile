@@ -6,7 +6,7 @@ JOBS        ?= 2
 MAKEFLAGS   += --no-print-directory
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build debug asan test test-prolog test-cpp test-asan demo bench clean
+.PHONY: all deps build debug asan test test-prolog test-cpp test-asan demo bench experiments clean
 
 all: build
 
@@ -41,6 +41,10 @@ demo: build
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
+
+# Seeded end-to-end runs (about an hour); tables under docs/bench/.
+experiments: build
+	@bash scripts/experiments.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) out

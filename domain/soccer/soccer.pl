@@ -5,7 +5,7 @@
     Figures 2-7. The declarations and procedures follow the paper's
     figures; docs/DOMAIN.md says where and why they differ.
 
-    A plain domain file for the interpreter (LANGUAGE.md section 1):
+    A plain domain file for the interpreter (docs/INTERPRETER.md section 2):
 
         interpreter/icpgolog check domain/soccer/soccer.pl
 
@@ -253,7 +253,8 @@ causes_val(interceptBall(O), ballOwner(O), true, true).
 causes_val(interceptBall(_), ballPos, constant(ballPos), true).
 
 % ===========================================================================
-% Low-level model of a running player (a user model, LANGUAGE.md section 1):
+% Low-level model of a running player (a user model, docs/INTERPRETER.md
+% section 5):
 % run(P0, Target, Delay, T0) stands at P0 for Delay cycles (turning), then
 % runs at full dash towards Target and stops there (soccer_models:run_at/3).
 % Positions change only at whole cycles, so waitFor is exact on it.

@@ -39,7 +39,8 @@
 
 The numbers and closed forms the soccer domain (`soccer.pl`) uses to
 predict what the server will do. Every prediction follows rcssserver's
-per-cycle motion (ARCHITECTURE.md; the values of `sim/`'s ServerParams):
+per-cycle motion (docs/SIM.md, "Physics and referee"; the values of
+`sim/`'s ServerParams):
 
   - the ball: after k whole cycles from a kick at `P0` with velocity `V0`
     it is at `P0 + V0 (1 - 0.94^k) / 0.06`; a ball that must arrive at
