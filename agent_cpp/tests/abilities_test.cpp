@@ -242,6 +242,25 @@ TEST(Coarse, HoldBallKeepsItKickable) {
   EXPECT_LT(s.wm.ball().pos.x(), s.wm.self()->pos.x() + 0.2);  // kept away from the opponent at +x
 }
 
+// A hold that ends leaves the ball at the player's feet, not rolling away
+// from a placing kick: still kickable three cycles after a one-cycle hold
+// that began with the ball on the far side.
+TEST(Coarse, HoldBallEndsWithTheBallAtRest) {
+  Scene s({0, 0}, 0, {-0.6, 0.0});
+  s.f.add_player('r', 3, {-4, 0.5});
+  HoldBall hold(1);
+  for (int i = 0; i < 3; ++i) {
+    s.wm.update(s.f.fs);
+    const auto st = hold.step(s.wm);
+    if (st.status != AbilityStep::kRunning) break;
+    s.f.step(st.command);
+  }
+  idle(s.f, 3);
+  s.wm.update(s.f.fs);
+  EXPECT_TRUE(s.wm.self()->kickable);
+  EXPECT_LT(s.wm.ball().vel.norm(), 0.1);
+}
+
 // The partner of a double pass holds the ball with the opponent pressing
 // 5 m in front (+x) and must then pass it back past the opponent (+x): held
 // away from the opponent the ball is behind the partner; held on the side

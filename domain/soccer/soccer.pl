@@ -523,7 +523,17 @@ pass_kick(Y, Mode, V, Delay) :-
     rest_pos(Y, To),
     pass_end_speed(Mode, End),
     pass_velocity(B, To, End, V),
-    soccer_param(kick_delay, Delay).
+    soccer_param(kick_delay, D0),
+    rolling_extra(D0, Delay).
+
+%   A ball still rolling (a pass just received) is stopped first: one
+%   cycle more before the kick.
+rolling_extra(D0, D) :-
+    (   catch(ll(ballPos, M), _, fail), M = decay(_, _, _, _),
+        now(Now), decay_at(M, Now, _, V), vec_norm(V, S), S >= 0.3
+    ->  D is D0 + 1
+    ;   D = D0
+    ).
 
 %   The basic agent's kickTo: one kick when the ball lies on the side of
 %   the target (within 90 degrees of it, seen from the kicker), else a
@@ -533,7 +543,8 @@ kick_to(P, Pos, End, V, Delay) :-
     pass_velocity(B, Pos, End, V),
     soccer_param(kick_delay, D0),
     (   known_pos(P, PP) -> kick_cycles(PP, B, Pos, K) ; K = 1 ),
-    Delay is D0 + K - 1.
+    D1 is D0 + K - 1,
+    rolling_extra(D1, Delay).
 
 %   Where holdBall(P, _, Toward) keeps the ball: half-way out of the
 %   kickable area towards Toward.
@@ -881,16 +892,19 @@ proc(project_direct_pass(Own, Partner),
                setPlanDone ],
              opponents_play) ]).
 
-%  Keeping the ball for hold_cycles cycles.
+%  Keeping the ball through the hold (hold_cycles) and the decision after
+%  it (hold_horizon): a hold is worth it only if the ball is still safe
+%  when the next decision has to be made.
 proc(project_hold(Own),
      [ startProjection(hold, Own, nil),
        pconc([ holdBall(Own, 100),
                startTimer,
-               waitFor(or(now >= timer + hold_cycles, ball_lost)),
+               waitFor(or(now >= timer + hold_horizon, ball_lost)),
                setPlanDone ],
              opponents_play) ]).
 
 def(hold_cycles, 3).
+def(hold_horizon, 6).
 
 %  The rest of a running plan, projected from where it stands now.
 proc(rest_double_pass(Own),
@@ -992,7 +1006,7 @@ proc(execute_best(Own),
             execute_direct_pass_monitored(Own) ],
           [ print('PLANNED HOLD.'), keep_ball_for(Own, hold_cycles) ]))) ]).
 
-proc(keep_ball_for(Own, N), [ if(has_ball(Own), holdBall(Own)), wait(N) ]).
+proc(keep_ball_for(Own, N), [ if(has_ball(Own), holdBall(Own, N)), wait(N) ]).
 
 % ---------------------------------------------------------------------------
 % Execution monitoring: a running plan is re-projected every

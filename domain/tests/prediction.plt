@@ -215,7 +215,7 @@ test(hold_when_every_pass_fails) :-
                         at(0, set(oppBelief(opp(2)), [intercept-1.0])),
                         at(0, set(playerPos(opp(2)), decay([-25.0, -9.5], [0.0, 0.0], 0, 0.4)))],
            play_soccer, _, Executed, Lines),
-    assertion(Executed = [holdBall(2)|_]),
+    assertion(Executed = [holdBall(2, 3)|_]),
     assertion(has_line(Lines, "PLANNED HOLD.")).
 
 %   The opponent turns out to be an interceptor while the partner holds the

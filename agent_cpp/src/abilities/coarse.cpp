@@ -98,6 +98,15 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
   ++held_;
   const ServerParams& sp = wm.params();
   const BodySim s = BodySim::of(*me);
+  if (held_ == cycles_) {
+    // The last cycle: a placing kick would leave the ball rolling out of
+    // reach once nobody holds it; stop it where it is instead (moving with
+    // the player).
+    const Vec2 ball_vel = wm.ball().vel;
+    const Vec2 me_vel = s.vel;
+    if ((ball_vel - me_vel).norm() < 0.05) return AbilityStep::running(BodyCommand::none());
+    return AbilityStep::running(kick_for_accel(s, wm.ball().pos, me_vel - ball_vel, sp).command);
+  }
   const Vec2 me_next = s.pos + s.vel;
   double away = me->body;
   double nearest = std::numeric_limits<double>::infinity();
