@@ -32,5 +32,6 @@ find_package(benchmark QUIET)
 enable_testing()
 include(GoogleTest)
 
+add_subdirectory(protocol)
 add_subdirectory(sim)
 add_subdirectory(agent_cpp)

@@ -1,4 +1,5 @@
-# The basic agent: a library (blackboard, world model, protocol, abilities),
+# The basic agent: a library (blackboard, world model, abilities; the
+# protocol is the shared library in protocol/),
 # the SWI-Prolog foreign library over the blackboard, and thin executables.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED IMPORTED_TARGET swipl)
@@ -18,10 +19,6 @@ target_include_directories(icp_blackboard_core PUBLIC include)
 target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt)
 
 add_library(icp_agent_core STATIC
-  src/sexp.cpp
-  src/server_params.cpp
-  src/messages.cpp
-  src/commands.cpp
   src/body_command.cpp
   src/world_model.cpp
   src/motion.cpp
@@ -30,12 +27,11 @@ add_library(icp_agent_core STATIC
   src/abilities/ball_sender.cpp
   src/abilities/coarse.cpp
   src/ability_factory.cpp
-  src/udp_socket.cpp
   src/log.cpp
   src/basic_agent.cpp
 )
 target_include_directories(icp_agent_core PUBLIC include)
-target_link_libraries(icp_agent_core PUBLIC icp_blackboard_core Eigen3::Eigen fmt::fmt)
+target_link_libraries(icp_agent_core PUBLIC icp_protocol icp_blackboard_core Eigen3::Eigen fmt::fmt)
 
 add_executable(icp_agent app/main.cpp)
 target_link_libraries(icp_agent PRIVATE icp_agent_core CLI11::CLI11)
@@ -67,7 +63,6 @@ target_link_libraries(icp_blackboard_tests PRIVATE icp_blackboard_core GTest::gt
 gtest_discover_tests(icp_blackboard_tests)
 
 add_executable(icp_agent_tests
-  tests/protocol_test.cpp
   tests/world_model_test.cpp
   tests/abilities_test.cpp
 )

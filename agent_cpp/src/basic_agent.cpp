@@ -7,7 +7,10 @@
 #include <thread>
 
 #include "icp/agent/ability_factory.hpp"
-#include "icp/agent/commands.hpp"
+#include "icp/protocol/command_printer.hpp"
+#include "icp/protocol/overloaded.hpp"
+#include "icp/protocol/param_table.hpp"
+#include "icp/protocol/server_message_parser.hpp"
 
 namespace icp::agent {
 
@@ -19,7 +22,7 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
     : config_(std::move(config)),
       log_(log),
       bb_(config_.blackboard.empty() ? default_blackboard_name(config_.team, config_.unum) : config_.blackboard),
-      socket_(config_.host, config_.port),
+      socket_(config_.host, static_cast<std::uint16_t>(config_.port)),
       sync_(config_.sync) {
   wm_.set_ball_filter(config_.ball_filter);
   log_.log(Logger::kInfo, "blackboard {} (generation {})", bb_.name(), bb_.generation());
@@ -32,31 +35,32 @@ void BasicAgent::connect() {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     log_.log(Logger::kInfo, "controller {}", bb::to_string(bb_.controller().state));
   }
-  const std::string hello = config_.reconnect
-                                ? "(reconnect " + config_.team + " " + std::to_string(config_.unum) + ")"
-                                : cmd::init(config_.team, config_.version, config_.goalie);
+  const std::string hello =
+      config_.reconnect
+          ? protocol::format_command(protocol::ReconnectCmd{config_.team, config_.unum})
+          : protocol::format_command(protocol::InitCmd{config_.team, static_cast<double>(config_.version), config_.goalie});
   for (int attempt = 0; attempt < 10; ++attempt) {
     socket_.send(hello);
     for (int waited = 0; waited < 1000; waited += 100) {
       auto text = socket_.receive(100, true);
       if (!text) continue;
       std::string error;
-      auto m = msg::parse(*text, &error);
+      auto m = protocol::parse_server_message(*text, &error);
       if (!m) continue;
-      if (const auto* init = std::get_if<msg::Init>(&*m)) {
+      if (const auto* init = std::get_if<protocol::InitReply>(&*m)) {
         wm_.set_identity(init->side, init->unum);
         if (init->unum != config_.unum)
           log_.log(Logger::kWarn, "server assigned uniform number {} (asked for {})", init->unum, config_.unum);
-        log_.log(Logger::kInfo, "connected as {} {} ({})", init->side, init->unum, init->playmode);
+        log_.log(Logger::kInfo, "connected as {} {} ({})", init->side, init->unum, init->play_mode);
         return;
       }
-      if (text->rfind("(reconnect ", 0) == 0 && text->size() > 11) {
-        wm_.set_identity((*text)[11], config_.unum);
-        log_.log(Logger::kInfo, "reconnected as {} {}", (*text)[11], config_.unum);
+      if (const auto* re = std::get_if<protocol::ReconnectReply>(&*m)) {
+        wm_.set_identity(re->side, config_.unum);
+        log_.log(Logger::kInfo, "reconnected as {} {}", re->side, config_.unum);
         return;
       }
-      if (const auto* err = std::get_if<msg::Error>(&*m))
-        throw std::runtime_error("server refused " + hello + ": " + err->what);
+      if (const auto* err = std::get_if<protocol::ErrorMessage>(&*m))
+        throw std::runtime_error("server refused " + hello + ": " + err->word);
     }
   }
   throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" + std::to_string(config_.port));
@@ -77,7 +81,7 @@ void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, co
   }
 }
 
-void BasicAgent::on_fullstate(const msg::FullState& fs) {
+void BasicAgent::on_fullstate(const protocol::FullState& fs) {
   const auto events = wm_.update(fs);
   acted_ = false;
   bb_.publish(wm_.snapshot());
@@ -177,37 +181,46 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
     }
     last_heard = clock::now();
     std::string error;
-    auto m = msg::parse(*text, &error);
+    auto m = protocol::parse_server_message(*text, &error);
     if (!m) {
       log_.log(Logger::kWarn, "unparsable message ({}): {:.80}", error, *text);
       continue;
     }
-    if (const auto* fs = std::get_if<msg::FullState>(&*m)) {
-      on_fullstate(*fs);
-      if (!sync_) act();
-    } else if (std::holds_alternative<msg::Think>(*m)) {
-      if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
-      sync_ = true;
-      wait_for_controller_idle();
-      act();
-      socket_.send(cmd::done());
-    } else if (const auto* sp = std::get_if<msg::ServerParam>(&*m)) {
-      ServerParams p = wm_.params();
-      const int used = p.apply(sp->body);
-      wm_.set_params(p);
-      log_.log(Logger::kDebug, "server_param: {} parameters taken", used);
-    } else if (const auto* err = std::get_if<msg::Error>(&*m)) {
-      log_.log(Logger::kWarn, "server error: {}", err->what);
-    } else if (const auto* hear = std::get_if<msg::HearReferee>(&*m)) {
-      // The body stays (its controller may still be finishing) until the
-      // server falls silent or it is stopped.
-      if (hear->message == "time_over" && !time_over_) {
-        log_.log(Logger::kInfo, "cycle {}: time over", hear->time);
-        time_over_ = true;
-      }
-    }
+    std::visit(protocol::Overloaded{
+                   [&](const protocol::FullState& fs) {
+                     on_fullstate(fs);
+                     if (!sync_) act();
+                   },
+                   [&](const protocol::Think&) {
+                     if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
+                     sync_ = true;
+                     wait_for_controller_idle();
+                     act();
+                     socket_.send(protocol::format_command(protocol::DoneCmd{}));
+                   },
+                   [&](const protocol::ServerParamMessage& sp) {
+                     protocol::ServerParams p = wm_.params();
+                     const int used = protocol::apply_server_param(p, sp.form);
+                     wm_.set_params(p);
+                     log_.log(Logger::kDebug, "server_param: {} parameters taken", used);
+                   },
+                   [&](const protocol::ErrorMessage& err) { log_.log(Logger::kWarn, "server error: {}", err.word); },
+                   [&](const protocol::HearReferee& hear) {
+                     // The body stays (its controller may still be finishing) until the
+                     // server falls silent or it is stopped.
+                     if (hear.message == "time_over" && !time_over_) {
+                       log_.log(Logger::kInfo, "cycle {}: time over", hear.time);
+                       time_over_ = true;
+                     }
+                   },
+                   // Answers to the connection's init, and what the body does not use.
+                   [](const protocol::InitReply&) {},
+                   [](const protocol::ReconnectReply&) {},
+                   [](const protocol::OtherMessage&) {},
+               },
+               *m);
   }
-  socket_.send(cmd::bye());
+  socket_.send(protocol::format_command(protocol::ByeCmd{}));
   return 0;
 }
 

@@ -5,7 +5,7 @@
 
 namespace icp::agent {
 
-void simulate(BodySim& s, const BodyCommand& c, const ServerParams& sp) {
+void simulate(BodySim& s, const BodyCommand& c, const protocol::ServerParams& sp) {
   Vec2 accel = Vec2::Zero();
   if (c.kind == BodyCommand::kDash) {
     const double power = std::clamp(c.a, sp.min_power, sp.max_power);
@@ -22,11 +22,11 @@ void simulate(BodySim& s, const BodyCommand& c, const ServerParams& sp) {
   s.vel *= sp.player_decay;
 }
 
-double turn_moment_for(double angle, double speed, const ServerParams& sp) {
+double turn_moment_for(double angle, double speed, const protocol::ServerParams& sp) {
   return std::clamp(angle * (1.0 + sp.inertia_moment * speed), sp.min_moment, sp.max_moment);
 }
 
-double kick_rate(const BodySim& p, const Vec2& ball, const ServerParams& sp) {
+double kick_rate(const BodySim& p, const Vec2& ball, const protocol::ServerParams& sp) {
   const Vec2 rel = ball - p.pos;
   const double dir_diff = std::abs(normalize_angle(direction_of(rel) - p.body));
   const double edge = std::max(0.0, rel.norm() - sp.player_size - sp.ball_size);
@@ -34,7 +34,7 @@ double kick_rate(const BodySim& p, const Vec2& ball, const ServerParams& sp) {
   return sp.kick_power_rate * std::max(0.0, factor);
 }
 
-KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const ServerParams& sp) {
+KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp) {
   KickPlan plan;
   const double rate = kick_rate(p, ball, sp);
   const double wanted = std::min(accel.norm(), sp.ball_accel_max);
@@ -45,11 +45,11 @@ KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, c
   return plan;
 }
 
-double first_speed_for(double distance, double end_speed, const ServerParams& sp) {
+double first_speed_for(double distance, double end_speed, const protocol::ServerParams& sp) {
   return std::min(sp.ball_speed_max, end_speed + distance * (1.0 - sp.ball_decay));
 }
 
-BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const ServerParams& sp) {
+BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const protocol::ServerParams& sp) {
   const Vec2 to = target - s.pos;
   const double dist = to.norm();
   if (dist <= stop_radius) return BodyCommand::none();
@@ -66,7 +66,7 @@ BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius,
 
 std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p, double radius,
                                                  int horizon) {
-  const ServerParams& sp = wm.params();
+  const protocol::ServerParams& sp = wm.params();
   const double stop = std::max(0.1, radius - 0.3);
   for (int k = 0; k <= horizon; ++k) {
     const Vec2 ball = wm.ball_pos_in(k);

@@ -19,7 +19,7 @@ std::string own_playmode(const std::string& name, char side) {
   return name;
 }
 
-WorldModel::WorldModel(ServerParams params) : params_(params) {}
+WorldModel::WorldModel(protocol::ServerParams params) : params_(params) {}
 
 void WorldModel::set_identity(char side, int unum) {
   side_ = side;
@@ -30,7 +30,7 @@ bool WorldModel::is_kickable(const PlayerState& p, const Vec2& ball) const {
   return (ball - p.pos).norm() <= params_.kickable_distance();
 }
 
-std::vector<WorldEvent> WorldModel::update(const msg::FullState& fs) {
+std::vector<WorldEvent> WorldModel::update(const protocol::FullState& fs) {
   std::vector<WorldEvent> events;
   const BallState prev_ball = ball_;
   const std::vector<PlayerState> prev_players = players_;
@@ -38,7 +38,7 @@ std::vector<WorldEvent> WorldModel::update(const msg::FullState& fs) {
   const int prev_cycle = cycle_;
 
   cycle_ = fs.time;
-  playmode_ = own_playmode(fs.playmode, side_);
+  playmode_ = own_playmode(fs.play_mode, side_);
   score_own_ = fs.score_own;
   score_opp_ = fs.score_opp;
 

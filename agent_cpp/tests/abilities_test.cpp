@@ -96,7 +96,7 @@ TEST(Fine, OneCommandThenDone) {
   Dash dash(80);
   const auto d = dash.step(s.wm);
   EXPECT_EQ(d.status, AbilityStep::kDone);
-  EXPECT_EQ(d.command.to_protocol(), "(dash 80.0000)");
+  EXPECT_EQ(d.command.to_protocol(), "(dash 80 0)");
   Kick kick(50, 0);
   const auto k = kick.step(s.wm);
   EXPECT_EQ(k.status, AbilityStep::kFailed);

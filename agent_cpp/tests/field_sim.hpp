@@ -6,21 +6,21 @@
 #include <cmath>
 
 #include "icp/agent/body_command.hpp"
-#include "icp/agent/messages.hpp"
+#include "icp/protocol/full_state.hpp"
 #include "icp/agent/motion.hpp"
 #include "icp/agent/world_model.hpp"
 
 namespace icp::agent::testing {
 
 struct FieldSim {
-  ServerParams sp;
-  msg::FullState fs;
+  protocol::ServerParams sp;
+  protocol::FullState fs;
   std::size_t self = 0;  ///< index of the controlled player in fs.players
 
-  FieldSim() { fs.playmode = "play_on"; }
+  FieldSim() { fs.play_mode = "play_on"; }
 
-  msg::FullStatePlayer& add_player(char side, int unum, Vec2 pos, double body = 0) {
-    msg::FullStatePlayer p;
+  protocol::FullStatePlayer& add_player(char side, int unum, Vec2 pos, double body = 0) {
+    protocol::FullStatePlayer p;
     p.side = side;
     p.unum = unum;
     p.pos = pos;

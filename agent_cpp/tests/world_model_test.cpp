@@ -24,7 +24,7 @@ TEST(WorldModel, RightSideSeesItsOwnFrame) {
   f.add_player('l', 2, {-1, 0}, 90);
   f.fs.ball_pos = {3, 4};
   f.fs.ball_vel = {1, 0};
-  f.fs.playmode = "kick_off_r";
+  f.fs.play_mode = "kick_off_r";
   WorldModel wm;
   wm.set_identity('r', 4);
   wm.update(f.fs);
@@ -70,13 +70,13 @@ TEST(WorldModel, PlaymodeChangeIsAnEvent) {
   f.add_player('l', 1, {0, 0});
   WorldModel wm;
   wm.set_identity('l', 1);
-  f.fs.playmode = "before_kick_off";
+  f.fs.play_mode = "before_kick_off";
   auto e0 = wm.update(f.fs);
   ASSERT_EQ(e0.size(), 1u);
   EXPECT_EQ(e0[0].playmode, "before_kick_off");
   f.step(BodyCommand::none());
   EXPECT_TRUE(wm.update(f.fs).empty());
-  f.fs.playmode = "kick_off_l";
+  f.fs.play_mode = "kick_off_l";
   f.step(BodyCommand::none());
   auto e2 = wm.update(f.fs);
   ASSERT_EQ(e2.size(), 1u);

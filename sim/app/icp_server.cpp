@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   opt.trainer_port = static_cast<std::uint16_t>(trainer_port);
 
   try {
-    icp::sim::ServerParams params;
+    icp::protocol::ServerParams params;
     icp::sim::Scenario scenario;
     if (scenario_path.empty()) {
       scenario = icp::sim::free_play_scenario();

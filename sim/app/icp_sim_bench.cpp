@@ -33,7 +33,7 @@ double median(std::vector<double> v) {
 
 /// Game only: bots, physics, referee, no sockets, no log.
 double game_only(const Scenario& s, int cycles) {
-  ServerParams sp;
+  icp::protocol::ServerParams sp;
   Game g(sp, s, 1);
   const auto t0 = Clock::now();
   for (int k = 0; k < cycles && !g.outcome(); ++k) g.step();
@@ -42,8 +42,8 @@ double game_only(const Scenario& s, int cycles) {
 
 /// A client that dashes or turns every cycle and answers (think) with (done).
 void play(std::uint16_t port, int index, std::atomic<bool>& failed) {
-  UdpSocket sock("127.0.0.1", 0);
-  Endpoint server = make_endpoint("127.0.0.1", port);
+  icp::protocol::UdpSocket sock("127.0.0.1", 0);
+  icp::protocol::Endpoint server = icp::protocol::make_endpoint("127.0.0.1", port);
   sock.send_to(server, "(init BenchTeam (version 15))");
   int last_time = 0;
   while (true) {
@@ -79,7 +79,7 @@ ServerRun server_run(const Scenario& s, int cycles, int clients, const std::stri
   opt.max_cycles = cycles;
   opt.log_dir = log_dir;
   opt.wait_clients = clients;
-  ServerParams sp;
+  icp::protocol::ServerParams sp;
   Server server(opt, sp, s);
   std::atomic<bool> stop{false};
   std::atomic<bool> failed{false};

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()) * 180.0 / kPi; }
+double angle_of(const Eigen::Vector2d& v) {
+  return std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
+}
 
 const PlayerState* find_player(const World& world, char side, int unum) {
   for (const PlayerState& p : world.players()) {
@@ -18,16 +20,17 @@ const PlayerState* find_player(const World& world, char side, int unum) {
   return nullptr;
 }
 
-std::optional<PlayerCommand> face(const ServerParams& sp, const PlayerState& p,
-                                  const Eigen::Vector2d& point) {
+std::optional<protocol::PlayerCommand> face(const protocol::ServerParams& sp, const PlayerState& p,
+                                            const Eigen::Vector2d& point) {
   const double diff = normalize_angle(angle_of(point - p.pos) - p.body);
   if (std::fabs(diff) < 10.0 || (point - p.pos).norm() < 0.05) return std::nullopt;
-  return TurnCmd{std::clamp(diff * (1.0 + sp.inertia_moment * p.vel.norm()), -180.0, 180.0)};
+  return protocol::TurnCmd{
+      std::clamp(diff * (1.0 + sp.inertia_moment * p.vel.norm()), -180.0, 180.0)};
 }
 
 /// Kick so that the ball's velocity is cancelled: the ball stays at the bot's feet.
-std::optional<PlayerCommand> stop_ball(const ServerParams& sp, const PlayerState& p,
-                                       const BallState& ball) {
+std::optional<protocol::PlayerCommand> stop_ball(const protocol::ServerParams& sp,
+                                                 const PlayerState& p, const BallState& ball) {
   if (ball.vel.norm() < 0.05) return std::nullopt;
   if (auto k = kick_for_velocity(sp, p, ball, Eigen::Vector2d::Zero())) return *k;
   return std::nullopt;
@@ -35,8 +38,9 @@ std::optional<PlayerCommand> stop_ball(const ServerParams& sp, const PlayerState
 
 }  // namespace
 
-std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerState& p,
-                                         const BallState& ball, const Eigen::Vector2d& desired) {
+std::optional<protocol::KickCmd> kick_for_velocity(const protocol::ServerParams& sp,
+                                                   const PlayerState& p, const BallState& ball,
+                                                   const Eigen::Vector2d& desired) {
   if (!is_kickable(sp, p, ball)) return std::nullopt;
   const Eigen::Vector2d rel = ball.pos - p.pos;
   const double dir_diff = std::fabs(normalize_angle(angle_of(rel) - p.body));
@@ -46,27 +50,30 @@ std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerSta
   if (rate <= 0.0) return std::nullopt;
   const Eigen::Vector2d accel = desired - ball.vel;
   const double power = std::min(sp.max_power, accel.norm() / rate);
-  return KickCmd{power, normalize_angle(angle_of(accel) - p.body)};
+  return protocol::KickCmd{power, normalize_angle(angle_of(accel) - p.body)};
 }
 
-std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,
-                                         const Eigen::Vector2d& target, double tolerance) {
+std::optional<protocol::PlayerCommand> go_to_point(const protocol::ServerParams& sp,
+                                                   const PlayerState& p,
+                                                   const Eigen::Vector2d& target,
+                                                   double tolerance) {
   const Eigen::Vector2d d = target - p.pos;
   const double dist = d.norm();
   if (dist <= tolerance) return std::nullopt;
   const double diff = normalize_angle(angle_of(d) - p.body);
   // Allowed heading error: the target stays within `tolerance` of the path.
-  const double allowed = std::max(8.0, std::atan2(tolerance, dist) * 180.0 / kPi);
+  const double allowed = std::max(8.0, std::atan2(tolerance, dist) * 180.0 / std::numbers::pi);
   if (std::fabs(diff) > allowed) {
-    return TurnCmd{std::clamp(diff * (1.0 + sp.inertia_moment * p.vel.norm()), -180.0, 180.0)};
+    return protocol::TurnCmd{
+        std::clamp(diff * (1.0 + sp.inertia_moment * p.vel.norm()), -180.0, 180.0)};
   }
   // Speed after this dash is about (v + a); slow down near the target.
   const double power = dist > 2.0 ? 100.0 : std::clamp(dist * 50.0, 10.0, 100.0);
-  return DashCmd{power, 0.0};
+  return protocol::DashCmd{power, 0.0};
 }
 
-std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const PlayerState& p,
-                                                   const BallState& ball) {
+std::pair<Eigen::Vector2d, int> interception_point(const protocol::ServerParams& sp,
+                                                   const PlayerState& p, const BallState& ball) {
   Eigen::Vector2d bpos = ball.pos;
   Eigen::Vector2d bvel = ball.vel;
   const double reach = sp.kickable_distance() * 0.8;
@@ -82,14 +89,16 @@ std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const
   return {bpos, 60};
 }
 
-std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world, std::size_t self,
-                                         PlayMode mode, bool may_kick) {
-  const ServerParams& sp = world.params();
+std::optional<protocol::PlayerCommand> bot_command(const BotSpec& spec, const World& world,
+                                                   std::size_t self, protocol::PlayMode mode,
+                                                   bool may_kick) {
+  const protocol::ServerParams& sp = world.params();
   const PlayerState& p = world.player(self);
   const BallState& ball = world.ball();
   if (!p.enabled) return std::nullopt;
-  if (mode == PlayMode::BeforeKickOff || mode == PlayMode::GoalL || mode == PlayMode::GoalR ||
-      mode == PlayMode::TimeOver || mode == PlayMode::FirstHalfOver) {
+  if (mode == protocol::PlayMode::BeforeKickOff || mode == protocol::PlayMode::GoalL ||
+      mode == protocol::PlayMode::GoalR || mode == protocol::PlayMode::TimeOver ||
+      mode == protocol::PlayMode::FirstHalfOver) {
     return face(sp, p, ball.pos);
   }
   // Any bot with the ball at its feet that may kick (a restart of its side,
@@ -97,7 +106,7 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
   // towards the opponent goal; interceptors follow their own kick_to below.
   if (may_kick && is_kickable(sp, p, ball) &&
       (spec.kind != BotSpec::Kind::Intercept || !spec.kick_to)) {
-    const bool restart = is_restart(mode) && play_mode_side(mode) == p.side;
+    const bool restart = protocol::is_restart(mode) && protocol::play_mode_side(mode) == p.side;
     if (restart || spec.kind != BotSpec::Kind::Intercept) {
       const Eigen::Vector2d goal(p.side_sign() * sp.half_length(), 0.0);
       if (auto k =
@@ -107,13 +116,13 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
     }
   }
   // A goalie catches whatever it can reach in its own penalty area.
-  if (p.goalie && mode == PlayMode::PlayOn && p.catch_ban == 0) {
+  if (p.goalie && mode == protocol::PlayMode::PlayOn && p.catch_ban == 0) {
     const Eigen::Vector2d rel = ball.pos - p.pos;
     const double own_x = -p.side_sign() * sp.half_length();
     const bool in_area = std::fabs(ball.pos.x() - own_x) <= sp.penalty_area_length &&
                          std::fabs(ball.pos.y()) <= sp.penalty_area_width / 2.0;
     if (in_area && rel.norm() <= sp.catchable_area_l * 0.95) {
-      return CatchCmd{normalize_angle(angle_of(rel) - p.body)};
+      return protocol::CatchCmd{normalize_angle(angle_of(rel) - p.body)};
     }
   }
   switch (spec.kind) {
@@ -134,7 +143,8 @@ std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world
         }
         return stop_ball(sp, p, ball);
       }
-      if (is_restart(mode) && play_mode_side(mode) != p.side) return face(sp, p, ball.pos);
+      if (protocol::is_restart(mode) && protocol::play_mode_side(mode) != p.side)
+        return face(sp, p, ball.pos);
       if (spec.press_distance && ball.vel.norm() < 0.3) {
         bool opponent_holds = false;
         for (const PlayerState& o : world.players()) {

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
+#include "icp/protocol/overloaded.hpp"
 #include "icp/sim/bot.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<SlotSpec> ordered(std::vector<SlotSpec> slots) {
   std::stable_sort(slots.begin(), slots.end(),
@@ -17,15 +17,9 @@ std::vector<SlotSpec> ordered(std::vector<SlotSpec> slots) {
   return slots;
 }
 
-bool is_body(const PlayerCommand& c) {
-  return std::holds_alternative<DashCmd>(c) || std::holds_alternative<TurnCmd>(c) ||
-         std::holds_alternative<KickCmd>(c) || std::holds_alternative<MoveCmd>(c) ||
-         std::holds_alternative<CatchCmd>(c) || std::holds_alternative<TackleCmd>(c);
-}
-
 }  // namespace
 
-Game::Game(const ServerParams& params, Scenario scenario, std::uint64_t seed)
+Game::Game(const protocol::ServerParams& params, Scenario scenario, std::uint64_t seed)
     : params_(params),
       scenario_(std::move(scenario)),
       world_(params_, seed),
@@ -52,7 +46,7 @@ Game::Game(const ServerParams& params, Scenario scenario, std::uint64_t seed)
   pending_.resize(slots_.size());
   world_.place_ball(scenario_.ball_pos, scenario_.ball_vel);
   auto_kick_off_ = scenario_.auto_kick_off;
-  if (scenario_.start_mode != PlayMode::BeforeKickOff) {
+  if (scenario_.start_mode != protocol::PlayMode::BeforeKickOff) {
     referee_.change_mode(world_, scenario_.start_mode, 0);
     // A scenario's start positions are authoritative: undo any restart setup.
     world_.place_ball(scenario_.ball_pos, scenario_.ball_vel);
@@ -136,17 +130,33 @@ std::optional<std::size_t> Game::find_player(char side, int unum) const {
   return std::nullopt;
 }
 
-void Game::submit(std::size_t player, const PlayerCommand& command) {
+void Game::submit(std::size_t player, const protocol::PlayerCommand& command) {
   Pending& p = pending_.at(player);
-  if (is_body(command)) {
-    if (!p.body) p.body = command;
-  } else if (const auto* n = std::get_if<TurnNeckCmd>(&command)) {
-    if (!p.neck) p.neck = n->moment;
-  } else if (const auto* v = std::get_if<ChangeViewCmd>(&command)) {
-    p.view = *v;
-  } else if (const auto* s = std::get_if<SayCmd>(&command)) {
-    p.say.push_back(s->message);
-  }
+  const auto body = [&p](const BodyCommand& c) {
+    if (!p.body) p.body = c;
+  };
+  std::visit(protocol::Overloaded{
+                 [&](const protocol::DashCmd& c) { body(c); },
+                 [&](const protocol::TurnCmd& c) { body(c); },
+                 [&](const protocol::KickCmd& c) { body(c); },
+                 [&](const protocol::MoveCmd& c) { body(c); },
+                 [&](const protocol::CatchCmd& c) { body(c); },
+                 [&](const protocol::TackleCmd& c) { body(c); },
+                 [&](const protocol::TurnNeckCmd& c) {
+                   if (!p.neck) p.neck = c.moment;
+                 },
+                 [&](const protocol::ChangeViewCmd& c) { p.view = c; },
+                 [&](const protocol::SayCmd& c) { p.say.push_back(c.message); },
+                 // The connection's commands: the server answers them itself.
+                 [](const protocol::InitCmd&) {},
+                 [](const protocol::ReconnectCmd&) {},
+                 [](const protocol::ByeCmd&) {},
+                 [](const protocol::DoneCmd&) {},
+                 [](const protocol::SenseBodyCmd&) {},
+                 [](const protocol::ScoreCmd&) {},
+                 [](const protocol::IgnoredCmd&) {},
+             },
+             command);
 }
 
 void Game::trainer_move_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel) {
@@ -162,11 +172,13 @@ bool Game::trainer_move_player(char side, int unum, const Eigen::Vector2d& pos,
   return true;
 }
 
-void Game::trainer_change_mode(PlayMode mode) { referee_.change_mode(world_, mode, time_); }
+void Game::trainer_change_mode(protocol::PlayMode mode) {
+  referee_.change_mode(world_, mode, time_);
+}
 
 void Game::trainer_start() {
-  if (referee_.mode() == PlayMode::BeforeKickOff) {
-    referee_.change_mode(world_, PlayMode::KickOffL, time_);
+  if (referee_.mode() == protocol::PlayMode::BeforeKickOff) {
+    referee_.change_mode(world_, protocol::PlayMode::KickOffL, time_);
   }
 }
 
@@ -185,73 +197,81 @@ void Game::execute(std::size_t i, Pending& pending) {
   if (!p.enabled) return;
   // A tackler is frozen for tackle_cycles: its body commands are ignored.
   if (pending.body && p.tackle_cycles == 0) {
-    const PlayerCommand& c = *pending.body;
-    if (const auto* d = std::get_if<DashCmd>(&c)) {
-      world_.push_player(i, dash_acceleration(params_, p, d->power, d->dir));
-      ++p.counts.dash;
-    } else if (const auto* t = std::get_if<TurnCmd>(&c)) {
-      p.body = normalize_angle(p.body + turn_angle(params_, p, t->moment, &world_.rng()));
-      ++p.counts.turn;
-    } else if (const auto* k = std::get_if<KickCmd>(&c)) {
-      if (referee_.may_kick(world_, i) && is_kickable(params_, p, world_.ball())) {
-        world_.push_ball(
-            i, kick_acceleration(params_, p, world_.ball(), k->power, k->dir, &world_.rng()));
-        p.flags |= kStateKick;
-        ++p.counts.kick;
-        kick_history_.push_back({time_, p.side, p.unum});
-        referee_.on_kick(world_, i, time_);
-      } else {
-        p.flags |= kStateKickFault;
-      }
-    } else if (const auto* m = std::get_if<MoveCmd>(&c)) {
-      if (referee_.may_move(world_, i)) {
-        const Eigen::Vector2d to(m->x * p.side_sign(), m->y * p.side_sign());
-        world_.place_player(i, to, Eigen::Vector2d{0.0, 0.0});
-        if (referee_.ball_catcher() && *referee_.ball_catcher() == i) ++p.goalie_moves;
-        ++p.counts.move;
-      }
-    } else if (const auto* tk = std::get_if<TackleCmd>(&c)) {
-      p.tackle_cycles = params_.tackle_cycles;
-      ++p.counts.tackle;
-      const BallState& b = world_.ball();
-      const double fail = tackle_fail_probability(params_, p, b);
-      // The draw is part of the rules (like catch_probability): with noise
-      // off a tackle succeeds when its success probability is at least 1/2.
-      const bool success =
-          fail < 1.0 && (params_.noise ? world_.rng().uniform(0.0, 1.0) < 1.0 - fail : fail <= 0.5);
-      if (success && referee_.may_kick(world_, i)) {
-        p.flags |= kStateTackle;
-        world_.push_ball(
-            i, tackle_acceleration(params_, p, b, tk->power_or_angle, fail, &world_.rng()));
-        kick_history_.push_back({time_, p.side, p.unum});
-        referee_.on_kick(world_, i, time_);
-        if (tk->foul) p.tackle_cycles = 0;
-      } else {
-        p.flags |= kStateTackle | kStateTackleFault;
-      }
-    } else if (const auto* ca = std::get_if<CatchCmd>(&c)) {
-      const BallState& b = world_.ball();
-      const double own_x = -p.side_sign() * params_.half_length();
-      const bool in_area = std::fabs(b.pos.x() - own_x) <= params_.penalty_area_length &&
-                           std::fabs(b.pos.y()) <= params_.penalty_area_width / 2.0;
-      bool caught = false;
-      if (p.goalie && p.catch_ban == 0 && referee_.mode() == PlayMode::PlayOn && in_area &&
-          in_catch_area(params_, p, b, ca->dir)) {
-        const double roll = params_.noise ? world_.rng().uniform(0.0, 1.0) : 0.0;
-        caught = roll < params_.catch_probability;
-      }
-      if (caught) {
-        p.catch_ban = params_.catch_ban_cycle;
-        p.flags |= kStateCatch;
-        const Eigen::Vector2d rel = b.pos - p.pos;
-        p.body = normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / kPi);
-        world_.push_ball(i, Eigen::Vector2d::Zero());
-        referee_.on_catch(world_, i, time_);
-        ++p.counts.catch_;
-      } else {
-        p.flags |= kStateCatchFault;
-      }
-    }
+    std::visit(
+        protocol::Overloaded{
+            [&](const protocol::DashCmd& d) {
+              world_.push_player(i, dash_acceleration(params_, p, d.power, d.dir));
+              ++p.counts.dash;
+            },
+            [&](const protocol::TurnCmd& t) {
+              p.body = normalize_angle(p.body + turn_angle(params_, p, t.moment, &world_.rng()));
+              ++p.counts.turn;
+            },
+            [&](const protocol::KickCmd& k) {
+              if (referee_.may_kick(world_, i) && is_kickable(params_, p, world_.ball())) {
+                world_.push_ball(
+                    i, kick_acceleration(params_, p, world_.ball(), k.power, k.dir, &world_.rng()));
+                p.flags |= kStateKick;
+                ++p.counts.kick;
+                kick_history_.push_back({time_, p.side, p.unum});
+                referee_.on_kick(world_, i, time_);
+              } else {
+                p.flags |= kStateKickFault;
+              }
+            },
+            [&](const protocol::MoveCmd& m) {
+              if (referee_.may_move(world_, i)) {
+                const Eigen::Vector2d to(m.x * p.side_sign(), m.y * p.side_sign());
+                world_.place_player(i, to, Eigen::Vector2d{0.0, 0.0});
+                if (referee_.ball_catcher() && *referee_.ball_catcher() == i) ++p.goalie_moves;
+                ++p.counts.move;
+              }
+            },
+            [&](const protocol::TackleCmd& tk) {
+              p.tackle_cycles = params_.tackle_cycles;
+              ++p.counts.tackle;
+              const BallState& b = world_.ball();
+              const double fail = tackle_fail_probability(params_, p, b);
+              // The draw is part of the rules (like catch_probability): with noise
+              // off a tackle succeeds when its success probability is at least 1/2.
+              const bool success =
+                  fail < 1.0 &&
+                  (params_.noise ? world_.rng().uniform(0.0, 1.0) < 1.0 - fail : fail <= 0.5);
+              if (success && referee_.may_kick(world_, i)) {
+                p.flags |= kStateTackle;
+                world_.push_ball(
+                    i, tackle_acceleration(params_, p, b, tk.power_or_angle, fail, &world_.rng()));
+                kick_history_.push_back({time_, p.side, p.unum});
+                referee_.on_kick(world_, i, time_);
+                if (tk.foul) p.tackle_cycles = 0;
+              } else {
+                p.flags |= kStateTackle | kStateTackleFault;
+              }
+            },
+            [&](const protocol::CatchCmd& ca) {
+              const BallState& b = world_.ball();
+              const double own_x = -p.side_sign() * params_.half_length();
+              const bool in_area = std::fabs(b.pos.x() - own_x) <= params_.penalty_area_length &&
+                                   std::fabs(b.pos.y()) <= params_.penalty_area_width / 2.0;
+              bool caught = false;
+              if (p.goalie && p.catch_ban == 0 && referee_.mode() == protocol::PlayMode::PlayOn &&
+                  in_area && in_catch_area(params_, p, b, ca.dir)) {
+                const double roll = params_.noise ? world_.rng().uniform(0.0, 1.0) : 0.0;
+                caught = roll < params_.catch_probability;
+              }
+              if (caught) {
+                p.catch_ban = params_.catch_ban_cycle;
+                p.flags |= kStateCatch;
+                const Eigen::Vector2d rel = b.pos - p.pos;
+                p.body = normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / std::numbers::pi);
+                world_.push_ball(i, Eigen::Vector2d::Zero());
+                referee_.on_catch(world_, i, time_);
+                ++p.counts.catch_;
+              } else {
+                p.flags |= kStateCatchFault;
+              }
+            }},
+        *pending.body);
   }
   if (pending.neck) {
     const double m = std::clamp(*pending.neck, params_.min_neck_moment, params_.max_neck_moment);
@@ -280,7 +300,7 @@ void Game::step() {
     if (pending_[i].body) continue;
     if (auto c = bot_command(slots_[i].spec.bot, world_, i, referee_.mode(),
                              referee_.may_kick(world_, i))) {
-      pending_[i].body = *c;
+      submit(i, *c);
     }
   }
   for (std::size_t i = 0; i < world_.player_count(); ++i) {
@@ -299,8 +319,9 @@ void Game::step() {
     update_stamina(params_, p);
   }
   ++time_;
-  if (auto_kick_off_ > 0 && time_ >= auto_kick_off_ && referee_.mode() == PlayMode::BeforeKickOff) {
-    referee_.change_mode(world_, PlayMode::KickOffL, time_);
+  if (auto_kick_off_ > 0 && time_ >= auto_kick_off_ &&
+      referee_.mode() == protocol::PlayMode::BeforeKickOff) {
+    referee_.change_mode(world_, protocol::PlayMode::KickOffL, time_);
   }
   referee_.judge(world_, time_);
 
@@ -335,7 +356,7 @@ bool Game::condition_met(const EndCondition& c, const std::vector<RefereeCall>& 
   switch (c.kind) {
     case EndCondition::Kind::Goal:
       return std::any_of(calls.begin(), calls.end(), [](const RefereeCall& r) {
-        return r.mode == PlayMode::GoalL || r.mode == PlayMode::GoalR;
+        return r.mode == protocol::PlayMode::GoalL || r.mode == protocol::PlayMode::GoalR;
       });
     case EndCondition::Kind::Controlled: {
       const auto i = find_player(c.player.side, c.player.unum);
@@ -358,13 +379,13 @@ void Game::check_end(const std::vector<RefereeCall>& calls) {
   for (const EndCondition& c : scenario_.end) {
     if (!condition_met(c, calls)) continue;
     if (c.kind == EndCondition::Kind::Goal && c.outcome.empty()) {
-      end(referee_.mode() == PlayMode::GoalL ? "goal_l" : "goal_r");
+      end(referee_.mode() == protocol::PlayMode::GoalL ? "goal_l" : "goal_r");
     } else {
       end(c.outcome);
     }
     return;
   }
-  if (referee_.mode() == PlayMode::TimeOver) {
+  if (referee_.mode() == protocol::PlayMode::TimeOver) {
     end("time_over");
     return;
   }

@@ -6,8 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "icp/sim/command_parser.hpp"
-#include "icp/sim/param_table.hpp"
+#include "icp/protocol/param_messages.hpp"
 
 namespace icp::sim {
 namespace {
@@ -54,13 +53,13 @@ std::string format_show(const Game& game) {
   return fmt::to_string(out);
 }
 
-GameLog::GameLog(const std::string& path, const ServerParams& params, bool sync_mode)
+GameLog::GameLog(const std::string& path, const protocol::ServerParams& params, bool sync_mode)
     : path_(path), file_(std::fopen(path.c_str(), "wb")) {
   if (!file_) throw std::runtime_error(path + ": cannot open the game log for writing");
   write("ULG5");
-  write(format_server_param(params, sync_mode));
-  write(format_player_param(PlayerParams{}));
-  write(format_player_type(params));
+  write(protocol::format_server_param(params, sync_mode));
+  write(protocol::format_player_param(protocol::PlayerParams{}));
+  write(protocol::format_player_type(params));
 }
 
 GameLog::~GameLog() = default;
@@ -75,7 +74,7 @@ void GameLog::write_cycle(const Game& game, const std::vector<RefereeCall>& call
   const int mode = static_cast<int>(game.play_mode());
   if (mode != last_mode_) {
     write("(playmode " + std::to_string(game.time()) + " " +
-          std::string(play_mode_name(game.play_mode())) + ")");
+          std::string(protocol::play_mode_name(game.play_mode())) + ")");
     last_mode_ = mode;
   }
   const auto& score = game.referee().score();
@@ -103,7 +102,7 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   j["score"] = {game.referee().score()[0], game.referee().score()[1]};
   j["ball"] = {w.ball().pos.x(), w.ball().pos.y()};
   j["ball_vel"] = {w.ball().vel.x(), w.ball().vel.y()};
-  j["play_mode"] = std::string(play_mode_name(game.play_mode()));
+  j["play_mode"] = std::string(protocol::play_mode_name(game.play_mode()));
   j["teams"] = {game.team_name('l'), game.team_name('r')};
   json players = json::array();
   for (std::size_t i = 0; i < w.player_count(); ++i) {
@@ -123,8 +122,9 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   j["kicks"] = kicks;
   json calls = json::array();
   for (const RefereeCall& c : game.call_history()) {
-    calls.push_back(
-        {{"cycle", c.time}, {"mode", std::string(play_mode_name(c.mode))}, {"message", c.message}});
+    calls.push_back({{"cycle", c.time},
+                     {"mode", std::string(protocol::play_mode_name(c.mode))},
+                     {"message", c.message}});
   }
   j["referee"] = calls;
   j["protocol_errors"] = errors;

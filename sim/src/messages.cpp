@@ -1,36 +1,21 @@
 #include "icp/sim/messages.hpp"
 
 #include <cmath>
+#include <numbers>
 
-#include "icp/sim/command_parser.hpp"
+#include "icp/protocol/number_format.hpp"
+#include "icp/protocol/server_message_printer.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) { return format_number(v); }
+std::string num(double v) { return protocol::format_number(v); }
 std::string inum(double v) { return std::to_string(static_cast<long>(std::lround(v))); }
 
 const char* view_width_name(int w) { return w == 0 ? "narrow" : w == 2 ? "wide" : "normal"; }
 
 }  // namespace
-
-std::string format_init_reply(char side, int unum, PlayMode mode) {
-  return std::string("(init ") + side + " " + std::to_string(unum) + " " +
-         std::string(play_mode_name(mode)) + ")";
-}
-
-std::string format_reconnect_reply(char side, PlayMode mode) {
-  return std::string("(reconnect ") + side + " " + std::string(play_mode_name(mode)) + ")";
-}
-
-std::string format_error(const std::string& word) { return "(error " + word + ")"; }
-
-std::string format_hear_referee(int time, const std::string& message) {
-  return "(hear " + std::to_string(time) + " referee " + message + ")";
-}
 
 std::string format_hear_player(int time, double dir, bool teammate, int unum,
                                const std::string& message) {
@@ -44,19 +29,21 @@ std::string format_hear_player(int time, double dir, bool teammate, int unum,
 }
 
 std::string play_mode_string(const Game& game) {
-  const PlayMode m = game.play_mode();
+  const protocol::PlayMode m = game.play_mode();
   if (game.referee().ball_catcher()) {
-    if (m == PlayMode::FreeKickL) return "goalie_catch_ball_l";
-    if (m == PlayMode::FreeKickR) return "goalie_catch_ball_r";
+    if (m == protocol::PlayMode::FreeKickL) return "goalie_catch_ball_l";
+    if (m == protocol::PlayMode::FreeKickR) return "goalie_catch_ball_r";
   }
-  return std::string(play_mode_name(m));
+  return std::string(protocol::play_mode_name(m));
 }
 
 std::string format_sense_body(int time, const PlayerState& p) {
   const double speed = p.vel.norm();
   const double head = p.body + p.neck;
   const double speed_dir =
-      speed > 0.0 ? normalize_angle(std::atan2(p.vel.y(), p.vel.x()) * 180.0 / kPi - head) : 0.0;
+      speed > 0.0
+          ? normalize_angle(std::atan2(p.vel.y(), p.vel.x()) * 180.0 / std::numbers::pi - head)
+          : 0.0;
   const CommandCounts& c = p.counts;
   std::string s = "(sense_body " + std::to_string(time);
   s += std::string(" (view_mode ") + (p.high_quality ? "high" : "low") + " " +
@@ -87,38 +74,36 @@ std::string format_fullstate(const Game& game, std::size_t self) {
   const World& w = game.world();
   const PlayerState& me = w.player(self);
   const CommandCounts& c = me.counts;
-  std::string s = "(fullstate " + std::to_string(game.time());
-  s += " (pmode " + play_mode_string(game) + ")";
-  s += std::string(" (vmode ") + (me.high_quality ? "high" : "low") + " " +
-       view_width_name(me.view_width) + ")";
-  s += " (count " + std::to_string(c.kick) + " " + std::to_string(c.dash) + " " +
-       std::to_string(c.turn) + " " + std::to_string(c.catch_) + " " + std::to_string(c.move) +
-       " " + std::to_string(c.turn_neck) + " " + std::to_string(c.change_view) + " " +
-       std::to_string(c.say) + ")";
-  s += " (arm (movable 0) (expires 0) (target 0 0) (count 0))";
-  int ours = game.referee().score()[0];
-  int theirs = game.referee().score()[1];
-  if (me.side == 'r') std::swap(ours, theirs);
-  s += " (score " + std::to_string(ours) + " " + std::to_string(theirs) + ")";
-  const BallState& b = w.ball();
-  s += " ((b) " + num(b.pos.x()) + " " + num(b.pos.y()) + " " + num(b.vel.x()) + " " +
-       num(b.vel.y()) + ")";
+  protocol::FullState fs;
+  fs.time = game.time();
+  fs.play_mode = play_mode_string(game);
+  fs.view_quality = me.high_quality ? "high" : "low";
+  fs.view_width = view_width_name(me.view_width);
+  fs.counts = {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say};
+  fs.score_own = game.referee().score()[0];
+  fs.score_opp = game.referee().score()[1];
+  if (me.side == 'r') std::swap(fs.score_own, fs.score_opp);
+  fs.ball_pos = w.ball().pos;
+  fs.ball_vel = w.ball().vel;
   for (const PlayerState& p : w.players()) {
     if (!p.enabled) continue;
-    s += std::string(" ((p ") + p.side + " " + std::to_string(p.unum) + (p.goalie ? " g" : "") +
-         " 0) " + num(p.pos.x()) + " " + num(p.pos.y()) + " " + num(p.vel.x()) + " " +
-         num(p.vel.y()) + " " + num(p.body) + " " + num(p.neck);
-    s += " (stamina " + num(p.stamina) + " " + num(p.effort) + " " + num(p.recovery) + " " +
-         num(p.capacity) + ")";
-    if (p.tackle_cycles > 0) {
-      s += " t";
-    } else if ((p.flags & kStateKick) != 0) {
-      s += " k";
-    }
-    s += ")";
+    protocol::FullStatePlayer fp;
+    fp.side = p.side;
+    fp.unum = p.unum;
+    fp.goalie = p.goalie;
+    fp.pos = p.pos;
+    fp.vel = p.vel;
+    fp.body = p.body;
+    fp.neck = p.neck;
+    fp.stamina = p.stamina;
+    fp.effort = p.effort;
+    fp.recovery = p.recovery;
+    fp.capacity = p.capacity;
+    fp.tackling = p.tackle_cycles > 0;
+    fp.kicked = (p.flags & kStateKick) != 0;
+    fs.players.push_back(fp);
   }
-  s += ")";
-  return s;
+  return protocol::format_server_message(fs);
 }
 
 std::string format_score(const Game& game, char side) {

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace icp::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double deg2rad(double d) { return d * kPi / 180.0; }
-double rad2deg(double r) { return r * 180.0 / kPi; }
+double deg2rad(double d) { return d * std::numbers::pi / 180.0; }
+double rad2deg(double r) { return r * 180.0 / std::numbers::pi; }
 Eigen::Vector2d polar(double r, double deg) {
   return {r * std::cos(deg2rad(deg)), r * std::sin(deg2rad(deg))};
 }
@@ -23,11 +23,12 @@ double normalize_angle(double deg) {
   return a;
 }
 
-bool is_kickable(const ServerParams& sp, const PlayerState& player, const BallState& ball) {
+bool is_kickable(const protocol::ServerParams& sp, const PlayerState& player,
+                 const BallState& ball) {
   return (ball.pos - player.pos).norm() <= sp.kickable_distance();
 }
 
-Eigen::Vector2d kick_acceleration(const ServerParams& sp, const PlayerState& player,
+Eigen::Vector2d kick_acceleration(const protocol::ServerParams& sp, const PlayerState& player,
                                   const BallState& ball, double power, double dir, Rng* rng) {
   if (!is_kickable(sp, player, ball)) return {0.0, 0.0};
   power = std::clamp(power, sp.min_power, sp.max_power);
@@ -50,8 +51,8 @@ Eigen::Vector2d kick_acceleration(const ServerParams& sp, const PlayerState& pla
   return accel;
 }
 
-Eigen::Vector2d dash_acceleration(const ServerParams& sp, PlayerState& player, double power,
-                                  double dir) {
+Eigen::Vector2d dash_acceleration(const protocol::ServerParams& sp, PlayerState& player,
+                                  double power, double dir) {
   power = std::clamp(power, sp.min_dash_power, sp.max_dash_power);
   const bool back = power < 0.0;
   double need = back ? -2.0 * power : power;
@@ -71,14 +72,15 @@ Eigen::Vector2d dash_acceleration(const ServerParams& sp, PlayerState& player, d
   return polar(eff, heading);
 }
 
-double turn_angle(const ServerParams& sp, const PlayerState& player, double moment, Rng* rng) {
+double turn_angle(const protocol::ServerParams& sp, const PlayerState& player, double moment,
+                  Rng* rng) {
   moment = std::clamp(moment, sp.min_moment, sp.max_moment);
   double noise = 0.0;
   if (rng != nullptr && sp.noise) noise = rng->uniform(-sp.player_rand, sp.player_rand);
   return (1.0 + noise) * moment / (1.0 + sp.inertia_moment * player.vel.norm());
 }
 
-void update_stamina(const ServerParams& sp, PlayerState& p) {
+void update_stamina(const protocol::ServerParams& sp, PlayerState& p) {
   if (p.stamina <= sp.recover_dec_thr * sp.stamina_max && p.recovery > sp.recover_min) {
     p.recovery = std::max(sp.recover_min, p.recovery - sp.recover_dec);
   }
@@ -96,7 +98,7 @@ void update_stamina(const ServerParams& sp, PlayerState& p) {
   p.stamina = std::min(sp.stamina_max, p.stamina + std::max(0.0, inc));
 }
 
-double tackle_fail_probability(const ServerParams& sp, const PlayerState& player,
+double tackle_fail_probability(const protocol::ServerParams& sp, const PlayerState& player,
                                const BallState& ball) {
   const Eigen::Vector2d rel = ball.pos - player.pos;
   const double th = -deg2rad(player.body);
@@ -108,7 +110,7 @@ double tackle_fail_probability(const ServerParams& sp, const PlayerState& player
          std::pow(std::fabs(y) / sp.tackle_width, sp.tackle_exponent);
 }
 
-Eigen::Vector2d tackle_acceleration(const ServerParams& sp, const PlayerState& player,
+Eigen::Vector2d tackle_acceleration(const protocol::ServerParams& sp, const PlayerState& player,
                                     const BallState& ball, double angle, double fail_prob,
                                     Rng* rng) {
   angle = std::clamp(angle, sp.min_moment, sp.max_moment);
@@ -130,8 +132,8 @@ Eigen::Vector2d tackle_acceleration(const ServerParams& sp, const PlayerState& p
   return accel;
 }
 
-bool in_catch_area(const ServerParams& sp, const PlayerState& player, const BallState& ball,
-                   double dir) {
+bool in_catch_area(const protocol::ServerParams& sp, const PlayerState& player,
+                   const BallState& ball, double dir) {
   const Eigen::Vector2d rel = ball.pos - player.pos;
   const double th = -deg2rad(normalize_angle(player.body + dir));
   const double x = rel.x() * std::cos(th) - rel.y() * std::sin(th);

@@ -1,17 +1,21 @@
 #include "icp/sim/referee.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace icp::sim {
 namespace {
 
 double sign(double v) { return v < 0.0 ? -1.0 : 1.0; }
 
-bool is_kick_off(PlayMode m) { return m == PlayMode::KickOffL || m == PlayMode::KickOffR; }
+bool is_kick_off(protocol::PlayMode m) {
+  return m == protocol::PlayMode::KickOffL || m == protocol::PlayMode::KickOffR;
+}
 
 }  // namespace
 
-Referee::Referee(const ServerParams& params, PlayMode start) : params_(params), mode_(start) {}
+Referee::Referee(const protocol::ServerParams& params, protocol::PlayMode start)
+    : params_(params), mode_(start) {}
 
 bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
   const double goal_x = (side == 'l' ? -1.0 : 1.0) * params_.half_length();
@@ -20,11 +24,11 @@ bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
          std::fabs(p.y()) <= params_.penalty_area_width / 2.0;
 }
 
-void Referee::call(PlayMode mode, int time, std::string message) {
+void Referee::call(protocol::PlayMode mode, int time, std::string message) {
   goal_kick_taken_ = false;
   mode_ = mode;
   mode_since_ = time;
-  if (message.empty()) message = std::string(play_mode_name(mode));
+  if (message.empty()) message = std::string(protocol::play_mode_name(mode));
   calls_.push_back({time, mode, std::move(message)});
 }
 
@@ -34,11 +38,11 @@ std::vector<RefereeCall> Referee::take_calls() {
   return out;
 }
 
-void Referee::change_mode(World& world, PlayMode mode, int time) {
+void Referee::change_mode(World& world, protocol::PlayMode mode, int time) {
   catcher_.reset();
   call(mode, time);
   if (is_kick_off(mode)) reset_for_kick_off(world);
-  if (mode == PlayMode::DropBall || mode == PlayMode::PlayOn) {
+  if (mode == protocol::PlayMode::DropBall || mode == protocol::PlayMode::PlayOn) {
     world.place_ball(world.ball().pos, world.ball().vel);
   }
   clear_opponents(world);
@@ -47,25 +51,26 @@ void Referee::change_mode(World& world, PlayMode mode, int time) {
 
 bool Referee::may_kick(const World& world, std::size_t i) const {
   switch (mode_) {
-    case PlayMode::BeforeKickOff:
-    case PlayMode::GoalL:
-    case PlayMode::GoalR:
-    case PlayMode::TimeOver:
-    case PlayMode::FirstHalfOver:
-    case PlayMode::Null:
+    case protocol::PlayMode::BeforeKickOff:
+    case protocol::PlayMode::GoalL:
+    case protocol::PlayMode::GoalR:
+    case protocol::PlayMode::TimeOver:
+    case protocol::PlayMode::FirstHalfOver:
+    case protocol::PlayMode::Null:
       return false;
     default:
       break;
   }
-  if (is_restart(mode_)) {
+  if (protocol::is_restart(mode_)) {
     if (catcher_) return *catcher_ == i;
-    return world.player(i).side == play_mode_side(mode_);
+    return world.player(i).side == protocol::play_mode_side(mode_);
   }
   return true;
 }
 
 bool Referee::may_move(const World& world, std::size_t i) const {
-  if (mode_ == PlayMode::BeforeKickOff || mode_ == PlayMode::GoalL || mode_ == PlayMode::GoalR) {
+  if (mode_ == protocol::PlayMode::BeforeKickOff || mode_ == protocol::PlayMode::GoalL ||
+      mode_ == protocol::PlayMode::GoalR) {
     return true;
   }
   if (catcher_ && *catcher_ == i) {
@@ -77,21 +82,22 @@ bool Referee::may_move(const World& world, std::size_t i) const {
 void Referee::on_kick(World& world, std::size_t i, int time) {
   (void)world;
   (void)i;
-  if (mode_ == PlayMode::GoalKickL || mode_ == PlayMode::GoalKickR) {
+  if (mode_ == protocol::PlayMode::GoalKickL || mode_ == protocol::PlayMode::GoalKickR) {
     // rcssserver: play goes on once the ball has left the penalty area.
     goal_kick_taken_ = true;
     return;
   }
-  if (is_restart(mode_) || mode_ == PlayMode::DropBall) {
+  if (protocol::is_restart(mode_) || mode_ == protocol::PlayMode::DropBall) {
     catcher_.reset();
-    call(PlayMode::PlayOn, time);
+    call(protocol::PlayMode::PlayOn, time);
   }
 }
 
 void Referee::on_catch(World& world, std::size_t i, int time) {
   const PlayerState& g = world.player(i);
   world.place_ball(world.ball().pos, {0.0, 0.0});
-  const PlayMode fk = g.side == 'l' ? PlayMode::FreeKickL : PlayMode::FreeKickR;
+  const protocol::PlayMode fk =
+      g.side == 'l' ? protocol::PlayMode::FreeKickL : protocol::PlayMode::FreeKickR;
   call(fk, time, g.side == 'l' ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
   catcher_ = i;
   world.player(i).goalie_moves = 0;
@@ -109,11 +115,11 @@ void Referee::reset_for_kick_off(World& world) {
 }
 
 void Referee::clear_opponents(World& world) {
-  const char side = play_mode_side(mode_);
-  if (!is_restart(mode_) || side == 0) return;
+  const char side = protocol::play_mode_side(mode_);
+  if (!protocol::is_restart(mode_) || side == 0) return;
   const Eigen::Vector2d ball = world.ball().pos;
   const double r = params_.kick_off_clear_distance;
-  if (mode_ == PlayMode::GoalKickL || mode_ == PlayMode::GoalKickR) {
+  if (mode_ == protocol::PlayMode::GoalKickL || mode_ == protocol::PlayMode::GoalKickR) {
     for (std::size_t i = 0; i < world.player_count(); ++i) {
       const PlayerState& p = world.player(i);
       if (!p.enabled || p.side == side || !in_penalty_area(side, p.pos)) continue;
@@ -167,7 +173,7 @@ void Referee::check_ball(World& world, int time) {
     if (std::fabs(y_cross) < params_.goal_width / 2.0) {
       const int idx = attacker == 'l' ? 0 : 1;
       ++score_[idx];
-      call(attacker == 'l' ? PlayMode::GoalL : PlayMode::GoalR, time,
+      call(attacker == 'l' ? protocol::PlayMode::GoalL : protocol::PlayMode::GoalR, time,
            std::string(attacker == 'l' ? "goal_l_" : "goal_r_") + std::to_string(score_[idx]));
       world.place_ball(b.pos, {0.0, 0.0});
       world.clear_last_toucher();
@@ -175,11 +181,12 @@ void Referee::check_ball(World& world, int time) {
     }
     const double ys = sign(b.pos.y());
     if (toucher_side == defender) {
-      call(attacker == 'l' ? PlayMode::CornerKickL : PlayMode::CornerKickR, time);
+      call(attacker == 'l' ? protocol::PlayMode::CornerKickL : protocol::PlayMode::CornerKickR,
+           time);
       world.place_ball({sign(b.pos.x()) * (hl - params_.corner_kick_margin),
                         ys * (hw - params_.corner_kick_margin)});
     } else {
-      call(defender == 'l' ? PlayMode::GoalKickL : PlayMode::GoalKickR, time);
+      call(defender == 'l' ? protocol::PlayMode::GoalKickL : protocol::PlayMode::GoalKickR, time);
       world.place_ball(
           {sign(b.pos.x()) * (hl - params_.goal_area_length), ys * params_.goal_area_width / 2.0});
     }
@@ -197,7 +204,7 @@ void Referee::check_ball(World& world, int time) {
     }
     x_cross = std::clamp(x_cross, -hl, hl);
     const char taker = toucher_side == 'l' ? 'r' : 'l';
-    call(taker == 'l' ? PlayMode::KickInL : PlayMode::KickInR, time);
+    call(taker == 'l' ? protocol::PlayMode::KickInL : protocol::PlayMode::KickInR, time);
     world.place_ball({x_cross, line});
     world.clear_last_toucher();
     clear_opponents(world);
@@ -205,48 +212,50 @@ void Referee::check_ball(World& world, int time) {
 }
 
 void Referee::judge(World& world, int time) {
-  if (params_.half_time_cycles > 0 && mode_ != PlayMode::TimeOver) {
+  if (params_.half_time_cycles > 0 && mode_ != protocol::PlayMode::TimeOver) {
     const int end = params_.half_time_cycles * params_.nr_normal_halfs;
     if (time >= end) {
-      call(PlayMode::TimeOver, time);
+      call(protocol::PlayMode::TimeOver, time);
       return;
     }
     if (time > 0 && time % params_.half_time_cycles == 0) {
-      call(PlayMode::FirstHalfOver, time);
+      call(protocol::PlayMode::FirstHalfOver, time);
       world.place_ball({0.0, 0.0});
       return;
     }
   }
   switch (mode_) {
-    case PlayMode::GoalL:
-    case PlayMode::GoalR:
+    case protocol::PlayMode::GoalL:
+    case protocol::PlayMode::GoalR:
       if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL,
+        change_mode(world,
+                    mode_ == protocol::PlayMode::GoalL ? protocol::PlayMode::KickOffR
+                                                       : protocol::PlayMode::KickOffL,
                     time);
       }
       break;
-    case PlayMode::FirstHalfOver:
+    case protocol::PlayMode::FirstHalfOver:
       if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, PlayMode::KickOffR, time);
+        change_mode(world, protocol::PlayMode::KickOffR, time);
       }
       break;
-    case PlayMode::DropBall:
-      change_mode(world, PlayMode::PlayOn, time);
+    case protocol::PlayMode::DropBall:
+      change_mode(world, protocol::PlayMode::PlayOn, time);
       break;
-    case PlayMode::PlayOn:
+    case protocol::PlayMode::PlayOn:
       check_ball(world, time);
       break;
     default:
-      if (is_restart(mode_)) {
+      if (protocol::is_restart(mode_)) {
         if (catcher_) {
           const PlayerState& g = world.player(*catcher_);
-          const double a = g.body * 3.14159265358979323846 / 180.0;
+          const double a = g.body * std::numbers::pi / 180.0;
           const double d = params_.player_size + params_.ball_size;
           world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
         } else if (goal_kick_taken_) {
-          const char side = play_mode_side(mode_);
+          const char side = protocol::play_mode_side(mode_);
           if (!in_penalty_area(side, world.ball().pos)) {
-            call(PlayMode::PlayOn, time);
+            call(protocol::PlayMode::PlayOn, time);
             check_ball(world, time);
             break;
           }
@@ -256,7 +265,7 @@ void Referee::judge(World& world, int time) {
         clear_opponents(world);
         if (params_.drop_ball_time > 0 && time - mode_since_ >= params_.drop_ball_time) {
           catcher_.reset();
-          call(PlayMode::DropBall, time);
+          call(protocol::PlayMode::DropBall, time);
         }
       }
       break;

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "icp/sim/param_table.hpp"
+#include "icp/protocol/param_table.hpp"
 
 namespace icp::sim {
 namespace {
@@ -135,7 +135,8 @@ EndCondition end_condition(const json& j, const std::string& origin, const std::
       fail(origin, where + ": play_mode needs \"modes\": [names]");
     }
     for (const auto& m : j["modes"]) {
-      const auto pm = m.is_string() ? parse_play_mode(m.get<std::string>()) : std::nullopt;
+      const auto pm =
+          m.is_string() ? protocol::parse_play_mode(m.get<std::string>()) : std::nullopt;
       if (!pm) fail(origin, where + ".modes: unknown play mode " + m.dump());
       c.modes.push_back(*pm);
     }
@@ -178,7 +179,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   s.description = doc.value("description", std::string());
   if (doc.contains("play_mode")) {
     const auto pm = doc["play_mode"].is_string()
-                        ? parse_play_mode(doc["play_mode"].get<std::string>())
+                        ? protocol::parse_play_mode(doc["play_mode"].get<std::string>())
                         : std::nullopt;
     if (!pm) fail(origin, "play_mode: unknown play mode " + doc["play_mode"].dump());
     s.start_mode = *pm;
@@ -207,7 +208,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
       if (!v.is_number() && !v.is_boolean()) fail(origin, "params." + k + " must be a number");
       s.params.emplace_back(k, v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.get<double>());
     }
-    ServerParams check;
+    protocol::ServerParams check;
     apply_param_overrides(s, check);
   }
   if (!doc.contains("teams") || !doc["teams"].is_object()) {
@@ -292,9 +293,9 @@ Scenario free_play_scenario() {
   return s;
 }
 
-void apply_param_overrides(const Scenario& scenario, ServerParams& params) {
+void apply_param_overrides(const Scenario& scenario, protocol::ServerParams& params) {
   for (const auto& [name, value] : scenario.params) {
-    if (!set_server_param(params, name, value)) {
+    if (!protocol::set_server_param(params, name, value)) {
       throw ScenarioError("params: unknown parameter '" + name + "'");
     }
   }

@@ -1,20 +1,22 @@
 #include "icp/sim/see_message.hpp"
 
 #include <cmath>
+#include <numbers>
 
-#include "icp/sim/command_parser.hpp"
+#include "icp/protocol/number_format.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = 1.0e-10;
 
 double quantize(double v, double q) { return std::rint(v / q) * q; }
-double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()) * 180.0 / kPi; }
+double angle_of(const Eigen::Vector2d& v) {
+  return std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
+}
 std::string deg(double d) { return std::to_string(static_cast<long>(std::lround(d))); }
-std::string num(double v) { return format_number(v); }
+std::string num(double v) { return protocol::format_number(v); }
 
 std::vector<Landmark> build_landmarks() {
   std::vector<Landmark> f;
@@ -102,7 +104,7 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
     const Eigen::Vector2d v = vel - me.vel;
     const Eigen::Vector2d e = (pos - me.pos) / dist;
     const double dc = v.x() * e.x() + v.y() * e.y();
-    const double ac = 180.0 / kPi * (v.y() * e.x() - v.x() * e.y()) / dist;
+    const double ac = 180.0 / std::numbers::pi * (v.y() * e.x() - v.x() * e.y()) / dist;
     dir_chg = ac == 0.0 ? 0.0 : quantize(ac, vp.quantize_step_dir);
     dist_chg = qdist * quantize(dc / dist, 0.02);
   };
@@ -185,7 +187,7 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
   for (const Line& l : lines) {
     const double ang = normalize_angle(l.normal - head);
     if (std::fabs(ang) >= 90.0 || l.offset <= 0.0) continue;
-    const double d = l.offset / std::cos(ang * kPi / 180.0);
+    const double d = l.offset / std::cos(ang * std::numbers::pi / 180.0);
     if (best == nullptr || d < best_dist) {
       best = &l;
       best_dist = d;

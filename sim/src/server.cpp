@@ -7,17 +7,27 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 
-#include "icp/sim/command_parser.hpp"
+#include "icp/protocol/command_parser.hpp"
+#include "icp/protocol/overloaded.hpp"
+#include "icp/protocol/param_messages.hpp"
+#include "icp/protocol/server_message_printer.hpp"
 #include "icp/sim/messages.hpp"
-#include "icp/sim/param_table.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kPi = 3.14159265358979323846;
+
+std::string error_text(std::string word) {
+  return protocol::format_server_message(protocol::ErrorMessage{std::move(word)});
+}
+
+std::string referee_text(int time, std::string message) {
+  return protocol::format_server_message(protocol::HearReferee{time, std::move(message)});
+}
 
 int ms_until(Clock::time_point t) {
   const auto d = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
@@ -26,7 +36,8 @@ int ms_until(Clock::time_point t) {
 
 }  // namespace
 
-Server::Server(const ServerOptions& options, const ServerParams& params, Scenario scenario)
+Server::Server(const ServerOptions& options, const protocol::ServerParams& params,
+               Scenario scenario)
     : options_(options),
       params_(params),
       game_(params, std::move(scenario), options.seed),
@@ -50,140 +61,179 @@ void Server::info(const std::string& line) const {
   if (!options_.quiet) std::cerr << "icp_server: " << line << "\n";
 }
 
-void Server::add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect) {
+void Server::add_client(const protocol::Endpoint& peer, std::size_t player, double version,
+                        bool reconnect) {
   // done = true: a client joining mid-cycle got no (think) for it yet, so the
   // cycle does not wait for it; it is waited for from the next cycle on.
-  auto c =
-      std::make_unique<Client>(Client{UdpSocket(options_.host, 0), peer, player, version, true});
+  auto c = std::make_unique<Client>(
+      Client{protocol::UdpSocket(options_.host, 0), peer, player, version, true});
   const PlayerState& p = game_.world().player(player);
   if (reconnect) {
-    c->socket.send_to(peer, format_reconnect_reply(p.side, game_.play_mode()));
+    c->socket.send_to(peer, protocol::format_server_message(protocol::ReconnectReply{
+                                p.side, std::string(protocol::play_mode_name(game_.play_mode()))}));
   } else {
-    c->socket.send_to(peer, format_init_reply(p.side, p.unum, game_.play_mode()));
+    c->socket.send_to(
+        peer, protocol::format_server_message(protocol::InitReply{
+                  p.side, p.unum, std::string(protocol::play_mode_name(game_.play_mode()))}));
   }
-  c->socket.send_to(peer, format_server_param(params_, options_.sync));
-  c->socket.send_to(peer, format_player_param(PlayerParams{}));
-  c->socket.send_to(peer, format_player_type(params_));
+  c->socket.send_to(peer, protocol::format_server_param(params_, options_.sync));
+  c->socket.send_to(peer, protocol::format_player_param(protocol::PlayerParams{}));
+  c->socket.send_to(peer, protocol::format_player_type(params_));
   info("player " + std::string(1, p.side) + " " + std::to_string(p.unum) + " (team " +
        game_.team_name(p.side) + ") connected from " + peer.to_string() + " on port " +
        std::to_string(c->socket.port()));
   clients_.push_back(std::move(c));
 }
 
-void Server::on_main_port(const Datagram& d) {
-  const auto parsed = parse_player_message(d.text);
+void Server::on_main_port(const protocol::Datagram& d) {
+  const auto parsed = protocol::parse_player_message(d.text);
   if (parsed.commands.empty()) {
     ++errors_;
-    player_socket_.send_to(d.from,
-                           format_error(parsed.ok() ? "illegal_command_form" : parsed.error));
+    player_socket_.send_to(d.from, error_text(parsed.ok() ? "illegal_command_form" : parsed.error));
     return;
   }
-  const PlayerCommand& first = parsed.commands.front();
-  if (const auto* init = std::get_if<InitCmd>(&first)) {
+  const protocol::PlayerCommand& first = parsed.commands.front();
+  if (const auto* init = std::get_if<protocol::InitCmd>(&first)) {
     const auto slot = game_.claim(init->team, init->goalie);
     if (!slot) {
       ++errors_;
-      player_socket_.send_to(d.from, format_error("no_more_team_or_player_or_goalie"));
+      player_socket_.send_to(d.from, error_text("no_more_team_or_player_or_goalie"));
       return;
     }
     add_client(d.from, *slot, init->version, false);
     return;
   }
-  if (const auto* rc = std::get_if<ReconnectCmd>(&first)) {
+  if (const auto* rc = std::get_if<protocol::ReconnectCmd>(&first)) {
     const auto slot = game_.reclaim(rc->team, rc->unum);
     if (!slot) {
       ++errors_;
-      player_socket_.send_to(d.from, format_error("reconnect"));
+      player_socket_.send_to(d.from, error_text("reconnect"));
       return;
     }
     add_client(d.from, *slot, 15.0, true);
     return;
   }
   ++errors_;
-  player_socket_.send_to(d.from, format_error("illegal_command_form"));
+  player_socket_.send_to(d.from, error_text("illegal_command_form"));
 }
 
 void Server::on_client(Client& c, const std::string& text) {
-  const auto parsed = parse_player_message(text);
+  const auto parsed = protocol::parse_player_message(text);
   if (!parsed.ok()) {
     ++errors_;
-    c.socket.send_to(c.peer, format_error(parsed.error));
+    c.socket.send_to(c.peer, error_text(parsed.error));
   }
-  for (const PlayerCommand& cmd : parsed.commands) {
-    if (std::holds_alternative<DoneCmd>(cmd)) {
-      c.done = true;
-    } else if (std::holds_alternative<ByeCmd>(cmd)) {
-      info("player index " + std::to_string(c.player) + " said bye");
-      game_.release(c.player);
-      c.player = static_cast<std::size_t>(-1);
-      return;
-    } else if (std::holds_alternative<InitCmd>(cmd) || std::holds_alternative<ReconnectCmd>(cmd)) {
+  for (const protocol::PlayerCommand& command : parsed.commands) {
+    bool left = false;
+    const auto refuse = [&] {
       ++errors_;
-      c.socket.send_to(c.peer, format_error("illegal_command_form"));
-    } else if (const auto* ign = std::get_if<IgnoredCmd>(&cmd)) {
-      if (ign->name == "sense_body") {
-        c.socket.send_to(c.peer, format_sense_body(game_.time(), game_.world().player(c.player)));
-      } else if (ign->name == "score") {
-        c.socket.send_to(c.peer, format_score(game_, game_.world().player(c.player).side));
-      }
-    } else {
-      game_.submit(c.player, cmd);
-    }
+      c.socket.send_to(c.peer, error_text("illegal_command_form"));
+    };
+    const auto play = [&](const auto& cmd) { game_.submit(c.player, cmd); };
+    std::visit(protocol::Overloaded{
+                   [&](const protocol::DoneCmd&) { c.done = true; },
+                   [&](const protocol::ByeCmd&) {
+                     info("player index " + std::to_string(c.player) + " said bye");
+                     game_.release(c.player);
+                     c.player = static_cast<std::size_t>(-1);
+                     left = true;
+                   },
+                   [&](const protocol::InitCmd&) { refuse(); },
+                   [&](const protocol::ReconnectCmd&) { refuse(); },
+                   [&](const protocol::SenseBodyCmd&) {
+                     c.socket.send_to(
+                         c.peer, format_sense_body(game_.time(), game_.world().player(c.player)));
+                   },
+                   [&](const protocol::ScoreCmd&) {
+                     c.socket.send_to(c.peer,
+                                      format_score(game_, game_.world().player(c.player).side));
+                   },
+                   [](const protocol::IgnoredCmd&) {},
+                   [&](const protocol::DashCmd& cmd) { play(cmd); },
+                   [&](const protocol::TurnCmd& cmd) { play(cmd); },
+                   [&](const protocol::KickCmd& cmd) { play(cmd); },
+                   [&](const protocol::MoveCmd& cmd) { play(cmd); },
+                   [&](const protocol::CatchCmd& cmd) { play(cmd); },
+                   [&](const protocol::TackleCmd& cmd) { play(cmd); },
+                   [&](const protocol::TurnNeckCmd& cmd) { play(cmd); },
+                   [&](const protocol::ChangeViewCmd& cmd) { play(cmd); },
+                   [&](const protocol::SayCmd& cmd) { play(cmd); },
+               },
+               command);
+    if (left) return;
   }
 }
 
-void Server::on_trainer(const Datagram& d) {
+void Server::on_trainer(const protocol::Datagram& d) {
   if (!trainer_ || !(trainer_->peer == d.from)) trainer_ = Trainer{d.from, false, false, false};
   Trainer& t = *trainer_;
-  const auto parsed = parse_trainer_message(d.text);
+  const auto parsed = protocol::parse_trainer_message(d.text);
   if (!parsed.ok()) {
     ++errors_;
-    trainer_socket_.send_to(t.peer, format_error(parsed.error));
+    trainer_socket_.send_to(t.peer, error_text(parsed.error));
   }
-  for (const TrainerCommand& cmd : parsed.commands) {
-    std::string reply;
-    if (std::holds_alternative<TrainerInitCmd>(cmd)) {
-      if (!t.sync) t.done = true;  // waited for from the next cycle on
-      t.sync = true;
-      reply = "(init ok)";
-    } else if (const auto* mb = std::get_if<TrainerMoveBallCmd>(&cmd)) {
-      game_.trainer_move_ball({mb->x, mb->y}, {mb->vx.value_or(0.0), mb->vy.value_or(0.0)});
-      reply = "(ok move)";
-    } else if (const auto* mp = std::get_if<TrainerMovePlayerCmd>(&cmd)) {
-      char side = 0;
-      if (game_.team_name('l') == mp->team)
-        side = 'l';
-      else if (game_.team_name('r') == mp->team)
-        side = 'r';
-      std::optional<Eigen::Vector2d> vel;
-      if (mp->vx && mp->vy) vel = Eigen::Vector2d(*mp->vx, *mp->vy);
-      if (side != 0 && game_.trainer_move_player(side, mp->unum, {mp->x, mp->y}, mp->body, vel)) {
-        reply = "(ok move)";
-      } else {
-        ++errors_;
-        reply = format_error("illegal_object_form");
-      }
-    } else if (const auto* cm = std::get_if<TrainerChangeModeCmd>(&cmd)) {
-      game_.trainer_change_mode(cm->mode);
-      reply = "(ok change_mode)";
-    } else if (std::holds_alternative<TrainerStartCmd>(cmd)) {
-      game_.trainer_start();
-      reply = "(ok start)";
-    } else if (std::holds_alternative<TrainerLookCmd>(cmd)) {
-      reply = format_look(game_);
-    } else if (std::holds_alternative<TrainerRecoverCmd>(cmd)) {
-      game_.trainer_recover();
-      reply = "(ok recover)";
-    } else if (std::holds_alternative<TrainerDoneCmd>(cmd)) {
-      t.done = true;
-    } else if (std::holds_alternative<TrainerByeCmd>(cmd)) {
+  for (const protocol::TrainerCommand& command : parsed.commands) {
+    bool left = false;
+    const std::string reply = std::visit(
+        protocol::Overloaded{
+            [&](const protocol::TrainerInitCmd&) -> std::string {
+              if (!t.sync) t.done = true;  // waited for from the next cycle on
+              t.sync = true;
+              return "(init ok)";
+            },
+            [&](const protocol::TrainerMoveBallCmd& mb) -> std::string {
+              game_.trainer_move_ball({mb.x, mb.y}, {mb.vx.value_or(0.0), mb.vy.value_or(0.0)});
+              return "(ok move)";
+            },
+            [&](const protocol::TrainerMovePlayerCmd& mp) -> std::string {
+              char side = 0;
+              if (game_.team_name('l') == mp.team) {
+                side = 'l';
+              } else if (game_.team_name('r') == mp.team) {
+                side = 'r';
+              }
+              std::optional<Eigen::Vector2d> vel;
+              if (mp.vx && mp.vy) vel = Eigen::Vector2d(*mp.vx, *mp.vy);
+              if (side != 0 &&
+                  game_.trainer_move_player(side, mp.unum, {mp.x, mp.y}, mp.body, vel)) {
+                return "(ok move)";
+              }
+              ++errors_;
+              return error_text("illegal_object_form");
+            },
+            [&](const protocol::TrainerChangeModeCmd& cm) -> std::string {
+              game_.trainer_change_mode(cm.mode);
+              return "(ok change_mode)";
+            },
+            [&](const protocol::TrainerStartCmd&) -> std::string {
+              game_.trainer_start();
+              return "(ok start)";
+            },
+            [&](const protocol::TrainerLookCmd&) -> std::string { return format_look(game_); },
+            [&](const protocol::TrainerRecoverCmd&) -> std::string {
+              game_.trainer_recover();
+              return "(ok recover)";
+            },
+            [&](const protocol::TrainerDoneCmd&) -> std::string {
+              t.done = true;
+              return {};
+            },
+            [&](const protocol::TrainerByeCmd&) -> std::string {
+              left = true;
+              return {};
+            },
+            [&](const protocol::TrainerEarCmd& ear) -> std::string {
+              t.ear = ear.on;
+              return std::string("(ok ear ") + (ear.on ? "on" : "off") + ")";
+            },
+            [&](const protocol::TrainerEyeCmd& eye) -> std::string {
+              return std::string("(ok eye ") + (eye.on ? "on" : "off") + ")";
+            },
+        },
+        command);
+    if (left) {
       trainer_.reset();
       return;
-    } else if (const auto* ear = std::get_if<TrainerEarCmd>(&cmd)) {
-      t.ear = ear->on;
-      reply = std::string("(ok ear ") + (ear->on ? "on" : "off") + ")";
-    } else if (const auto* eye = std::get_if<TrainerEyeCmd>(&cmd)) {
-      reply = std::string("(ok eye ") + (eye->on ? "on" : "off") + ")";
     }
     if (!reply.empty()) trainer_socket_.send_to(t.peer, reply);
   }
@@ -230,15 +280,14 @@ void Server::send_cycle_messages() {
   const World& w = game_.world();
   for (const auto& c : clients_) {
     const PlayerState& me = w.player(c->player);
-    for (const RefereeCall& call : calls)
-      c->socket.send_to(c->peer, format_hear_referee(t, call.message));
+    for (const RefereeCall& call : calls) c->socket.send_to(c->peer, referee_text(t, call.message));
     for (const Said& s : game_.said()) {
       if (s.speaker == c->player) continue;
       const PlayerState& sp = w.player(s.speaker);
       const Eigen::Vector2d rel = sp.pos - me.pos;
       if (rel.norm() > params_.audio_cut_dist) continue;
-      const double dir =
-          normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / kPi - (me.body + me.neck));
+      const double dir = normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / std::numbers::pi -
+                                         (me.body + me.neck));
       c->socket.send_to(c->peer,
                         format_hear_player(t, dir, sp.side == me.side, sp.unum, s.message));
     }
@@ -248,17 +297,18 @@ void Server::send_cycle_messages() {
       c->socket.send_to(c->peer, format_see(game_, c->player, VisualParams{}, see_rng_));
     }
     c->socket.send_to(c->peer, format_fullstate(game_, c->player));
-    if (options_.sync && !game_.outcome()) c->socket.send_to(c->peer, format_think());
+    if (options_.sync && !game_.outcome())
+      c->socket.send_to(c->peer, protocol::format_server_message(protocol::Think{}));
     c->done = false;
   }
   if (trainer_) {
     if (trainer_->ear) {
       for (const RefereeCall& call : calls) {
-        trainer_socket_.send_to(trainer_->peer, format_hear_referee(t, call.message));
+        trainer_socket_.send_to(trainer_->peer, referee_text(t, call.message));
       }
     }
     if (options_.sync && trainer_->sync && !game_.outcome())
-      trainer_socket_.send_to(trainer_->peer, format_think());
+      trainer_socket_.send_to(trainer_->peer, protocol::format_server_message(protocol::Think{}));
     trainer_->done = false;
   }
   if (log_) log_->write_cycle(game_, calls);
@@ -276,7 +326,7 @@ void Server::finish(const std::string& reason) {
   game_.end(reason);
   // Clients learn that the run is over as they would at the end of a match.
   for (const auto& c : clients_) {
-    c->socket.send_to(c->peer, format_hear_referee(game_.time(), "time_over"));
+    c->socket.send_to(c->peer, referee_text(game_.time(), "time_over"));
   }
   if (!outcome_path_.empty()) {
     std::ofstream out(outcome_path_, std::ios::binary);

@@ -3,11 +3,10 @@
 #include <box2d/box2d.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace icp::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// What a Box2D body stands for, kept in its user data.
 constexpr std::uintptr_t kBallTag = 1;
@@ -25,7 +24,7 @@ void add_disc(b2Body* body, double radius, double mass, float restitution) {
   shape.m_radius = static_cast<float>(radius);
   b2FixtureDef fix;
   fix.shape = &shape;
-  fix.density = static_cast<float>(mass / (kPi * radius * radius));
+  fix.density = static_cast<float>(mass / (std::numbers::pi * radius * radius));
   fix.restitution = restitution;
   fix.friction = 0.0f;
   body->CreateFixture(&fix);
@@ -54,7 +53,7 @@ class World::ContactListener : public b2ContactListener {
   std::optional<std::size_t>& last_;
 };
 
-World::World(const ServerParams& params, std::uint64_t seed)
+World::World(const protocol::ServerParams& params, std::uint64_t seed)
     : params_(params),
       rng_(seed),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),

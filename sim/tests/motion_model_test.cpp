@@ -2,13 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "icp/sim/server_params.hpp"
+#include "icp/protocol/server_params.hpp"
 
 namespace icp::sim {
 namespace {
 
 TEST(MotionModel, ClosedFormMatchesStepping) {
-  const ServerParams params;
+  const protocol::ServerParams params;
   MotionState stepped{{1.0, -2.0}, {2.5, 0.5}};
   const MotionState start = stepped;
   for (int k = 1; k <= 40; ++k) {

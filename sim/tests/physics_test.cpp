@@ -10,8 +10,8 @@
 namespace icp::sim {
 namespace {
 
-ServerParams exact() {
-  ServerParams p;
+protocol::ServerParams exact() {
+  protocol::ServerParams p;
   p.noise = false;
   return p;
 }
@@ -26,7 +26,7 @@ PlayerState player_at(double x, double y, double body) {
 class KickTravel : public ::testing::TestWithParam<double> {};
 
 TEST_P(KickTravel, BallTravelMatchesClosedFormWithinOnePercent) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   const std::size_t kicker = world.add_player(player_at(0.0, 0.0, 0.0));
   world.place_ball({0.6, 0.0});
@@ -52,7 +52,7 @@ TEST_P(KickTravel, BallTravelMatchesClosedFormWithinOnePercent) {
 INSTANTIATE_TEST_SUITE_P(Powers, KickTravel, ::testing::Values(20.0, 50.0, 80.0, 100.0));
 
 TEST(Kick, DirectionAndDistancePenalties) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   PlayerState p = player_at(0.0, 0.0, 0.0);
   BallState b;
   b.pos = {0.0, 0.385};  // touching, 90 degrees to the side
@@ -69,7 +69,7 @@ TEST(Kick, DirectionAndDistancePenalties) {
 }
 
 TEST(Kick, BallSpeedIsCappedAtThree) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   const std::size_t k = world.add_player(player_at(0.0, 0.0, 0.0));
   world.place_ball({0.4, 0.0}, {1.5, 0.0});
@@ -81,7 +81,7 @@ TEST(Kick, BallSpeedIsCappedAtThree) {
 }
 
 TEST(Dash, SteadyStateSpeedIsPointFourAtPowerHundred) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   const std::size_t i = world.add_player(player_at(-30.0, 0.0, 0.0));
   std::vector<double> speeds;
@@ -100,7 +100,7 @@ TEST(Dash, SteadyStateSpeedIsPointFourAtPowerHundred) {
 }
 
 TEST(Dash, SideAndBackRates) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   PlayerState p = player_at(0.0, 0.0, 0.0);
   EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 90.0).norm(), 0.6 * 0.4, 1e-9);
   EXPECT_NEAR(dash_acceleration(sp, p, 100.0, 90.0).y(), 0.6 * 0.4, 1e-9);
@@ -117,7 +117,7 @@ TEST(Dash, SideAndBackRates) {
 }
 
 TEST(Turn, MomentIsDividedByOnePlusInertiaTimesSpeed) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   PlayerState p = player_at(0.0, 0.0, 0.0);
   EXPECT_NEAR(turn_angle(sp, p, 60.0, nullptr), 60.0, 1e-12);
   p.vel = {0.4, 0.0};
@@ -126,7 +126,7 @@ TEST(Turn, MomentIsDividedByOnePlusInertiaTimesSpeed) {
 }
 
 TEST(Stamina, RecoversByIncMaxAndEffortDropsWhenTired) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   PlayerState p;
   p.stamina = 7000.0;
   update_stamina(sp, p);
@@ -140,7 +140,7 @@ TEST(Stamina, RecoversByIncMaxAndEffortDropsWhenTired) {
 }
 
 TEST(Catch, AreaIsAlongTheCatchDirection) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   PlayerState g = player_at(0.0, 0.0, 0.0);
   BallState b;
   b.pos = {1.0, 0.3};
@@ -153,7 +153,7 @@ TEST(Catch, AreaIsAlongTheCatchDirection) {
 }
 
 TEST(Collision, BallBouncesOffAPlayerInsteadOfPassingThrough) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   world.add_player(player_at(5.0, 0.0, 180.0));
   world.add_player(player_at(-20.0, 0.0, 0.0));
@@ -165,7 +165,7 @@ TEST(Collision, BallBouncesOffAPlayerInsteadOfPassingThrough) {
 }
 
 TEST(Collision, ABallShotIntoTheGoalStaysInTheNet) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   world.place_ball({50.0, 1.0}, {3.0, 0.0});
   for (int k = 0; k < 20; ++k) world.step();
@@ -174,7 +174,7 @@ TEST(Collision, ABallShotIntoTheGoalStaysInTheNet) {
 }
 
 TEST(Collision, TheBallBouncesOffAPost) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   const double post_y = sp.goal_width / 2.0 + sp.goal_post_radius;
   world.place_ball({50.0, post_y}, {1.5, 0.0});
@@ -184,7 +184,7 @@ TEST(Collision, TheBallBouncesOffAPost) {
 }
 
 TEST(Collision, PlayersDoNotOverlap) {
-  const ServerParams sp = exact();
+  const protocol::ServerParams sp = exact();
   World world(sp, 1);
   const std::size_t a = world.add_player(player_at(0.0, 0.0, 0.0));
   const std::size_t b = world.add_player(player_at(3.0, 0.0, 180.0));
@@ -199,7 +199,7 @@ TEST(Collision, PlayersDoNotOverlap) {
 }
 
 TEST(Noise, SameSeedSameMotionOtherSeedOtherMotion) {
-  ServerParams sp;
+  protocol::ServerParams sp;
   auto run = [&](std::uint64_t seed) {
     World w(sp, seed);
     const std::size_t k = w.add_player(player_at(0.0, 0.0, 0.0));

@@ -6,15 +6,15 @@
 namespace icp::sim {
 namespace {
 
-ServerParams exact() {
-  ServerParams p;
+protocol::ServerParams exact() {
+  protocol::ServerParams p;
   p.noise = false;
   return p;
 }
 
 /// A game from scenario JSON; the left 9 is external and claimed as "T".
 struct Fixture {
-  explicit Fixture(const std::string& json, ServerParams sp = exact())
+  explicit Fixture(const std::string& json, protocol::ServerParams sp = exact())
       : game(sp, parse_scenario(json, "test"), 1) {
     if (auto p = game.claim("T", false)) striker = *p;
   }
@@ -22,8 +22,8 @@ struct Fixture {
   std::size_t striker = 0;
 };
 
-std::vector<PlayMode> modes(const std::vector<RefereeCall>& calls) {
-  std::vector<PlayMode> out;
+std::vector<protocol::PlayMode> modes(const std::vector<RefereeCall>& calls) {
+  std::vector<protocol::PlayMode> out;
   for (const auto& c : calls) out.push_back(c.mode);
   return out;
 }
@@ -56,7 +56,7 @@ std::string scenario(double bx, double by, double bvx, double bvy, double px, do
 }
 
 TEST(Referee, BallOverTheRightGoalLineIsGoalLeftThenKickOffRight) {
-  ServerParams sp = exact();
+  protocol::ServerParams sp = exact();
   sp.after_goal_cycles = 10;
   Fixture f(scenario(50.0, 1.0, 2.5, 0.0, 0.0, 0.0), sp);
   std::vector<RefereeCall> calls;
@@ -64,7 +64,7 @@ TEST(Referee, BallOverTheRightGoalLineIsGoalLeftThenKickOffRight) {
     f.game.step();
     for (auto& c : f.game.take_calls()) calls.push_back(c);
   }
-  ASSERT_EQ(modes(calls), std::vector<PlayMode>{PlayMode::GoalL});
+  ASSERT_EQ(modes(calls), std::vector<protocol::PlayMode>{protocol::PlayMode::GoalL});
   EXPECT_EQ(calls[0].message, "goal_l_1");
   EXPECT_EQ(f.game.referee().score()[0], 1);
   EXPECT_EQ(f.game.referee().score()[1], 0);
@@ -72,15 +72,16 @@ TEST(Referee, BallOverTheRightGoalLineIsGoalLeftThenKickOffRight) {
     f.game.step();
     for (auto& c : f.game.take_calls()) calls.push_back(c);
   }
-  EXPECT_EQ(modes(calls), (std::vector<PlayMode>{PlayMode::GoalL, PlayMode::KickOffR}));
-  EXPECT_EQ(f.game.play_mode(), PlayMode::KickOffR);
+  EXPECT_EQ(modes(calls), (std::vector<protocol::PlayMode>{protocol::PlayMode::GoalL,
+                                                           protocol::PlayMode::KickOffR}));
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::KickOffR);
   EXPECT_NEAR(f.game.world().ball().pos.norm(), 0.0, 1e-9);
 }
 
 TEST(Referee, BallIntoTheLeftGoalIsGoalRight) {
   Fixture f(scenario(-50.0, -2.0, -2.5, 0.0, 0.0, 0.0));
   for (int k = 0; k < 3; ++k) f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::GoalR);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::GoalR);
   EXPECT_EQ(f.game.referee().score()[1], 1);
 }
 
@@ -88,13 +89,13 @@ TEST(Referee, LeftKickOverTheTouchLineGivesKickInRightWhereItCrossed) {
   // Left 9 at (10, 31.5) kicks the ball from (10, 32) straight up (+y).
   Fixture f(scenario(10.0, 32.0, 0.0, 0.0, 10.0, 31.5));
   f.game.world().player(f.striker).body = 90.0;
-  f.game.submit(f.striker, KickCmd{60.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{60.0, 0.0});
   std::vector<RefereeCall> calls;
   for (int k = 0; k < 4; ++k) {
     f.game.step();
     for (auto& c : f.game.take_calls()) calls.push_back(c);
   }
-  ASSERT_EQ(modes(calls), std::vector<PlayMode>{PlayMode::KickInR});
+  ASSERT_EQ(modes(calls), std::vector<protocol::PlayMode>{protocol::PlayMode::KickInR});
   EXPECT_NEAR(f.game.world().ball().pos.x(), 10.0, 1e-6);
   EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
   EXPECT_NEAR(f.game.world().ball().vel.norm(), 0.0, 1e-12);
@@ -104,38 +105,38 @@ TEST(Referee, DiagonalBallOutIsPlacedAtTheCrossingPoint) {
   Fixture f(scenario(0.0, 33.0, 1.0, 2.0, -20.0, 0.0));
   // Last touched by nobody: the kick-in goes to the left team.
   for (int k = 0; k < 2; ++k) f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);
   EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
   EXPECT_NEAR(f.game.world().ball().pos.x(), 0.5, 1e-6);
 }
 
 TEST(Referee, AttackerOverTheGoalLineGivesGoalKick) {
   Fixture f(scenario(51.0, 20.0, 0.0, 0.0, 50.6, 20.0));
-  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{50.0, 0.0});
   for (int k = 0; k < 3; ++k) f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::GoalKickR);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::GoalKickR);
   EXPECT_NEAR(f.game.world().ball().pos.x(), 52.5 - 5.5, 1e-9);
   EXPECT_NEAR(f.game.world().ball().pos.y(), 18.32 / 2.0, 1e-9);
 }
 
 TEST(Referee, GoalKickClearsTheAreaAndPlayGoesOnWhenTheBallLeavesIt) {
   Fixture f(scenario(51.0, 20.0, 0.0, 0.0, 50.6, 20.0));
-  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{50.0, 0.0});
   for (int k = 0; k < 3; ++k) f.game.step();
-  ASSERT_EQ(f.game.play_mode(), PlayMode::GoalKickR);
+  ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::GoalKickR);
   // The attacker was in the penalty area: moved out of it.
   EXPECT_LE(f.game.world().player(f.striker).pos.x(), 52.5 - 16.5);
   // The right bot takes the goal kick: it clears towards the left goal.
   const Eigen::Vector2d ball = f.game.world().ball().pos;
   ASSERT_TRUE(f.game.trainer_move_player('r', 4, ball + Eigen::Vector2d(0.5, 0.0), 180.0, {}));
-  std::vector<PlayMode> seen;
+  std::vector<protocol::PlayMode> seen;
   for (int k = 0; k < 10; ++k) {
     f.game.step();
     seen.push_back(f.game.play_mode());
   }
   // Still a goal kick while the ball rolls inside the area (from x = 47 to 36).
-  EXPECT_EQ(seen[0], PlayMode::GoalKickR);
-  EXPECT_EQ(seen.back(), PlayMode::PlayOn);
+  EXPECT_EQ(seen[0], protocol::PlayMode::GoalKickR);
+  EXPECT_EQ(seen.back(), protocol::PlayMode::PlayOn);
   EXPECT_LT(f.game.world().ball().pos.x(), 36.0);
 }
 
@@ -143,9 +144,9 @@ TEST(Referee, DefenderOverItsGoalLineGivesCornerKick) {
   // The left 9 kicks the ball over its own goal line: corner for the right.
   Fixture f(scenario(-51.0, -20.0, 0.0, 0.0, -50.6, -20.0));
   f.game.world().player(f.striker).body = 180.0;
-  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{50.0, 0.0});
   for (int k = 0; k < 3; ++k) f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::CornerKickR);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::CornerKickR);
   EXPECT_NEAR(f.game.world().ball().pos.x(), -52.5 + 1.0, 1e-9);
   EXPECT_NEAR(f.game.world().ball().pos.y(), -34.0 + 1.0, 1e-9);
 }
@@ -156,7 +157,7 @@ TEST(Referee, OpponentsAreKeptNineFifteenAwayAtARestart) {
   Fixture f(scenario(0.0, 33.5, 0.0, 1.0, -20.0, 0.0, 1.0, 32.0));
   f.game.step();
   f.game.step();
-  ASSERT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);
   const PlayerState* r4 = nullptr;
   for (const auto& p : f.game.world().players()) {
     if (p.side == 'r') r4 = &p;
@@ -169,12 +170,12 @@ TEST(Referee, TheSideWithTheRestartKicksAndPlayGoesOn) {
   Fixture f(scenario(0.0, 33.5, 0.0, 1.0, 0.0, 30.0));
   f.game.step();
   f.game.step();
-  ASSERT_EQ(f.game.play_mode(), PlayMode::KickInL);
+  ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);
   f.game.world().place_player(f.striker, {0.0, 33.3});
   f.game.world().player(f.striker).body = -90.0;
-  f.game.submit(f.striker, KickCmd{50.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{50.0, 0.0});
   f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::PlayOn);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::PlayOn);
   EXPECT_LT(f.game.world().ball().pos.y(), 34.0);
 }
 
@@ -182,14 +183,14 @@ TEST(Referee, NoKickBeforeKickOffAndTrainerStartGivesKickOffLeft) {
   std::string s = scenario(0.0, 0.0, 0.0, 0.0, -0.5, 0.0);
   s.replace(s.find("play_on"), 7, "before_kick_off");
   Fixture f(s);
-  f.game.submit(f.striker, KickCmd{100.0, 0.0});
+  f.game.submit(f.striker, protocol::KickCmd{100.0, 0.0});
   f.game.step();
   EXPECT_NEAR(f.game.world().ball().pos.norm(), 0.0, 1e-12);
   f.game.trainer_start();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::KickOffL);
-  f.game.submit(f.striker, KickCmd{100.0, 0.0});
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::KickOffL);
+  f.game.submit(f.striker, protocol::KickCmd{100.0, 0.0});
   f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::PlayOn);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::PlayOn);
   EXPECT_GT(f.game.world().ball().pos.x(), 1.0);
 }
 
@@ -197,28 +198,29 @@ TEST(Referee, MoveWorksOnlyBeforeKickOffInOwnCoordinates) {
   std::string s = scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0);
   s.replace(s.find("play_on"), 7, "before_kick_off");
   Fixture f(s);
-  f.game.submit(f.striker, MoveCmd{-10.0, 3.0});
+  f.game.submit(f.striker, protocol::MoveCmd{-10.0, 3.0});
   f.game.step();
   EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), -10.0, 1e-9);
   EXPECT_NEAR(f.game.world().player(f.striker).pos.y(), 3.0, 1e-9);
-  f.game.trainer_change_mode(PlayMode::PlayOn);
-  f.game.submit(f.striker, MoveCmd{-20.0, 3.0});
+  f.game.trainer_change_mode(protocol::PlayMode::PlayOn);
+  f.game.submit(f.striker, protocol::MoveCmd{-20.0, 3.0});
   f.game.step();
   EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), -10.0, 1e-9);
 }
 
 TEST(Referee, HalvesEndWithFirstHalfOverAndTimeOver) {
-  ServerParams sp = exact();
+  protocol::ServerParams sp = exact();
   sp.half_time_cycles = 20;
   sp.after_goal_cycles = 5;
   Fixture f(scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0), sp);
-  std::vector<PlayMode> seen;
+  std::vector<protocol::PlayMode> seen;
   for (int k = 0; k < 45 && !f.game.outcome(); ++k) {
     f.game.step();
     for (auto& c : f.game.take_calls()) seen.push_back(c.mode);
   }
-  EXPECT_EQ(seen, (std::vector<PlayMode>{PlayMode::FirstHalfOver, PlayMode::KickOffR,
-                                         PlayMode::TimeOver}));
+  EXPECT_EQ(seen, (std::vector<protocol::PlayMode>{protocol::PlayMode::FirstHalfOver,
+                                                   protocol::PlayMode::KickOffR,
+                                                   protocol::PlayMode::TimeOver}));
   ASSERT_TRUE(f.game.outcome());
   EXPECT_EQ(f.game.outcome()->name, "time_over");
   EXPECT_EQ(f.game.outcome()->cycle, 40);
@@ -228,40 +230,40 @@ TEST(Tackle, HitsABallInReachAndFreezesTheTackler) {
   // Left 9 at (0, 0) facing +x, the ball 1.5 m ahead: fail probability
   // (1.5 / 2)^6 = 0.178, success; accel 100 * 0.027 * (1 - 0) = 2.7 forward.
   Fixture f(scenario(1.5, 0.0, 0.0, 0.0, 0.0, 0.0));
-  f.game.submit(f.striker, TackleCmd{0.0, false});
+  f.game.submit(f.striker, protocol::TackleCmd{0.0, false});
   f.game.step();
   EXPECT_NEAR(f.game.world().ball().pos.x(), 1.5 + 2.7, 1e-6);
   EXPECT_EQ(f.game.world().player(f.striker).counts.tackle, 1);
   EXPECT_EQ(f.game.world().player(f.striker).tackle_cycles, 9);
   // Frozen: dashes do nothing for the rest of tackle_cycles.
   for (int k = 0; k < 9; ++k) {
-    f.game.submit(f.striker, DashCmd{100.0, 0.0});
+    f.game.submit(f.striker, protocol::DashCmd{100.0, 0.0});
     f.game.step();
   }
   EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), 0.0, 1e-9);
   EXPECT_EQ(f.game.world().player(f.striker).counts.dash, 0);
-  f.game.submit(f.striker, DashCmd{100.0, 0.0});
+  f.game.submit(f.striker, protocol::DashCmd{100.0, 0.0});
   f.game.step();
   EXPECT_EQ(f.game.world().player(f.striker).counts.dash, 1);
 }
 
 TEST(Tackle, BehindOrOutOfReachFails) {
   Fixture f(scenario(-1.0, 0.0, 0.0, 0.0, 0.0, 0.0));  // behind: tackle_back_dist 0
-  f.game.submit(f.striker, TackleCmd{0.0, false});
+  f.game.submit(f.striker, protocol::TackleCmd{0.0, false});
   f.game.step();
   EXPECT_NEAR(f.game.world().ball().pos.x(), -1.0, 1e-9);
   EXPECT_NE(f.game.world().player(f.striker).flags & kStateTackleFault, 0u);
   Fixture g(scenario(1.9, 0.0, 0.0, 0.0, 0.0, 0.0));  // (1.9/2)^6 = 0.735: fails with noise off
-  g.game.submit(g.striker, TackleCmd{0.0, false});
+  g.game.submit(g.striker, protocol::TackleCmd{0.0, false});
   g.game.step();
   EXPECT_NEAR(g.game.world().ball().pos.x(), 1.9, 1e-9);
 }
 
 TEST(Say, MessagesUpToTenCharactersAreHeardAndCounted) {
   Fixture f(scenario(0.0, 0.0, 0.0, 0.0, -5.0, 0.0));
-  f.game.submit(f.striker, SayCmd{"pass_now"});
-  f.game.submit(f.striker, SayCmd{"much_too_long_message"});
-  f.game.submit(f.striker, TurnNeckCmd{120.0});
+  f.game.submit(f.striker, protocol::SayCmd{"pass_now"});
+  f.game.submit(f.striker, protocol::SayCmd{"much_too_long_message"});
+  f.game.submit(f.striker, protocol::TurnNeckCmd{120.0});
   f.game.step();
   ASSERT_EQ(f.game.said().size(), 1u);
   EXPECT_EQ(f.game.said()[0].message, "pass_now");
@@ -281,9 +283,9 @@ TEST(Referee, GoalieCatchGivesGoalieFreeKick) {
   })";
   Fixture f(json);
   f.game.step();  // ball at -46, vel -0.94
-  f.game.submit(f.striker, CatchCmd{0.0});
+  f.game.submit(f.striker, protocol::CatchCmd{0.0});
   f.game.step();
-  EXPECT_EQ(f.game.play_mode(), PlayMode::FreeKickL);
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::FreeKickL);
   ASSERT_TRUE(f.game.referee().ball_catcher());
   EXPECT_EQ(f.game.world().player(f.striker).counts.catch_, 1);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "icp/sim/bot.hpp"
 #include "icp/sim/game.hpp"
@@ -21,7 +22,7 @@ const std::string kDir = ICP_SIM_SCENARIO_DIR;
 TEST(Scenarios, ShippedScenariosLoad) {
   const Scenario dp = load_scenario(kDir + "/double_pass.json");
   EXPECT_EQ(dp.name, "double_pass");
-  EXPECT_EQ(dp.start_mode, PlayMode::PlayOn);
+  EXPECT_EQ(dp.start_mode, protocol::PlayMode::PlayOn);
   int external = 0;
   for (const auto& s : dp.slots) external += s.external ? 1 : 0;
   EXPECT_EQ(external, 2);
@@ -56,7 +57,7 @@ TEST(Scenarios, BadFilesGiveClearErrors) {
 }
 
 TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
-  ServerParams sp;
+  protocol::ServerParams sp;
   Game g(sp, load_scenario(kDir + "/double_pass.json"), 1);
   EXPECT_FALSE(g.claim("Opponents", false));  // the bot team has no external slot
   const auto a = g.claim("ICPGolog", false);
@@ -73,28 +74,28 @@ TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
 
 TEST(Bots, InterceptorReachesAPassAndEndsTheScenario) {
   // Direct pass scenario: kick the ball straight at the interceptor.
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   Game g(sp, load_scenario(kDir + "/direct_pass.json"), 1);
   const auto p2 = g.claim("T", false);
   const auto p3 = g.claim("T", false);
   ASSERT_TRUE(p2 && p3);
   // Ball from (-19.4, 0) towards the opponent at (-15, 4): about 42 degrees.
-  g.submit(*p2, KickCmd{60.0, 42.0});
+  g.submit(*p2, protocol::KickCmd{60.0, 42.0});
   for (int k = 0; k < 100 && !g.outcome(); ++k) g.step();
   ASSERT_TRUE(g.outcome());
   EXPECT_EQ(g.outcome()->name, "intercepted");
 }
 
 TEST(Bots, GoalShotPastTheGoalieScores) {
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   Game g(sp, load_scenario(kDir + "/goal_shot.json"), 1);
   const auto p9 = g.claim("T", false);
   ASSERT_TRUE(p9);
   // Aim at the far post side (52.5, -6) from (36.6, 6): away from the goalie.
-  const double dir = std::atan2(-6.0 - 6.0, 52.5 - 36.6) * 180.0 / 3.14159265358979323846;
-  g.submit(*p9, KickCmd{100.0, dir});
+  const double dir = std::atan2(-6.0 - 6.0, 52.5 - 36.6) * 180.0 / std::numbers::pi;
+  g.submit(*p9, protocol::KickCmd{100.0, dir});
   for (int k = 0; k < 100 && !g.outcome(); ++k) g.step();
   ASSERT_TRUE(g.outcome());
   EXPECT_EQ(g.outcome()->name, "goal_l");
@@ -103,7 +104,7 @@ TEST(Bots, GoalShotPastTheGoalieScores) {
 
 TEST(Bots, DoublePassCompletesWhenPlayedWell) {
   // A scripted double pass: 2 passes to 3, runs past the opponent, 3 passes back.
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   Game g(sp, load_scenario(kDir + "/double_pass.json"), 1);
   const auto p2 = g.claim("T", false);
@@ -121,7 +122,7 @@ TEST(Bots, DoublePassCompletesWhenPlayedWell) {
       const double speed =
           d.norm() * (1.0 - sp.ball_decay) / (1.0 - std::pow(sp.ball_decay, cycles));
       const auto k = kick_for_velocity(sp, p, w.ball(), d.normalized() * speed);
-      return k ? *k : KickCmd{0.0, 0.0};
+      return k ? *k : protocol::KickCmd{0.0, 0.0};
     };
     if (k == 0) {
       g.submit(*p2, kick_towards(a, b.pos, 8));
@@ -150,7 +151,7 @@ TEST(Bots, DoublePassCompletesWhenPlayedWell) {
 }
 
 TEST(EndConditions, CycleLimitAndOutcomeJson) {
-  ServerParams sp;
+  protocol::ServerParams sp;
   Scenario s = load_scenario(kDir + "/double_pass.json");
   s.cycle_limit = 5;
   s.end.clear();
@@ -175,7 +176,7 @@ namespace {
 
 TEST(Determinism, SameSeedSameShowLinesEveryCycleOtherSeedDiffers) {
   const Scenario s = load_scenario(kDir + "/bots_match.json");
-  ServerParams sp;  // noise on
+  protocol::ServerParams sp;  // noise on
   Game a(sp, s, 11), b(sp, s, 11), c(sp, s, 12);
   bool differs = false;
   for (int k = 0; k < 300; ++k) {

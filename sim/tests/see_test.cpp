@@ -3,8 +3,8 @@
 
 #include <memory>
 
+#include "icp/protocol/sexp.hpp"
 #include "icp/sim/see_message.hpp"
-#include "icp/sim/sexp.hpp"
 
 namespace icp::sim {
 namespace {
@@ -26,13 +26,13 @@ std::unique_ptr<Game> game_with(const std::string& players_json, Eigen::Vector2d
       {"unum": 2, "control": "bot", "bot": {"type": "stand"}, "pos": [-10, 0], "body": 0}]},
       "right": {"name": "R", "players": [)" +
                            players_json + "]}}}";
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   return std::make_unique<Game>(sp, parse_scenario(json, "see"), 1);
 }
 
 std::vector<std::string> entries(const std::string& see) {
-  const auto r = read_sexps(see);
+  const auto r = protocol::read_sexps(see);
   EXPECT_TRUE(r.ok()) << r.error;
   std::vector<std::string> out;
   for (std::size_t i = 2; i < r.forms.at(0).items.size(); ++i) {

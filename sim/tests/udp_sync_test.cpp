@@ -5,9 +5,9 @@
 
 #include <thread>
 
-#include "icp/sim/command_parser.hpp"
+#include "icp/protocol/number_format.hpp"
+#include "icp/protocol/sexp.hpp"
 #include "icp/sim/server.hpp"
-#include "icp/sim/sexp.hpp"
 
 namespace icp::sim {
 namespace {
@@ -23,8 +23,8 @@ const char* kScenario = R"({
 })";
 
 struct Client {
-  UdpSocket socket{"127.0.0.1", 0};
-  Endpoint server;
+  protocol::UdpSocket socket{"127.0.0.1", 0};
+  protocol::Endpoint server;
 
   std::optional<std::string> receive(int timeout_ms = 3000) {
     pollfd fd{socket.fd(), POLLIN, 0};
@@ -41,13 +41,13 @@ struct Client {
 
 /// Own position from a fullstate message: the ((p l 7 0) x y ...) entry.
 std::optional<Eigen::Vector2d> own_position(const std::string& fullstate) {
-  const auto r = read_sexps(fullstate);
+  const auto r = protocol::read_sexps(fullstate);
   if (!r.ok() || r.forms.empty()) return std::nullopt;
-  for (const SExp& e : r.forms[0].items) {
+  for (const protocol::SExp& e : r.forms[0].items) {
     if (e.is_list() && e.items.size() >= 3 && to_string(e.items[0]) == "(p l 7 0)") {
       double x = 0, y = 0;
-      parse_number(e.items[1].text, x);
-      parse_number(e.items[2].text, y);
+      protocol::parse_number(e.items[1].text, x);
+      protocol::parse_number(e.items[2].text, y);
       return Eigen::Vector2d(x, y);
     }
   }
@@ -61,7 +61,7 @@ TEST(UdpSync, ClientConnectsMovesDashesAndReadsItsPositionBack) {
   opt.sync = true;
   opt.quiet = true;
   opt.connect_timeout_ms = 5000;
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   Server server(opt, sp, parse_scenario(kScenario, "udp_test"));
   std::atomic<bool> stop{false};
@@ -69,12 +69,13 @@ TEST(UdpSync, ClientConnectsMovesDashesAndReadsItsPositionBack) {
   std::thread loop([&] { rc = server.run(stop); });
 
   Client c;
-  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
   c.send("(init Tester (version 15))");
   const auto init = c.receive();
   ASSERT_TRUE(init);
   EXPECT_EQ(*init, "(init l 7 before_kick_off)");
-  EXPECT_NE(c.server.addr.sin_port, make_endpoint("127.0.0.1", server.player_port()).addr.sin_port);
+  EXPECT_NE(c.server.addr.sin_port,
+            protocol::make_endpoint("127.0.0.1", server.player_port()).addr.sin_port);
 
   std::vector<std::pair<int, Eigen::Vector2d>> seen;  // (time, position)
   std::vector<std::string> heard;
@@ -135,7 +136,7 @@ TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
   opt.quiet = true;
   opt.wait_clients = 1;
   opt.connect_timeout_ms = 5000;
-  ServerParams sp;
+  protocol::ServerParams sp;
   sp.noise = false;
   const char* json = R"({"name": "t", "play_mode": "play_on", "ball": {"pos": [0, 0]},
     "teams": {"left": {"name": "Ours", "players": [{"unum": 4, "control": "external", "pos": [-5, 0]}]},
@@ -145,18 +146,18 @@ TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
   std::thread loop([&] { server.run(stop); });
 
   Client c;
-  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
   c.send("(dash 10)");
   EXPECT_EQ(c.receive(), "(error illegal_command_form)");
-  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
   c.send("(init Bots (version 15))");
   EXPECT_EQ(c.receive(), "(error no_more_team_or_player_or_goalie)");
-  c.server = make_endpoint("127.0.0.1", server.player_port());
+  c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
   c.send("(init Ours (version 15))");
   EXPECT_EQ(c.receive(), "(init l 4 play_on)");
 
   Client t;
-  t.server = make_endpoint("127.0.0.1", server.trainer_port());
+  t.server = protocol::make_endpoint("127.0.0.1", server.trainer_port());
   t.send("(init (version 15))");
   EXPECT_EQ(t.receive(), "(init ok)");
   t.send("(move (ball) 10 -5)(change_mode kick_in_r)(move (player Ours 4) 1 2)(teleport)");
@@ -183,7 +184,7 @@ TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
   stop = true;
   loop.join();
   EXPECT_EQ(server.game().outcome()->name, "interrupted");
-  EXPECT_EQ(server.game().play_mode(), PlayMode::KickInR);
+  EXPECT_EQ(server.game().play_mode(), protocol::PlayMode::KickInR);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@ namespace {
 
 /// How far short of the wanted acceleration a kick from `ball` (relative to
 /// player `s`) falls: 0 if it can be given exactly.
-double shortfall(const BodySim& s, const Vec2& ball, const Vec2& accel, const ServerParams& sp) {
+double shortfall(const BodySim& s, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp) {
   const double can = std::min(sp.ball_accel_max, sp.max_power * kick_rate(s, ball, sp));
   return std::max(0.0, accel.norm() - can);
 }
@@ -21,7 +21,7 @@ AbilityStep BallSender::step(const WorldModel& wm, const Vec2& target, double en
   const PlayerState* me = wm.self();
   if (me == nullptr) return AbilityStep::failed("self_not_seen");
   if (!me->kickable) return kicks_ > 0 ? AbilityStep::done() : AbilityStep::failed("not_kickable");
-  const ServerParams& sp = wm.params();
+  const protocol::ServerParams& sp = wm.params();
   const BodySim s = BodySim::of(*me);
   const Vec2 ball = wm.ball().pos;
   const Vec2 ball_vel = wm.ball().vel;
@@ -85,7 +85,7 @@ AbilityStep DirectPass::step(const WorldModel& wm) {
 }
 
 Vec2 GoalShot::best_target(const WorldModel& wm) {
-  const ServerParams& sp = wm.params();
+  const protocol::ServerParams& sp = wm.params();
   const Vec2 ball = wm.ball().pos;
   const double x = sp.half_length();
   const double half = sp.goal_width / 2.0 - 0.6;

@@ -8,11 +8,11 @@ namespace icp::agent {
 namespace {
 
 /// Radius the interception planner aims at: just inside the kickable distance.
-double control_radius(const ServerParams& sp) { return sp.kickable_distance() - 0.03; }
+double control_radius(const protocol::ServerParams& sp) { return sp.kickable_distance() - 0.03; }
 
 /// One cycle of running to the interception point (also the plan's step).
 std::optional<BodyCommand> intercept_step(const WorldModel& wm, const PlayerState& me, int* cycles) {
-  const ServerParams& sp = wm.params();
+  const protocol::ServerParams& sp = wm.params();
   const double radius = control_radius(sp);
   const auto plan = predict_interception(wm, me, radius, Intercept::kHorizon);
   if (!plan) return std::nullopt;
@@ -96,7 +96,7 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
   if (me == nullptr || !me->kickable) return AbilityStep::failed("not_kickable");
   if (held_ >= cycles_) return AbilityStep::done();
   ++held_;
-  const ServerParams& sp = wm.params();
+  const protocol::ServerParams& sp = wm.params();
   const BodySim s = BodySim::of(*me);
   if (held_ == cycles_) {
     // The last cycle: a placing kick would leave the ball rolling out of

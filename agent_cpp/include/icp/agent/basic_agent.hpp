@@ -9,7 +9,7 @@
 #include "icp/agent/ability.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/log.hpp"
-#include "icp/agent/udp_socket.hpp"
+#include "icp/protocol/udp_client.hpp"
 #include "icp/agent/world_model.hpp"
 
 namespace icp::agent {
@@ -57,7 +57,7 @@ class BasicAgent {
   static std::string default_blackboard_name(const std::string& team, int unum);
 
  private:
-  void on_fullstate(const msg::FullState& fs);
+  void on_fullstate(const protocol::FullState& fs);
   void act();
   void wait_for_controller_idle();
   void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {}, int player = 0);
@@ -66,7 +66,7 @@ class BasicAgent {
   AgentConfig config_;
   Logger& log_;
   bb::BodyBlackboard bb_;
-  UdpSocket socket_;
+  protocol::UdpClient socket_;
   WorldModel wm_;
   std::unique_ptr<Ability> current_;
   std::uint64_t current_id_ = 0;

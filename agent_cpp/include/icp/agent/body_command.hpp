@@ -1,6 +1,9 @@
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "icp/protocol/player_command.hpp"
 
 namespace icp::agent {
 
@@ -17,7 +20,9 @@ struct BodyCommand {
   static BodyCommand turn(double moment) { return {kTurn, moment, 0}; }
   static BodyCommand move(double x, double y) { return {kMove, x, y}; }
 
-  /// The protocol text, "" for kNone.
+  /// The player command, none for kNone.
+  std::optional<protocol::PlayerCommand> to_command() const;
+  /// The command as the protocol library prints it, "" for kNone.
   std::string to_protocol() const;
 };
 

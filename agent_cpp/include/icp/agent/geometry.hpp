@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <numbers>
 
 /// Plane geometry in the own team's frame: metres, degrees (counter-clockwise
 /// from +x; rcssserver's y axis points down the screen, which does not
@@ -10,9 +11,8 @@ namespace icp::agent {
 
 using Vec2 = Eigen::Vector2d;
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline double deg2rad(double d) { return d * kPi / 180.0; }
-inline double rad2deg(double r) { return r * 180.0 / kPi; }
+inline double deg2rad(double d) { return d * std::numbers::pi / 180.0; }
+inline double rad2deg(double r) { return r * 180.0 / std::numbers::pi; }
 
 /// Normalises to (-180, 180].
 inline double normalize_angle(double deg) {

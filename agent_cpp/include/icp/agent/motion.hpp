@@ -4,7 +4,7 @@
 
 #include "icp/agent/body_command.hpp"
 #include "icp/agent/geometry.hpp"
-#include "icp/agent/server_params.hpp"
+#include "icp/protocol/server_params.hpp"
 #include "icp/agent/world_model.hpp"
 
 /// The server's motion model, used to predict and to plan: one cycle is
@@ -21,15 +21,15 @@ struct BodySim {
 };
 
 /// Advances `s` by one cycle under `command` (dash, turn or none).
-void simulate(BodySim& s, const BodyCommand& command, const ServerParams& sp);
+void simulate(BodySim& s, const BodyCommand& command, const protocol::ServerParams& sp);
 
 /// Turn moment that turns the body by `angle` degrees at speed `speed`
 /// (clamped to the server's moment range).
-double turn_moment_for(double angle, double speed, const ServerParams& sp);
+double turn_moment_for(double angle, double speed, const protocol::ServerParams& sp);
 
 /// Kick power rate (ball acceleration per unit power) for `ball` relative to
 /// player `p`: kick_power_rate * (1 - 0.25 dir_diff/180 - 0.25 edge_dist/kickable_margin).
-double kick_rate(const BodySim& p, const Vec2& ball, const ServerParams& sp);
+double kick_rate(const BodySim& p, const Vec2& ball, const protocol::ServerParams& sp);
 
 /// The kick giving the ball acceleration `accel` (or as much of it as
 /// max power allows, in its direction). `exact` tells which.
@@ -37,15 +37,15 @@ struct KickPlan {
   BodyCommand command;
   bool exact = false;
 };
-KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const ServerParams& sp);
+KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp);
 
 /// Speed a ball needs now to pass `distance` metres on with speed `end_speed`.
-double first_speed_for(double distance, double end_speed, const ServerParams& sp);
+double first_speed_for(double distance, double end_speed, const protocol::ServerParams& sp);
 
 /// The go-to policy shared by prediction and execution: turn towards
 /// `target` if the body points too far off, otherwise dash (less than full
 /// power when that would overshoot); nothing within `stop_radius`.
-BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const ServerParams& sp);
+BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const protocol::ServerParams& sp);
 
 /// Earliest cycle k (0 = now) at which player `p`, running the go-to policy
 /// towards the ball's position at k, has the ball within `radius`; the

@@ -6,8 +6,8 @@
 
 #include "icp/agent/blackboard/layout.hpp"
 #include "icp/agent/geometry.hpp"
-#include "icp/agent/messages.hpp"
-#include "icp/agent/server_params.hpp"
+#include "icp/protocol/full_state.hpp"
+#include "icp/protocol/server_params.hpp"
 
 namespace icp::agent {
 
@@ -50,18 +50,18 @@ std::string own_playmode(const std::string& server_name, char side);
 /// at x = -half_length, opponents' at +half_length), from full-state messages.
 class WorldModel {
  public:
-  explicit WorldModel(ServerParams params = {});
+  explicit WorldModel(protocol::ServerParams params = {});
 
   void set_identity(char side, int unum);
-  void set_params(const ServerParams& params) { params_ = params; }
+  void set_params(const protocol::ServerParams& params) { params_ = params; }
   /// 1 (default) uses full state as is; below 1 blends the ball's observed
   /// position and velocity with the prediction (for a noisy full state).
   void set_ball_filter(double alpha) { filter_alpha_ = alpha; }
 
   /// Takes the full state of a new cycle and returns what changed.
-  std::vector<WorldEvent> update(const msg::FullState& fs);
+  std::vector<WorldEvent> update(const protocol::FullState& fs);
 
-  const ServerParams& params() const { return params_; }
+  const protocol::ServerParams& params() const { return params_; }
   int cycle() const { return cycle_; }
   char side() const { return side_; }
   int unum() const { return unum_; }
@@ -91,7 +91,7 @@ class WorldModel {
   Vec2 to_own(const Vec2& v) const { return side_ == 'r' ? Vec2(-v) : v; }
   double to_own_dir(double deg) const { return side_ == 'r' ? normalize_angle(deg + 180.0) : deg; }
 
-  ServerParams params_;
+  protocol::ServerParams params_;
   char side_ = 'l';
   int unum_ = 0;
   int cycle_ = -1;

@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "icp/sim/command.hpp"
-#include "icp/sim/play_mode.hpp"
+#include "icp/protocol/play_mode.hpp"
+#include "icp/protocol/player_command.hpp"
 #include "icp/sim/scenario.hpp"
 #include "icp/sim/world.hpp"
 
@@ -12,21 +12,24 @@
 namespace icp::sim {
 
 /// The command of bot `self` (a player index of `world`) with behaviour `spec`.
-std::optional<PlayerCommand> bot_command(const BotSpec& spec, const World& world, std::size_t self,
-                                         PlayMode mode, bool may_kick);
+std::optional<protocol::PlayerCommand> bot_command(const BotSpec& spec, const World& world,
+                                                   std::size_t self, protocol::PlayMode mode,
+                                                   bool may_kick);
 
 /// Turn-or-dash towards `target`; nullopt when within `tolerance` metres.
-std::optional<PlayerCommand> go_to_point(const ServerParams& sp, const PlayerState& p,
-                                         const Eigen::Vector2d& target, double tolerance);
+std::optional<protocol::PlayerCommand> go_to_point(const protocol::ServerParams& sp,
+                                                   const PlayerState& p,
+                                                   const Eigen::Vector2d& target, double tolerance);
 
 /// The kick that changes the ball's velocity to `desired` (m/cycle), as far
 /// as the kick power allows; nullopt when the ball is not kickable.
-std::optional<KickCmd> kick_for_velocity(const ServerParams& sp, const PlayerState& p,
-                                         const BallState& ball, const Eigen::Vector2d& desired);
+std::optional<protocol::KickCmd> kick_for_velocity(const protocol::ServerParams& sp,
+                                                   const PlayerState& p, const BallState& ball,
+                                                   const Eigen::Vector2d& desired);
 
 /// The point where player `p` can first reach the ball moving freely, with
 /// the number of cycles it takes (rcssserver's decay model, 1 m/cycle).
-std::pair<Eigen::Vector2d, int> interception_point(const ServerParams& sp, const PlayerState& p,
-                                                   const BallState& ball);
+std::pair<Eigen::Vector2d, int> interception_point(const protocol::ServerParams& sp,
+                                                   const PlayerState& p, const BallState& ball);
 
 }  // namespace icp::sim

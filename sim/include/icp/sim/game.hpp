@@ -6,9 +6,10 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
-#include "icp/sim/command.hpp"
+#include "icp/protocol/player_command.hpp"
 #include "icp/sim/referee.hpp"
 #include "icp/sim/scenario.hpp"
 #include "icp/sim/world.hpp"
@@ -19,6 +20,10 @@
 /// (left team first, then right, each in scenario order), so a run depends
 /// only on the scenario, the seed and the commands of each cycle.
 namespace icp::sim {
+
+/// The player commands that act on the body: at most one a cycle.
+using BodyCommand = std::variant<protocol::DashCmd, protocol::TurnCmd, protocol::KickCmd,
+                                 protocol::MoveCmd, protocol::CatchCmd, protocol::TackleCmd>;
 
 struct Outcome {
   std::string name;  ///< goal_l, goal_r, controlled, intercepted, cycle_limit, time_over, ...
@@ -40,15 +45,15 @@ struct Said {
 
 class Game {
  public:
-  Game(const ServerParams& params, Scenario scenario, std::uint64_t seed);
+  Game(const protocol::ServerParams& params, Scenario scenario, std::uint64_t seed);
 
-  const ServerParams& params() const { return params_; }
+  const protocol::ServerParams& params() const { return params_; }
   const Scenario& scenario() const { return scenario_; }
   World& world() { return world_; }
   const World& world() const { return world_; }
   const Referee& referee() const { return referee_; }
   int time() const { return time_; }
-  PlayMode play_mode() const { return referee_.mode(); }
+  protocol::PlayMode play_mode() const { return referee_.mode(); }
   /// The team's name; empty while no client has named an unnamed team.
   const std::string& team_name(char side) const { return team_names_[side == 'l' ? 0 : 1]; }
 
@@ -70,13 +75,13 @@ class Game {
 
   /// Queues a player command for the next step. The first body command
   /// (dash, turn, kick, move, catch) of a cycle wins, as in rcssserver.
-  void submit(std::size_t player, const PlayerCommand& command);
+  void submit(std::size_t player, const protocol::PlayerCommand& command);
 
   // Trainer commands, effective at once.
   void trainer_move_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel);
   bool trainer_move_player(char side, int unum, const Eigen::Vector2d& pos,
                            std::optional<double> body, std::optional<Eigen::Vector2d> vel);
-  void trainer_change_mode(PlayMode mode);
+  void trainer_change_mode(protocol::PlayMode mode);
   void trainer_start();
   void trainer_recover();
 
@@ -102,9 +107,9 @@ class Game {
     bool claimed = false;
   };
   struct Pending {
-    std::optional<PlayerCommand> body;
+    std::optional<BodyCommand> body;
     std::optional<double> neck;
-    std::optional<ChangeViewCmd> view;
+    std::optional<protocol::ChangeViewCmd> view;
     std::vector<std::string> say;
   };
 
@@ -112,7 +117,7 @@ class Game {
   void check_end(const std::vector<RefereeCall>& calls_this_step);
   bool condition_met(const EndCondition& c, const std::vector<RefereeCall>& calls) const;
 
-  ServerParams params_;
+  protocol::ServerParams params_;
   Scenario scenario_;
   World world_;
   Referee referee_;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "icp/protocol/server_params.hpp"
 #include "icp/sim/game.hpp"
-#include "icp/sim/server_params.hpp"
 
 /// The game log in rcssserver's text rcg format, version 5 (`ULG5`): the
 /// parameter lines, then per cycle `(playmode T MODE)` and `(team T L R SL SR)`
@@ -21,7 +21,7 @@ namespace icp::sim {
 class GameLog {
  public:
   /// Opens `path` for writing; throws std::runtime_error naming the path.
-  GameLog(const std::string& path, const ServerParams& params, bool sync_mode);
+  GameLog(const std::string& path, const protocol::ServerParams& params, bool sync_mode);
   ~GameLog();
   GameLog(const GameLog&) = delete;
   GameLog& operator=(const GameLog&) = delete;

@@ -4,19 +4,13 @@
 
 #include "icp/sim/game.hpp"
 
-/// The server's messages to players and trainers, in rcssserver's formats
-/// for protocol version 15 and up. Coordinates in the fullstate message are
-/// global (the left team's goal at x = -52.5), as rcssserver sends them.
+/// The server's messages to players and trainers that are built from the
+/// game, in rcssserver's formats for protocol version 15 and up; the rest
+/// (init, reconnect, error, think, referee) are protocol::ServerMessage
+/// values. Coordinates are global (the left team's goal at x = -52.5), as
+/// rcssserver sends them.
 namespace icp::sim {
 
-/// `(init SIDE UNUM PLAYMODE)`
-std::string format_init_reply(char side, int unum, PlayMode mode);
-/// `(reconnect SIDE PLAYMODE)`
-std::string format_reconnect_reply(char side, PlayMode mode);
-/// `(error WORD)`
-std::string format_error(const std::string& word);
-/// `(hear TIME referee MESSAGE)`
-std::string format_hear_referee(int time, const std::string& message);
 /// `(hear TIME DIR our UNUM "MSG")` or `(hear TIME DIR opp "MSG")`.
 std::string format_hear_player(int time, double dir, bool teammate, int unum,
                                const std::string& message);
@@ -27,8 +21,6 @@ std::string format_sense_body(int time, const PlayerState& self);
 std::string format_fullstate(const Game& game, std::size_t self);
 /// `(score TIME OURS THEIRS)`
 std::string format_score(const Game& game, char side);
-/// `(think)`: sync mode, the server waits for (done).
-inline std::string format_think() { return "(think)"; }
 /// Trainer's `(ok look TIME ((g l) x y) ((g r) x y) ((b) x y vx vy) ((p "TEAM" UNUM [goalie]) ...)
 /// ...)`
 std::string format_look(const Game& game);

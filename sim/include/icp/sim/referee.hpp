@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "icp/sim/play_mode.hpp"
+#include "icp/protocol/play_mode.hpp"
 #include "icp/sim/world.hpp"
 
 /// The referee: play modes, goals, ball out over touch and goal lines,
@@ -17,22 +17,23 @@ namespace icp::sim {
 /// A change of play mode, as announced by `(hear T referee MSG)`.
 struct RefereeCall {
   int time = 0;
-  PlayMode mode = PlayMode::PlayOn;
+  protocol::PlayMode mode = protocol::PlayMode::PlayOn;
   std::string message;  ///< what players hear: the mode name, or goal_l_N / goal_r_N
 };
 
 class Referee {
  public:
-  explicit Referee(const ServerParams& params, PlayMode start = PlayMode::BeforeKickOff);
+  explicit Referee(const protocol::ServerParams& params,
+                   protocol::PlayMode start = protocol::PlayMode::BeforeKickOff);
 
-  PlayMode mode() const { return mode_; }
+  protocol::PlayMode mode() const { return mode_; }
   const std::array<int, 2>& score() const { return score_; }  ///< {left, right}
   /// Player index of the goalie holding the ball after a catch, if any.
   std::optional<std::size_t> ball_catcher() const { return catcher_; }
 
   /// Changes the mode now (trainer, kick-off, scenario start); sets up the
   /// restart: places the ball for kick-offs and clears opponents.
-  void change_mode(World& world, PlayMode mode, int time);
+  void change_mode(World& world, protocol::PlayMode mode, int time);
 
   /// Whether player `i` may kick in the current mode (rcssserver forbids
   /// kicks in before_kick_off, goal_*, time_over; at restarts only the side
@@ -54,14 +55,14 @@ class Referee {
   std::vector<RefereeCall> take_calls();
 
  private:
-  void call(PlayMode mode, int time, std::string message = {});
+  void call(protocol::PlayMode mode, int time, std::string message = {});
   void clear_opponents(World& world);
   void reset_for_kick_off(World& world);
   void check_ball(World& world, int time);
   bool in_penalty_area(char side, const Eigen::Vector2d& p) const;
 
-  ServerParams params_;
-  PlayMode mode_;
+  protocol::ServerParams params_;
+  protocol::PlayMode mode_;
   int mode_since_ = 0;
   std::array<int, 2> score_{0, 0};
   std::optional<std::size_t> catcher_;

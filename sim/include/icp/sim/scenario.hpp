@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "icp/sim/play_mode.hpp"
-#include "icp/sim/server_params.hpp"
+#include "icp/protocol/play_mode.hpp"
+#include "icp/protocol/server_params.hpp"
 
 /// Scenario files (JSON, documented in docs/SIM.md): the teams, which players
 /// are external clients and which are built-in bots, initial positions and
@@ -64,14 +64,14 @@ struct EndCondition {
   char team = 'r';                          ///< intercepted: which team must get the ball
   Region region;                            ///< controlled: where the ball must be
   std::optional<PlayerRef> after_touch_by;  ///< only once this player has had the ball
-  std::vector<PlayMode> modes;              ///< play_mode: any of these
+  std::vector<protocol::PlayMode> modes;    ///< play_mode: any of these
   int min_cycle = 0;                        ///< not before this cycle
 };
 
 struct Scenario {
   std::string name = "free_play";
   std::string description;
-  PlayMode start_mode = PlayMode::BeforeKickOff;
+  protocol::PlayMode start_mode = protocol::PlayMode::BeforeKickOff;
   int cycle_limit = 0;  ///< 0: none (the game runs until time_over)
   /// In before_kick_off, the referee gives kick_off_l at this cycle (0: only
   /// the trainer's (start) does).
@@ -99,6 +99,6 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
 Scenario free_play_scenario();
 
 /// Applies `scenario.params` to `params`; throws ScenarioError on an unknown name.
-void apply_param_overrides(const Scenario& scenario, ServerParams& params);
+void apply_param_overrides(const Scenario& scenario, protocol::ServerParams& params);
 
 }  // namespace icp::sim

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "icp/protocol/udp_socket.hpp"
 #include "icp/sim/game.hpp"
 #include "icp/sim/game_log.hpp"
 #include "icp/sim/see_message.hpp"
-#include "icp/sim/udp_socket.hpp"
 
 /// The soccer server process: a Game driven over UDP with rcssserver's
 /// player protocol (one socket per client after its init) and a trainer port,
@@ -37,7 +37,7 @@ struct ServerOptions {
 class Server {
  public:
   /// Binds the ports and opens the log; throws on failure.
-  Server(const ServerOptions& options, const ServerParams& params, Scenario scenario);
+  Server(const ServerOptions& options, const protocol::ServerParams& params, Scenario scenario);
   ~Server();
 
   std::uint16_t player_port() const { return player_socket_.port(); }
@@ -53,24 +53,25 @@ class Server {
 
  private:
   struct Client {
-    UdpSocket socket;
-    Endpoint peer;
+    protocol::UdpSocket socket;
+    protocol::Endpoint peer;
     std::size_t player = 0;
     double version = 15.0;
     bool done = false;
   };
   struct Trainer {
-    Endpoint peer;
+    protocol::Endpoint peer;
     bool sync = false;  ///< sent (init): waited for in sync mode
     bool done = false;
     bool ear = false;
   };
 
   void poll_once(int timeout_ms);
-  void on_main_port(const Datagram& d);
+  void on_main_port(const protocol::Datagram& d);
   void on_client(Client& c, const std::string& text);
-  void on_trainer(const Datagram& d);
-  void add_client(const Endpoint& peer, std::size_t player, double version, bool reconnect);
+  void on_trainer(const protocol::Datagram& d);
+  void add_client(const protocol::Endpoint& peer, std::size_t player, double version,
+                  bool reconnect);
   void send_cycle_messages();
   bool all_done() const;
   void step_cycle();
@@ -78,10 +79,10 @@ class Server {
   void info(const std::string& line) const;
 
   ServerOptions options_;
-  ServerParams params_;
+  protocol::ServerParams params_;
   Game game_;
-  UdpSocket player_socket_;
-  UdpSocket trainer_socket_;
+  protocol::UdpSocket player_socket_;
+  protocol::UdpSocket trainer_socket_;
   std::vector<std::unique_ptr<Client>> clients_;
   std::optional<Trainer> trainer_;
   std::unique_ptr<GameLog> log_;

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "icp/protocol/server_params.hpp"
 #include "icp/sim/player_state.hpp"
 #include "icp/sim/rng.hpp"
-#include "icp/sim/server_params.hpp"
 
 class b2World;
 class b2Body;
@@ -25,7 +25,7 @@ namespace icp::sim {
 
 class World {
  public:
-  World(const ServerParams& params, std::uint64_t seed);
+  World(const protocol::ServerParams& params, std::uint64_t seed);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -38,7 +38,7 @@ class World {
   const PlayerState& player(std::size_t i) const { return players_.at(i); }
   const std::vector<PlayerState>& players() const { return players_; }
   const BallState& ball() const { return ball_; }
-  const ServerParams& params() const { return params_; }
+  const protocol::ServerParams& params() const { return params_; }
   Rng& rng() { return rng_; }
 
   /// Puts the ball at `pos` with velocity `vel` and no pending acceleration.
@@ -68,7 +68,7 @@ class World {
   void clamp_and_integrate(Eigen::Vector2d& vel, Eigen::Vector2d& accel, double accel_max,
                            double speed_max, double rand);
 
-  ServerParams params_;
+  protocol::ServerParams params_;
   Rng rng_;
   std::unique_ptr<b2World> world_;
   std::unique_ptr<ContactListener> listener_;

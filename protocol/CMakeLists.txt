@@ -1,0 +1,45 @@
+# The rcssserver protocol, shared by the server (sim/) and the basic agent
+# (agent_cpp/): S-expressions, commands, parameters, play modes, UDP.
+add_library(icp_protocol STATIC
+  src/sexp.cpp
+  src/number_format.cpp
+  src/play_mode.cpp
+  src/param_table.cpp
+  src/param_messages.cpp
+  src/command_parser.cpp
+  src/command_printer.cpp
+  src/server_message_parser.cpp
+  src/server_message_printer.cpp
+  src/udp_socket.cpp
+  src/udp_client.cpp
+)
+target_include_directories(icp_protocol PUBLIC include)
+target_link_libraries(icp_protocol PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+
+add_executable(icp_protocol_tests
+  tests/sexp_test.cpp
+  tests/player_command_test.cpp
+  tests/trainer_command_test.cpp
+  tests/server_message_test.cpp
+  tests/params_test.cpp
+  tests/play_mode_test.cpp
+  tests/udp_test.cpp
+)
+target_link_libraries(icp_protocol_tests PRIVATE icp_protocol GTest::gtest_main)
+gtest_discover_tests(icp_protocol_tests)
+
+# The libFuzzer harness as a CMake target (configure with clang and
+# -DICP_FUZZ=ON); tests/protocol/test_fuzz_command_parser.sh builds it
+# without CMake.
+if(ICP_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(icp_protocol_fuzz_command_parser tests/fuzz_command_parser.cpp
+      src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/command_parser.cpp
+      src/command_printer.cpp)
+    target_include_directories(icp_protocol_fuzz_command_parser PRIVATE include)
+    target_compile_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+  else()
+    message(WARNING "ICP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); protocol fuzz target skipped")
+  endif()
+endif()

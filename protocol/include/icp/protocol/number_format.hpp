@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+/// Numbers as the protocol writes and reads them.
+namespace icp::protocol {
+
+/// Parses a finite number (integer or decimal, optional sign and exponent);
+/// rejects inf, nan, hex and trailing text.
+bool parse_number(std::string_view text, double& out);
+
+/// As rcssserver's streams print server messages: 6 significant digits.
+std::string format_number(double value);
+
+/// The shortest text that parses back to exactly `value`: how commands are
+/// printed, so that parse(print(command)) == command.
+std::string format_exact(double value);
+
+}  // namespace icp::protocol

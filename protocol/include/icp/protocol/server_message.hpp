@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "icp/protocol/full_state.hpp"
+#include "icp/protocol/sexp.hpp"
+
+/// The server's messages to a player that both sides know, as values.
+/// Whoever reads them visits ServerMessage with one overload per alternative.
+namespace icp::protocol {
+
+/// `(init SIDE UNUM PLAYMODE)`: the answer to (init ...).
+struct InitReply {
+  char side = 'l';
+  int unum = 0;
+  std::string play_mode;
+  bool operator==(const InitReply&) const = default;
+};
+/// `(reconnect SIDE PLAYMODE)`: the answer to (reconnect ...).
+struct ReconnectReply {
+  char side = 'l';
+  std::string play_mode;
+  bool operator==(const ReconnectReply&) const = default;
+};
+/// `(think)`: synchronous mode, the server waits for (done).
+struct Think {
+  bool operator==(const Think&) const = default;
+};
+/// `(server_param (name value)...)`; protocol::apply_server_param reads it.
+struct ServerParamMessage {
+  SExp form;
+  bool operator==(const ServerParamMessage&) const = default;
+};
+/// `(hear TIME referee MESSAGE)`
+struct HearReferee {
+  int time = 0;
+  std::string message;
+  bool operator==(const HearReferee&) const = default;
+};
+/// `(error WORD)`
+struct ErrorMessage {
+  std::string word;
+  bool operator==(const ErrorMessage&) const = default;
+};
+/// A well-formed message of another kind (sense_body, see, player_param,
+/// player_type, hear from players, ...): only its head is kept.
+struct OtherMessage {
+  std::string head;
+  bool operator==(const OtherMessage&) const = default;
+};
+
+using ServerMessage = std::variant<InitReply, ReconnectReply, FullState, Think, ServerParamMessage,
+                                   HearReferee, ErrorMessage, OtherMessage>;
+
+}  // namespace icp::protocol

@@ -1,0 +1,127 @@
+// Server messages: rcssserver's golden forms parse to the values a player
+// needs, this server's forms print back to the same text, malformed known
+// messages are clear errors.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "icp/protocol/server_message_parser.hpp"
+#include "icp/protocol/server_message_printer.hpp"
+
+namespace icp::protocol {
+namespace {
+
+// The shape rcssserver's FullStateSenderPlayerV13 writes (v13..v19).
+constexpr const char* kRcssFullState =
+    "(fullstate 57 (pmode play_on) (vmode high normal) (count 1 20 3 0 1 0 2 0) "
+    "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 1 2) "
+    "((b) -3.5 12.25 0.5 -0.125) "
+    "((p l 1 g) -50 0 0 0 0 0 (stamina 8000 1 1 130600)) "
+    "((p l 7 0) -4.25 11.5 0.1 0.2 45 -30 (stamina 7000.5 0.9 1 130600) k) "
+    "((p r 3 2) 10 -5 -0.4 0 179.5 0 2.5 30 (stamina 8000 1 1 130600) t))";
+
+// What this server sends (sim's format_fullstate), golden.
+constexpr const char* kServerFullState =
+    "(fullstate 12 (pmode kick_off_l) (vmode low wide) (count 1 2 3 0 1 4 1 0) "
+    "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 1) "
+    "((b) 1.5 -2.25 0.5 0) "
+    "((p l 2 0) -30 -3 0.123457 0 90 -20 (stamina 7945 1 1 130555) k) "
+    "((p r 1 g 0) 50 0 0 0 180 0 (stamina 8000 1 1 130600) t))";
+
+ServerMessage parse_ok(const std::string& text) {
+  std::string error;
+  const auto m = parse_server_message(text, &error);
+  EXPECT_TRUE(m) << text << ": " << error;
+  return m.value_or(OtherMessage{"none"});
+}
+
+TEST(ServerMessages, RcssserverFullState) {
+  const ServerMessage m = parse_ok(kRcssFullState);
+  const auto& fs = std::get<FullState>(m);
+  EXPECT_EQ(fs.time, 57);
+  EXPECT_EQ(fs.play_mode, "play_on");
+  EXPECT_EQ(fs.counts[1], 20);
+  EXPECT_EQ(fs.score_own, 1);
+  EXPECT_EQ(fs.score_opp, 2);
+  EXPECT_EQ(fs.ball_pos, Eigen::Vector2d(-3.5, 12.25));
+  EXPECT_EQ(fs.ball_vel, Eigen::Vector2d(0.5, -0.125));
+  ASSERT_EQ(fs.players.size(), 3u);
+  EXPECT_TRUE(fs.players[0].goalie);
+  const auto& p7 = fs.players[1];
+  EXPECT_EQ(p7.side, 'l');
+  EXPECT_EQ(p7.unum, 7);
+  EXPECT_FALSE(p7.goalie);
+  EXPECT_EQ(p7.pos, Eigen::Vector2d(-4.25, 11.5));
+  EXPECT_EQ(p7.vel, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_DOUBLE_EQ(p7.body, 45);
+  EXPECT_DOUBLE_EQ(p7.neck, -30);
+  EXPECT_DOUBLE_EQ(p7.stamina, 7000.5);
+  EXPECT_DOUBLE_EQ(p7.effort, 0.9);
+  EXPECT_TRUE(p7.kicked);
+  const auto& r3 = fs.players[2];
+  EXPECT_EQ(r3.side, 'r');
+  EXPECT_EQ(r3.type, 2);
+  EXPECT_DOUBLE_EQ(r3.body, 179.5);  // the pointing arm (2.5 30) is skipped
+  EXPECT_TRUE(r3.tackling);
+  EXPECT_FALSE(r3.kicked);
+}
+
+TEST(ServerMessages, GoalieFlagFollowedByType) {
+  const auto m = parse_ok(
+      "(fullstate 1 (pmode before_kick_off) (score 0 0) ((b) 0 0 0 0) ((p r 1 g 0) 50 0 0 0 180 "
+      "0))");
+  EXPECT_TRUE(std::get<FullState>(m).players.at(0).goalie);
+}
+
+TEST(ServerMessages, ThisServersFormsPrintBackToTheSameText) {
+  const char* golden[] = {kServerFullState,
+                          "(init l 2 before_kick_off)",
+                          "(reconnect r play_on)",
+                          "(think)",
+                          "(hear 12 referee kick_in_r)",
+                          "(error unknown_command)",
+                          "(server_param (ball_decay 0.94) (team_l_start \"\"))"};
+  for (const char* text : golden) {
+    const ServerMessage m = parse_ok(text);
+    EXPECT_EQ(format_server_message(m), text);
+    EXPECT_EQ(parse_ok(format_server_message(m)), m) << text;
+  }
+}
+
+TEST(ServerMessages, EveryKindIsRecognised) {
+  const auto init = std::get<InitReply>(parse_ok("(init r 4 before_kick_off)"));
+  EXPECT_EQ(init, (InitReply{'r', 4, "before_kick_off"}));
+  EXPECT_EQ(std::get<ReconnectReply>(parse_ok("(reconnect l play_on)")),
+            (ReconnectReply{'l', "play_on"}));
+  EXPECT_TRUE(std::holds_alternative<Think>(parse_ok("(think)")));
+  EXPECT_EQ(std::get<HearReferee>(parse_ok("(hear 10 referee goal_l_1)")),
+            (HearReferee{10, "goal_l_1"}));
+  EXPECT_EQ(std::get<ErrorMessage>(parse_ok("(error illegal_command_form)")).word,
+            "illegal_command_form");
+  EXPECT_TRUE(std::holds_alternative<ServerParamMessage>(parse_ok("(server_param (a 1))")));
+  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(sense_body 0 (view_mode high normal))")).head,
+            "sense_body");
+  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(hear 3 -30 our 2 \"go\")")).head, "hear");
+  EXPECT_EQ(std::variant_size_v<ServerMessage>, 8u);
+}
+
+TEST(ServerMessages, MalformedInputIsAClearError) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"(init x 4 play_on)", "init reply is not (init l|r UNUM PLAYMODE)"},
+      {"(reconnect 3)", "reconnect reply is not (reconnect l|r PLAYMODE)"},
+      {"(fullstate 1 ((p l 2 0) 1 2))", "fullstate player needs x y vx vy body neck"},
+      {"(fullstate 1 ((b) 1 2))", "fullstate ball needs x y vx vy"},
+      {"(fullstate x)", "fullstate without a time"},
+      {"(fullstate 1 ((p x 2 0) 1 2 3 4 5 6))", "fullstate player id is not (p l|r N ...)"},
+      {"(think", "missing ')' at offset 6"},
+      {"think", "message is not a (head ...) list"},
+  };
+  for (const auto& [text, message] : cases) {
+    std::string error;
+    EXPECT_FALSE(parse_server_message(text, &error)) << text;
+    EXPECT_EQ(error, message) << text;
+  }
+}
+
+}  // namespace
+}  // namespace icp::protocol

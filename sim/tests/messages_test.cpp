@@ -1,0 +1,114 @@
+// The server's messages have rcssserver's form.
+#include "icp/sim/messages.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "icp/protocol/number_format.hpp"
+#include "icp/protocol/sexp.hpp"
+
+namespace icp::sim {
+namespace {
+
+std::unique_ptr<Game> small_game() {
+  const char* json = R"({
+    "play_mode": "play_on",
+    "ball": {"pos": [1.5, -2.25], "vel": [0.5, 0.0]},
+    "teams": {
+      "left": {"name": "ICP", "players": [{"unum": 2, "control": "external", "pos": [-30, -3]}]},
+      "right": {"name": "Opp", "players": [
+        {"unum": 1, "goalie": true, "control": "bot", "pos": [50, 0], "body": 180}]}
+    }})";
+  protocol::ServerParams sp;
+  sp.noise = false;
+  auto g = std::make_unique<Game>(sp, parse_scenario(json, "test"), 1);
+  g->claim("ICP", false);
+  return g;
+}
+
+std::vector<protocol::SExp> read_one(const std::string& text) {
+  const auto r = protocol::read_sexps(text);
+  EXPECT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.forms.size(), 1u) << text;
+  return r.forms.empty() ? std::vector<protocol::SExp>{} : r.forms[0].items;
+}
+
+double num_of(const protocol::SExp& e) {
+  double v = 0.0;
+  EXPECT_TRUE(protocol::parse_number(e.text, v)) << e.text;
+  return v;
+}
+
+TEST(ServerMessages, FullstateHasRcssserverV15Form) {
+  auto gp = small_game();
+  Game& g = *gp;
+  const std::string fs = format_fullstate(g, 0);
+  EXPECT_EQ(
+      fs.rfind(
+          "(fullstate 0 (pmode play_on) (vmode high normal) (count 0 0 0 0 0 0 0 0) "
+          "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 1.5 -2.25 0.5 0) ",
+          0),
+      0u)
+      << fs;
+  const auto items = read_one(fs);
+  ASSERT_GE(items.size(), 10u);
+  EXPECT_EQ(items[0].text, "fullstate");
+  // Players: ((p l 2 0) x y vx vy body neck (stamina s e r c)) and the goalie with g.
+  const protocol::SExp& me = items[8];
+  ASSERT_TRUE(me.is_list());
+  EXPECT_EQ(to_string(me.items[0]), "(p l 2 0)");
+  EXPECT_DOUBLE_EQ(num_of(me.items[1]), -30.0);
+  EXPECT_DOUBLE_EQ(num_of(me.items[2]), -3.0);
+  EXPECT_EQ(to_string(me.items[7]), "(stamina 8000 1 1 130600)");
+  EXPECT_EQ(to_string(items[9].items[0]), "(p r 1 g 0)");
+  EXPECT_DOUBLE_EQ(num_of(items[9].items[5]), 180.0);
+}
+
+TEST(ServerMessages, FullstateScoreIsFromTheReceiversSide) {
+  const char* json = R"({"play_mode": "play_on", "ball": {"pos": [-50, 0], "vel": [-3, 0]},
+    "teams": {"right": {"name": "R", "players": [{"unum": 7, "control": "external", "pos": [0, 0]}]}}})";
+  protocol::ServerParams sp;
+  sp.noise = false;
+  Game g(sp, parse_scenario(json, "t"), 1);
+  ASSERT_TRUE(g.claim("R", false));
+  for (int k = 0; k < 3; ++k) g.step();
+  ASSERT_EQ(g.referee().score()[1], 1);
+  EXPECT_NE(format_fullstate(g, 0).find("(pmode goal_r) "), std::string::npos);
+  EXPECT_NE(format_fullstate(g, 0).find("(score 1 0)"), std::string::npos);
+  EXPECT_EQ(format_score(g, 'r'), "(score 3 1 0)");
+}
+
+TEST(ServerMessages, SenseBodyAndHearPlayer) {
+  auto gp = small_game();
+  Game& g = *gp;
+  g.submit(0, protocol::DashCmd{100.0, 0.0});
+  g.step();
+  const auto sb = read_one(format_sense_body(g.time(), g.world().player(0)));
+  ASSERT_GE(sb.size(), 14u);
+  EXPECT_EQ(sb[0].text, "sense_body");
+  EXPECT_EQ(sb[1].text, "1");
+  EXPECT_EQ(to_string(sb[2]), "(view_mode high normal)");
+  EXPECT_EQ(to_string(sb[3]), "(stamina 7945 1 130555)");
+  EXPECT_EQ(to_string(sb[4]), "(speed 0.24 0)");
+  EXPECT_EQ(to_string(sb[5]), "(head_angle 0)");
+  EXPECT_EQ(to_string(sb[7]), "(dash 1)");
+  EXPECT_EQ(format_hear_player(5, -30.4, true, 3, "go"), "(hear 5 -30 our 3 \"go\")");
+  EXPECT_EQ(format_hear_player(5, 10.0, false, 3, "go"), "(hear 5 10 opp \"go\")");
+}
+
+TEST(ServerMessages, TrainerLook) {
+  auto gp = small_game();
+  Game& g = *gp;
+  const auto items = read_one(format_look(g));
+  ASSERT_GE(items.size(), 8u);
+  EXPECT_EQ(items[0].text, "ok");
+  EXPECT_EQ(items[1].text, "look");
+  EXPECT_EQ(to_string(items[3]), "((g l) -52.5 0)");
+  EXPECT_EQ(to_string(items[5]), "((b) 1.5 -2.25 0.5 0)");
+  EXPECT_EQ(to_string(items[6].items[0]), "(p \"ICP\" 2)");
+  EXPECT_EQ(to_string(items[7].items[0]), "(p \"Opp\" 1 goalie)");
+}
+
+}  // namespace
+}  // namespace icp::sim
