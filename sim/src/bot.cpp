@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
 
-double angle_of(const Eigen::Vector2d& v) {
-  return std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
-}
+double angle_of(const Eigen::Vector2d& v) { return protocol::rad2deg(std::atan2(v.y(), v.x())); }
 
 const PlayerState* find_player(const World& world, char side, int unum) {
   for (const PlayerState& p : world.players()) {
@@ -62,7 +59,7 @@ std::optional<protocol::PlayerCommand> go_to_point(const protocol::ServerParams&
   if (dist <= tolerance) return std::nullopt;
   const double diff = normalize_angle(angle_of(d) - p.body);
   // Allowed heading error: the target stays within `tolerance` of the path.
-  const double allowed = std::max(8.0, std::atan2(tolerance, dist) * 180.0 / std::numbers::pi);
+  const double allowed = std::max(8.0, protocol::rad2deg(std::atan2(tolerance, dist)));
   if (std::fabs(diff) > allowed) {
     return protocol::TurnCmd{
         std::clamp(diff * (1.0 + sp.inertia_moment * p.vel.norm()), -180.0, 180.0)};

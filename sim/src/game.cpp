@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "icp/protocol/overloaded.hpp"
 #include "icp/sim/bot.hpp"
@@ -263,7 +262,7 @@ void Game::execute(std::size_t i, Pending& pending) {
                 p.catch_ban = params_.catch_ban_cycle;
                 p.flags |= kStateCatch;
                 const Eigen::Vector2d rel = b.pos - p.pos;
-                p.body = normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / std::numbers::pi);
+                p.body = normalize_angle(protocol::rad2deg(std::atan2(rel.y(), rel.x())));
                 world_.push_ball(i, Eigen::Vector2d::Zero());
                 referee_.on_catch(world_, i, time_);
                 ++p.counts.catch_;

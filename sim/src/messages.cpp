@@ -1,7 +1,6 @@
 #include "icp/sim/messages.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "icp/protocol/number_format.hpp"
 #include "icp/protocol/server_message_printer.hpp"
@@ -41,9 +40,8 @@ std::string format_sense_body(int time, const PlayerState& p) {
   const double speed = p.vel.norm();
   const double head = p.body + p.neck;
   const double speed_dir =
-      speed > 0.0
-          ? normalize_angle(std::atan2(p.vel.y(), p.vel.x()) * 180.0 / std::numbers::pi - head)
-          : 0.0;
+      speed > 0.0 ? normalize_angle(protocol::rad2deg(std::atan2(p.vel.y(), p.vel.x())) - head)
+                  : 0.0;
   const CommandCounts& c = p.counts;
   std::string s = "(sense_body " + std::to_string(time);
   s += std::string(" (view_mode ") + (p.high_quality ? "high" : "low") + " " +

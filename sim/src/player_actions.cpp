@@ -2,26 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace icp::sim {
-namespace {
-
-double deg2rad(double d) { return d * std::numbers::pi / 180.0; }
-double rad2deg(double r) { return r * 180.0 / std::numbers::pi; }
-Eigen::Vector2d polar(double r, double deg) {
-  return {r * std::cos(deg2rad(deg)), r * std::sin(deg2rad(deg))};
-}
-
-}  // namespace
-
-double normalize_angle(double deg) {
-  if (!std::isfinite(deg)) return 0.0;
-  double a = std::fmod(deg, 360.0);
-  if (a > 180.0) a -= 360.0;
-  if (a <= -180.0) a += 360.0;
-  return a;
-}
+using protocol::deg2rad;
+using protocol::polar;
+using protocol::rad2deg;
 
 bool is_kickable(const protocol::ServerParams& sp, const PlayerState& player,
                  const BallState& ball) {

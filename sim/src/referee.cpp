@@ -1,7 +1,8 @@
 #include "icp/sim/referee.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "icp/protocol/angle.hpp"
 
 namespace icp::sim {
 namespace {
@@ -249,7 +250,7 @@ void Referee::judge(World& world, int time) {
       if (protocol::is_restart(mode_)) {
         if (catcher_) {
           const PlayerState& g = world.player(*catcher_);
-          const double a = g.body * std::numbers::pi / 180.0;
+          const double a = protocol::deg2rad(g.body);
           const double d = params_.player_size + params_.ball_size;
           world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
         } else if (goal_kick_taken_) {

@@ -12,9 +12,7 @@ namespace {
 constexpr double kEps = 1.0e-10;
 
 double quantize(double v, double q) { return std::rint(v / q) * q; }
-double angle_of(const Eigen::Vector2d& v) {
-  return std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
-}
+double angle_of(const Eigen::Vector2d& v) { return protocol::rad2deg(std::atan2(v.y(), v.x())); }
 std::string deg(double d) { return std::to_string(static_cast<long>(std::lround(d))); }
 std::string num(double v) { return protocol::format_number(v); }
 
@@ -187,7 +185,7 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
   for (const Line& l : lines) {
     const double ang = normalize_angle(l.normal - head);
     if (std::fabs(ang) >= 90.0 || l.offset <= 0.0) continue;
-    const double d = l.offset / std::cos(ang * std::numbers::pi / 180.0);
+    const double d = l.offset / std::cos(protocol::deg2rad(ang));
     if (best == nullptr || d < best_dist) {
       best = &l;
       best_dist = d;

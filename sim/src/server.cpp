@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 
 #include "icp/protocol/command_parser.hpp"
 #include "icp/protocol/overloaded.hpp"
@@ -286,8 +285,8 @@ void Server::send_cycle_messages() {
       const PlayerState& sp = w.player(s.speaker);
       const Eigen::Vector2d rel = sp.pos - me.pos;
       if (rel.norm() > params_.audio_cut_dist) continue;
-      const double dir = normalize_angle(std::atan2(rel.y(), rel.x()) * 180.0 / std::numbers::pi -
-                                         (me.body + me.neck));
+      const double dir =
+          normalize_angle(protocol::rad2deg(std::atan2(rel.y(), rel.x())) - (me.body + me.neck));
       c->socket.send_to(c->peer,
                         format_hear_player(t, dir, sp.side == me.side, sp.unum, s.message));
     }

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "icp/sim/bot.hpp"
 #include "icp/sim/game.hpp"
@@ -94,7 +93,7 @@ TEST(Bots, GoalShotPastTheGoalieScores) {
   const auto p9 = g.claim("T", false);
   ASSERT_TRUE(p9);
   // Aim at the far post side (52.5, -6) from (36.6, 6): away from the goalie.
-  const double dir = std::atan2(-6.0 - 6.0, 52.5 - 36.6) * 180.0 / std::numbers::pi;
+  const double dir = protocol::rad2deg(std::atan2(-6.0 - 6.0, 52.5 - 36.6));
   g.submit(*p9, protocol::KickCmd{100.0, dir});
   for (int k = 0; k < 100 && !g.outcome(); ++k) g.step();
   ASSERT_TRUE(g.outcome());

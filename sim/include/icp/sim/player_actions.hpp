@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "icp/protocol/angle.hpp"
 #include "icp/protocol/server_params.hpp"
 #include "icp/sim/player_state.hpp"
 #include "icp/sim/rng.hpp"
@@ -10,8 +11,8 @@
 /// state. Angles in degrees, accelerations in metres per cycle squared.
 namespace icp::sim {
 
-/// Normalises an angle to (-180, 180].
-double normalize_angle(double deg);
+/// Normalises an angle to (-180, 180] (the protocol's convention).
+using protocol::normalize_angle;
 
 /// Effective kick acceleration on the ball: power clamped to
 /// [min_power, max_power], times kick_power_rate, reduced by
