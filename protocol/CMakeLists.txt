@@ -26,6 +26,8 @@ add_executable(icp_protocol_tests
   tests/udp_test.cpp
 )
 target_link_libraries(icp_protocol_tests PRIVATE icp_protocol GTest::gtest_main)
+target_compile_definitions(icp_protocol_tests PRIVATE
+  ICP_PROTOCOL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(icp_protocol_tests)
 
 # The libFuzzer harness as a CMake target (configure with clang and

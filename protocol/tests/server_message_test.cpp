@@ -3,6 +3,7 @@
 // messages are clear errors.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "icp/protocol/server_message_parser.hpp"
@@ -73,19 +74,22 @@ TEST(ServerMessages, GoalieFlagFollowedByType) {
   EXPECT_TRUE(std::get<FullState>(m).players.at(0).goalie);
 }
 
-TEST(ServerMessages, ThisServersFormsPrintBackToTheSameText) {
-  const char* golden[] = {kServerFullState,
-                          "(init l 2 before_kick_off)",
-                          "(reconnect r play_on)",
-                          "(think)",
-                          "(hear 12 referee kick_in_r)",
-                          "(error unknown_command)",
-                          "(server_param (ball_decay 0.94) (team_l_start \"\"))"};
-  for (const char* text : golden) {
+// golden/server_messages.txt: one message a line, in this server's form
+// (also for other readers of the protocol, such as the viewer's).
+TEST(ServerMessages, TheGoldenMessagesPrintBackToTheSameText) {
+  std::ifstream in(ICP_PROTOCOL_GOLDEN_DIR "/server_messages.txt");
+  ASSERT_TRUE(in) << ICP_PROTOCOL_GOLDEN_DIR;
+  int count = 0;
+  for (std::string text; std::getline(in, text);) {
+    if (text.empty()) continue;
+    ++count;
     const ServerMessage m = parse_ok(text);
+    EXPECT_FALSE(std::holds_alternative<OtherMessage>(m)) << text;
     EXPECT_EQ(format_server_message(m), text);
     EXPECT_EQ(parse_ok(format_server_message(m)), m) << text;
   }
+  EXPECT_GE(count, 10);
+  EXPECT_EQ(format_server_message(parse_ok(kServerFullState)), kServerFullState);
 }
 
 TEST(ServerMessages, EveryKindIsRecognised) {
