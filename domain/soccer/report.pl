@@ -374,8 +374,10 @@ error_text(_, _, "-").
 %   the plan's goal reached before an opponent had the ball and before the
 %   next decision: the partner, then the ball holder, controls the ball
 %   (double pass); the partner controls it (direct pass); the ball crosses
-%   the goal line between the posts (shot); the ball holder still has it at
-%   the next decision or at the end (hold).
+%   the goal line between the posts (shot); no opponent had the ball for 6
+%   cycles and the ball holder still has it then (hold: the domain projects
+%   a hold over the decision after it, hold_horizon; a pass decided in
+%   between ends the hold's window).
 decisions(Traces, Frames, End, Ds) :-
     (   member(T, Traces), plans(T, Ps0), Ps0 \== []
     ->  include([P]>>(arg(3, P, T0), T0 < End), Ps0, Ps)
@@ -385,9 +387,16 @@ decisions(Traces, Frames, End, Ds) :-
 
 decisions_([], _, _, []).
 decisions_([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
-    (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
-    window(Frames, T0, Until, W),
-    (   plan_reached(K, Own, Partner, W) -> S = 1 ; S = 0 ),
+    (   K == hold
+    ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
+        window(Frames, T0, Until, W),
+        (   \+ ( member(F, W), opp_controls(F) ),
+            ( Cut == true -> true ; last(W, FL) -> controls(FL, Own) ; true )
+        ->  S = 1 ; S = 0 )
+    ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
+        window(Frames, T0, Until, W),
+        (   plan_reached(K, Own, Partner, W) -> S = 1 ; S = 0 )
+    ),
     decisions_(Ps, Frames, End, Ds).
 
 window(Frames, T0, Until, W) :-
@@ -403,9 +412,15 @@ plan_reached(goal_shot, _, _, W) :-
     (   opp_controls(F) -> !, fail
     ;   frame_ball(F, X, Y), X >= 52.5, abs(Y) =< 7.01 -> !
     ).
-plan_reached(hold, Own, _, W) :-
-    \+ ( member(F, W), opp_controls(F) ),
-    (   last(W, F) -> controls(F, Own) ; true ).
+%   A hold is judged over the 6 cycles it was projected over, through the
+%   holds that follow it; a pass or shot decided in between cuts it (Cut =
+%   true: from then on the ball is that plan's).
+hold_until(Ps, T0, End, Until, Cut) :-
+    H is min(End, T0 + 6),
+    (   member(plan(_, K, T1, _, _, _, _), Ps), K \== hold
+    ->  ( T1 < H -> Until = T1, Cut = true ; Until = H, Cut = false )
+    ;   Until = H, Cut = false
+    ).
 
 %   The frames from the first at which one of Ps controls the ball, if no
 %   opponent controlled it before.

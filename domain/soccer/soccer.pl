@@ -526,6 +526,18 @@ pass_kick(Y, Mode, V, Delay) :-
     soccer_param(kick_delay, D0),
     rolling_extra(D0, Delay).
 
+%   kick_reliability(+P, +Target, -Pr): how likely the basic agent's kick
+%   by P sends the ball as projected, under the server's kick and ball
+%   noise and the body's kicking: 0.92 from a ball at rest on the side of
+%   the target (Target a point or the teammate it goes to), times 0.9 when
+%   the ball is still rolling, times 0.9 when it lies behind the kicker.
+kick_reliability(P, Target, Pr) :-
+    (   integer(Target) -> rest_pos(Target, To) ; To = Target ),
+    val(ballPos, B),
+    soccer_param(kick_reliability, R0),
+    (   rolling_extra(0, 1) -> R1 is R0 * 0.9 ; R1 = R0 ),
+    (   known_pos(P, PP), is_list(To), kick_cycles(PP, B, To, 2) -> Pr is R1 * 0.9 ; Pr = R1 ).
+
 %   A ball still rolling (a pass just received) is stopped first: one
 %   cycle more before the kick.
 rolling_extra(D0, D) :-
@@ -829,7 +841,7 @@ def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< 1.085).
 
 %  The goals of the plans: the ball with the player that should have it,
 %  and no opponent with it.
-def(keeps_ball(P), and(has_ball(P), neg(ball_lost))).
+def(keeps_ball(P), and([has_ball(P), neg(ball_lost), kickMissed = false])).
 
 %  The opponents of a projection, each as one of its likely behaviours.
 proc(opponents_play,
@@ -867,12 +879,32 @@ proc(opponent_moves(O),
                 prob(P, oppMove(O, early), oppMove(O, late))) ])).
 
 %  The candidate plans, projected against the opponents in play.
+%  A kick goes where it is meant to with the probability of
+%  kick_reliability/3; the branch where it does not is not followed (it
+%  counts as a failed plan).
+proc(kick_executes(P, Target),
+     pi(K, pi(T, pi(Pr, [ ?(K = P), ?(T = Target),
+                          ?(prolog(kick_reliability(K, T, Pr))),
+                          prob(Pr, [], missKick) ])))).
+
+%  In projection: the kick went wrong; the plan's steps are given up
+%  (abortIf in the projections) and the plan has failed.
+prim_fluent(kickMissed).
+initial_val(kickMissed, false).
+exog_action(missKick).
+poss(missKick, true).
+causes_val(missKick, kickMissed, true, true).
+causes_val(missKick, planDone, true, true).
+causes_val(startProjection(_, _, _), kickMissed, false, true).
+
 proc(project_double_pass(Own, Partner),
      [ look_for_free_space(Own, Partner),
        startProjection(double_pass, Own, Partner),
-       pconc([ directPass(Own, Partner, pass_NORMAL),
-               double_pass_rest(Own, Partner),
-               setPlanDone ],
+       pconc(abortIf(kickMissed = true,
+                     [ kick_executes(Own, Partner),
+                       directPass(Own, Partner, pass_NORMAL),
+                       double_pass_rest(Own, Partner),
+                       setPlanDone ]),
              opponents_play) ]).
 
 %  From the first pass under way on: the partner receives it, holds the
@@ -882,14 +914,17 @@ proc(double_pass_rest(Own, Partner),
              if(and(isBallKickable(Partner), neg(ball_lost)),
                 [ holdBall(Partner, 100, freePos),
                   waitFor(or(near_free_position(Own), ball_lost)),
-                  if(neg(ball_lost), [ kickTo(Partner, freePos, 0.8), receivePass(Own) ]) ]) ],
+                  if(neg(ball_lost), [ kick_executes(Partner, freePos),
+                                       kickTo(Partner, freePos, 0.8), receivePass(Own) ]) ]) ],
            moveToPos(Own, freePos))).
 
 proc(project_direct_pass(Own, Partner),
      [ startProjection(direct_pass, Own, Partner),
-       pconc([ directPass(Own, Partner, pass_NORMAL),
-               receivePass(Partner),
-               setPlanDone ],
+       pconc(abortIf(kickMissed = true,
+                     [ kick_executes(Own, Partner),
+                       directPass(Own, Partner, pass_NORMAL),
+                       receivePass(Partner),
+                       setPlanDone ]),
              opponents_play) ]).
 
 %  Keeping the ball through the hold (hold_cycles) and the decision after
@@ -911,10 +946,11 @@ proc(rest_double_pass(Own),
      if(isBallKickable(Own),
         project_double_pass(Own, passPartner),
         [ startProjection(double_pass, Own, passPartner),
-          pconc([ if(and(lastKicker = passPartner, neg(isBallKickable(passPartner))),
-                     receivePass(Own),
-                     double_pass_rest(Own, passPartner)),
-                  setPlanDone ],
+          pconc(abortIf(kickMissed = true,
+                        [ if(and(lastKicker = passPartner, neg(isBallKickable(passPartner))),
+                             receivePass(Own),
+                             double_pass_rest(Own, passPartner)),
+                          setPlanDone ]),
                 opponents_play) ])).
 
 proc(rest_direct_pass(Own),

@@ -80,6 +80,7 @@ soccer_param(return_end_speed, 0.8).      % Figure 5: kickTo(..., freePos, 0.8)
 soccer_param(return_lead, 4.0).           % pass back when Own is this near freePos
 soccer_param(press_distance, 5.0).        % an opponent presses the ball holder at 5 m
 soccer_param(hold_distance, 0.735).       % holdBall: (player_size + ball_size + kickable) / 2
+soccer_param(kick_reliability, 0.92).     % a kick goes as projected (soccer.pl: kick_reliability/3)
 soccer_param(race_bias, 0.0).             % race_win_probability/2: a tie is even
 soccer_param(race_scale, 0.8).            % ... and one cycle of margin is 78 %
 

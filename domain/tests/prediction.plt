@@ -123,23 +123,31 @@ test(race_probability_logistic) :-
     race_win_probability(-2, Pm), assertion(abs(Pm - (1 - P2)) < 1.0e-9).
 
 %   Figure 8: the double pass beats a presser, but not an interceptor that
-%   goes for the ball at once; under the prior it is in between, and the
-%   traces are one per projected behaviour of the one opponent in play.
-test(double_pass_against_presser, [true(P =:= 1.0)]) :-
-    proj(figure8, [opp(1)-[press-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
+%   goes for the ball at once; under the prior it is in between. Each kick
+%   goes as projected with kick_reliability (0.92 from a ball at rest on
+%   the side of the target): two kicks.
+reliability(R) :- soccer_param(kick_reliability, R).
+
+test(double_pass_against_presser) :-
+    proj(figure8, [opp(1)-[press-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _),
+    reliability(R),
+    assertion(abs(P - R*R) < 1.0e-9).
 
 test(double_pass_against_interceptor, [true(P =:= 0.0)]) :-
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
 
+%   The prior: six behaviours in play, two of which (the interceptors) win.
 test(double_pass_under_prior) :-
-    proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), P, stats(1, N, _)),
-    assertion(P > 0.3), assertion(P < 0.9),
-    assertion(N =:= 6).
+    proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), P, _),
+    reliability(R),
+    assertion(abs(P - R*R*4/6) < 1.0e-6).
 
 %   The belief weights the behaviours: 70 % presser, 30 % interceptor.
-test(double_pass_weighted_by_belief, [true(abs(P - 0.7) < 1.0e-6)]) :-
+test(double_pass_weighted_by_belief) :-
     proj(figure8, [opp(1)-[press-0.7, intercept-0.3]], keeps_ball(2),
-         project_double_pass(2, 3), P, stats(1, 2, _)).
+         project_double_pass(2, 3), P, _),
+    reliability(R),
+    assertion(abs(P - 0.7*R*R) < 1.0e-6).
 
 %   A second opponent at the free position is in play too: the traces
 %   multiply, and the pass back is lost whatever the first one does.
@@ -147,20 +155,23 @@ test(second_opponent_in_play) :-
     proj(figure8_blocked, [opp(1)-[press-1.0], opp(2)-[stand-1.0]], keeps_ball(2),
          project_double_pass(2, 3), P, _),
     assertion(P =:= 0.0),
-    proj(figure8_blocked, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N, _)),
-    assertion(N > 6).
+    proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N1, _)),
+    proj(figure8_blocked, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N2, _)),
+    assertion(N2 > N1).
 
 %   An opponent beside the way of a direct pass: a close race, both sides
 %   of which are projected.
 test(close_race_forks) :-
     proj(side_opponent(4.5), [opp(1)-[intercept-1.0]], keeps_ball(3),
-         project_direct_pass(2, 3), P, stats(1, N, _)),
-    assertion(N =:= 2),
-    assertion(P > 0.0), assertion(P < 1.0).
+         project_direct_pass(2, 3), P, _),
+    reliability(R),
+    assertion(P > 0.0), assertion(P < R - 0.01).
 
-test(far_opponent_not_in_play, [true(P =:= 1.0)]) :-
+test(far_opponent_not_in_play) :-
     proj(side_opponent(9.0), [opp(1)-[intercept-1.0]], keeps_ball(3),
-         project_direct_pass(2, 3), P, _).
+         project_direct_pass(2, 3), P, _),
+    reliability(R),
+    assertion(abs(P - R) < 1.0e-9).
 
 :- end_tests(predicting_projection).
 
@@ -187,7 +198,7 @@ test(double_pass_against_known_presser) :-
     online(2, figure8, [at(0, set(oppBelief(opp(1)), [press-1.0]))], play_soccer,
            _, Executed, Lines),
     assertion(Executed = [directPass(2, 3, pass_NORMAL), moveToPos(2, _)|_]),
-    assertion(has_line(Lines, "choosePlan(double_pass,1.0)")),
+    assertion(has_line(Lines, "choosePlan(double_pass,0.8464)")),   % 0.92 per kick
     assertion(has_line(Lines, "PLANNED DOUBLE PASS.")).
 
 %   Against an opponent that goes for the ball the double pass is
