@@ -162,8 +162,8 @@ ends_when(moveToPos(P, Pos),
 
 prim_action(receivePass(_P)).
 poss(receivePass(_), true).
-causes_val(receivePass(P), playerPos(P), run(playerPos(P), Pos, 1, now),
-           and(neg(lastKicker = P), prolog(own_intercept_point(P, Pos)))).
+causes_val(receivePass(P), playerPos(P), M,
+           and(neg(lastKicker = P), prolog(receive_run(P, M)))).
 ends_when(receivePass(P), or([ball_near_player(P), kickable(P), ball_far(P)])).
 
 prim_action(intercept(_P)).
@@ -822,6 +822,11 @@ exog_action(oppMove(_Opp, _Variant)).
 poss(oppMove(_, _), true).
 causes_val(oppMove(O, V), playerPos(O), M, prolog(opp_move(O, V, M))).
 causes_val(oppMove(O, _), oppPhase(O), playPhase, true).
+%  On the losing side of a race the opponent gets to the ball only after
+%  the receiver (its way may cross the ball's before that).
+prim_fluent(oppEarliest(O)) :- opponent(O).
+initial_val(oppEarliest(O), 0) :- opponent(O).
+causes_val(oppMove(O, V), oppEarliest(O), T, prolog(opp_earliest(O, V, T))).
 
 %  run_by(P0, Target, T0, TArr): from P0 at T0 to Target at TArr, in equal
 %  steps at whole cycles (the two sides of a close race).
@@ -866,9 +871,9 @@ proc(opponent_as(O, B),
      [ setBehaviour(O, B),
        while(and(neg(ball_lost), planDone = false),
              [ opponent_moves(O),
-               waitFor(or([ opp_has_reach(O), ball_lost, planDone = true,
-                            playPhase > oppPhase(O) ])),
-               if(and([opp_has_reach(O), neg(ball_lost), planDone = false]),
+               waitFor(or([ and(opp_has_reach(O), now >= oppEarliest(O)), ball_lost,
+                            planDone = true, playPhase > oppPhase(O) ])),
+               if(and([opp_has_reach(O), now >= oppEarliest(O), neg(ball_lost), planDone = false]),
                   interceptBall(O)) ]) ]).
 
 %  A close race for a rolling ball forks: with probability P the server's
@@ -1286,17 +1291,27 @@ chase_scale(_, 1.0).
 %   running for the ball yet: the race is decided when it is).
 receiver_arrival(R, Ball, Now, T) :-
     catch(ll(playerPos(R), M), _, fail),
-    M = run(_, _, _, _),
+    ( M = run(_, _, _, _) ; M = dash(_, _, _, _, _) ),
     T0 is ceiling(Now - 1.0e-9),
     Tmax is T0 + 60,
     (   between(T0, Tmax, T),
         decay_at(Ball, T, BP, _),
-        run_at(M, T, RP),
+        model_at(M, T, RP),
         vec_dist(BP, RP, D),
         D =< 1.0
     ->  true
     ;   T = 1000
     ).
+
+model_at(M, T, P) :- M = run(_, _, _, _), !, run_at(M, T, P).
+model_at(M, T, P) :- dash_at(M, T, P).
+
+%   A teammate receiving a pass runs to where it meets the ball, from the
+%   velocity it has (no cycle lost when it already runs that way).
+receive_run(P, M) :-
+    own_intercept_point(P, Pos),
+    now(Now),
+    dash_model(P, Pos, 1, Now, M).
 
 %   The ball is rolling, or kicked to roll from Start on (a kick the player
 %   decided now is made a cycle later; players react to it from then).
@@ -1347,6 +1362,17 @@ intercept_run(B, O, P0, Ball, Now, Variant, Model) :-
         Model = run_by(P0, Target, Now, TArr)
     ;   Model = run(P0, P0, 1, Now)
     ).
+
+%   opp_earliest(+O, +Variant, -T): the first cycle O may take the ball:
+%   after the receiver on the losing side of a race, at once otherwise.
+opp_earliest(_, late, T) :-
+    now(Now),
+    rolling_ball(Now, Ball, _),
+    val(passTarget, R),
+    receiver_arrival(R, Ball, Now, TRec),
+    !,
+    T is TRec + 1.
+opp_earliest(_, _, 0).
 
 %   One of ours is at the ball.
 ours_at_ball(BP) :-

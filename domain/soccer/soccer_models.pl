@@ -301,10 +301,12 @@ intercept_point_v(Model, OppPos, Vel, Ball, Now, T, Pos) :-
 %   where the ball is then. Such a player re-aims every cycle at the first
 %   point of the ball's way it believes it can reach running at 95 % of
 %   the maximal speed at once (less a cycle to turn when the point is more
-%   than 20 degrees off its way), and moves by the server's dash (Scale of
-%   full power) and decay; it turns instead of dashing when the point is
-%   more than 20 degrees off. Optimistic aims make it slower than an
-%   optimal interceptor (intercept_point/6). Fails after 40 cycles.
+%   than 20 degrees off), and moves by the server's dash (Scale of full
+%   power) and decay. It turns instead of dashing when its body points
+%   more than 8 degrees (or the angle of 0.3 m at the point) away from the
+%   point; it faces the way it moves, or the ball when it stands.
+%   Optimistic aims make it slower than an optimal interceptor
+%   (intercept_point/6). Fails after 40 cycles.
 
 %   The projection asks twice in a row (the race, then the run): the last
 %   answer is kept (the predicate is a function of its arguments).
@@ -313,7 +315,11 @@ chase(P0, V0, Scale, Ball, Start, T, Pos) :-
     (   nb_current(soccer_models_chase, Key-Answer)
     ->  Answer = found(T, Pos)
     ;   T0 is ceiling(Start - 1.0e-9),
-        (   chase_(0, T0, 1, P0, V0, Scale, Ball, T1, Pos1)
+        decay_at(Ball, T0, B0, _),
+        (   vec_norm(V0, S0), S0 >= 0.1 -> vec_unit(V0, Dir0)
+        ;   vec_sub(B0, P0, ToB), vec_unit(ToB, Dir0)
+        ),
+        (   chase_(0, T0, 1, P0, V0, Dir0, Scale, Ball, T1, Pos1)
         ->  Answer = found(T1, Pos1)
         ;   Answer = none
         ),
@@ -321,7 +327,7 @@ chase(P0, V0, Scale, Ball, Start, T, Pos) :-
         Answer = found(T, Pos)
     ).
 
-chase_(K, T0, J0, P, V, Scale, Ball, T, Pos) :-
+chase_(K, T0, J0, P, V, Dir, Scale, Ball, T, Pos) :-
     K =< 40,
     Tk is T0 + K,
     decay_at(Ball, Tk, B, _),
@@ -330,9 +336,11 @@ chase_(K, T0, J0, P, V, Scale, Ball, T, Pos) :-
     ->  T = Tk, Pos = B
     ;   chase_aim(P, V, Ball, Tk, J0, J, Aim),
         vec_sub(Aim, P, To),
+        vec_norm(To, DA),
         vec_unit(To, U),
-        (   turn_needed(V, U) -> Acc = [0.0, 0.0]
-        ;   soccer_param(player_accel, A0), A is A0 * Scale, vec_scale(A, U, Acc)
+        (   off_heading(Dir, U, DA)
+        ->  Acc = [0.0, 0.0], Dir1 = U                 % a turn: no dash this cycle
+        ;   soccer_param(player_accel, A0), A is A0 * Scale, vec_scale(A, U, Acc), Dir1 = U
         ),
         vec_add(V, Acc, V1a),
         cap_speed(V1a, V1),
@@ -341,8 +349,16 @@ chase_(K, T0, J0, P, V, Scale, Ball, T, Pos) :-
         vec_scale(Dec, V1, V2),
         K1 is K + 1,
         J1 is max(1, J - 2),                 % the aim moves little from cycle to cycle
-        chase_(K1, T0, J1, P1, V2, Scale, Ball, T, Pos)
+        chase_(K1, T0, J1, P1, V2, Dir1, Scale, Ball, T, Pos)
     ).
+
+%   The body is off the way to a point at distance D (go_to_point's rule).
+off_heading([DX, DY], [UX, UY], D) :-
+    D > 0.3,
+    Cos is max(-1.0, min(1.0, DX*UX + DY*UY)),
+    Angle is acos(Cos) * 180 / pi,
+    Allowed is max(8.0, atan2(0.3, D) * 180 / pi),
+    Angle > Allowed.
 
 %   A player moving slower than 0.1 m/cycle is taken to face its point.
 turn_needed(V, [UX, UY]) :-

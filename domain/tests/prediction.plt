@@ -159,13 +159,14 @@ test(second_opponent_in_play) :-
     proj(figure8_blocked, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N2, _)),
     assertion(N2 > N1).
 
-%   An opponent beside the way of a direct pass: a close race, both sides
-%   of which are projected.
+%   An opponent 4 m beside the receiver of a direct pass: a close race,
+%   both sides of which are projected (the kick's failure is the third
+%   trace).
 test(close_race_forks) :-
-    proj(side_opponent(4.5), [opp(1)-[intercept-1.0]], keeps_ball(3),
-         project_direct_pass(2, 3), P, _),
+    proj(near_receiver, [opp(1)-[intercept-1.0]], keeps_ball(3),
+         project_direct_pass(2, 3), P, stats(1, 3, _)),
     reliability(R),
-    assertion(P > 0.0), assertion(P < R - 0.01).
+    assertion(P > 0.1), assertion(P < R - 0.1).
 
 test(far_opponent_not_in_play) :-
     proj(side_opponent(9.0), [opp(1)-[intercept-1.0]], keeps_ball(3),

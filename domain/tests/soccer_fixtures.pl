@@ -41,6 +41,14 @@ world(side_opponent(D),
         player(3) = [15.0, 0.0],
         player(opp(1)) = [7.0, D],
         kickable(2) = true ]).
+%   The same pass with the opponent 4 m beside the receiver: the race for
+%   the ball is close.
+world(near_receiver,
+      [ ball = [0.5, 0.0],
+        player(2) = [0.0, 0.0],
+        player(3) = [15.0, 0.0],
+        player(opp(1)) = [14.0, 4.0],
+        kickable(2) = true ]).
 %   Player 2 with the ball 14 m in front of the goal, the goalie near the
 %   left post.
 world(goal_chance,
