@@ -51,6 +51,17 @@ void idle(FieldSim& f, int cycles) {
   for (int i = 0; i < cycles; ++i) f.step(BodyCommand::none());
 }
 
+/// Steps `a` on `f` until it ends (at most `max` steps), then updates `wm`.
+void run_to_end(Ability& a, FieldSim& f, WorldModel& wm, int max) {
+  for (int i = 0; i < max; ++i) {
+    wm.update(f.fs);
+    const auto st = a.step(wm);
+    if (st.status != AbilityStep::kRunning) break;
+    f.step(st.command);
+  }
+  wm.update(f.fs);
+}
+
 bb::Command command(const char* name, std::initializer_list<bb::Param> params) {
   bb::Command c;
   std::snprintf(c.ability, sizeof c.ability, "%s", name);
@@ -249,12 +260,7 @@ TEST(Coarse, HoldBallEndsWithTheBallAtRest) {
   Scene s({0, 0}, 0, {-0.6, 0.0});
   s.f.add_player('r', 3, {-4, 0.5});
   HoldBall hold(1);
-  for (int i = 0; i < 3; ++i) {
-    s.wm.update(s.f.fs);
-    const auto st = hold.step(s.wm);
-    if (st.status != AbilityStep::kRunning) break;
-    s.f.step(st.command);
-  }
+  run_to_end(hold, s.f, s.wm, 3);
   idle(s.f, 3);
   s.wm.update(s.f.fs);
   EXPECT_TRUE(s.wm.self()->kickable);
@@ -271,13 +277,7 @@ TEST(Coarse, HoldBallTowardTheNextKickNeedsOneKick) {
     Scene s({0, 0}, 0, {0.7, 0.0}, {0.3, 0});
     s.f.add_player('r', 3, {5, 0.5});
     HoldBall hold(5, toward ? std::optional<Vec2>(next_kick) : std::nullopt);
-    for (int i = 0; i < 6; ++i) {
-      s.wm.update(s.f.fs);
-      const auto st = hold.step(s.wm);
-      if (st.status != AbilityStep::kRunning) break;
-      s.f.step(st.command);
-    }
-    s.wm.update(s.f.fs);
+    run_to_end(hold, s.f, s.wm, 6);
     ASSERT_TRUE(s.wm.self()->kickable);
     const Vec2 rel = s.wm.ball().pos - s.wm.self()->pos;
     const double off = std::fabs(normalize_angle(direction_of(rel) - direction_of(next_kick)));
@@ -299,13 +299,7 @@ TEST(Coarse, HoldBallTowardTheNextKickAvoidsANearOpponent) {
   Scene s({0, 0}, 0, {0.7, 0.0}, {0.0, 0});
   s.f.add_player('r', 3, {-2.0, 0.3});
   HoldBall hold(4, Vec2(-12, 0));
-  for (int i = 0; i < 5; ++i) {
-    s.wm.update(s.f.fs);
-    const auto st = hold.step(s.wm);
-    if (st.status != AbilityStep::kRunning) break;
-    s.f.step(st.command);
-  }
-  s.wm.update(s.f.fs);
+  run_to_end(hold, s.f, s.wm, 5);
   ASSERT_TRUE(s.wm.self()->kickable);
   const Vec2 rel = s.wm.ball().pos - s.wm.self()->pos;
   const double off = std::fabs(normalize_angle(direction_of(rel) - 180.0));

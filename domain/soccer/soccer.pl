@@ -1091,7 +1091,7 @@ actor(nextCheck, none).
 proc(execute_double_pass_monitored(Own),
      [ look_for_free_space(Own, passPartner),
        startPlan(45),
-       pconc(monitor_double_pass(Own),
+       pconc(monitor_plan(Own, double_pass),
              abortIf(planAborted = true,
                      [ directPass(Own, passPartner, pass_NORMAL),
                        pconc([ receivePass(passPartner),
@@ -1104,18 +1104,22 @@ proc(execute_double_pass_monitored(Own),
                        setTrySucceeded(true),
                        endPlan ])) ]).
 
-proc(monitor_double_pass(Own),
+%  The monitor of a running plan of Kind: every monitor_period cycles the
+%  projected success of its rest (rest_success).
+proc(monitor_plan(Own, Kind),
      while(planRunning = true,
            [ waitFor(or(now >= monitorNext, planRunning = false)),
              if(planRunning = true,
-                if(or(now > planDeadline,
-                      pproj(keeps_ball(Own), rest_double_pass(Own)) < abort_below),
+                if(or(now > planDeadline, rest_success(Own, Kind) < abort_below),
                    [ print('PLAN ABORTED.'), abortPlan ],
                    nextCheck)) ])).
 
+def(rest_success(Own, double_pass), pproj(keeps_ball(Own), rest_double_pass(Own))).
+def(rest_success(Own, direct_pass), pproj(keeps_ball(passPartner), rest_direct_pass(Own))).
+
 proc(execute_direct_pass_monitored(Own),
      [ startPlan(30),
-       pconc(monitor_direct_pass(Own),
+       pconc(monitor_plan(Own, direct_pass),
              abortIf(planAborted = true,
                      [ directPass(Own, passPartner, pass_NORMAL),
                        receivePass(passPartner),
@@ -1123,14 +1127,6 @@ proc(execute_direct_pass_monitored(Own),
                        setTrySucceeded(true),
                        endPlan ])) ]).
 
-proc(monitor_direct_pass(Own),
-     while(planRunning = true,
-           [ waitFor(or(now >= monitorNext, planRunning = false)),
-             if(planRunning = true,
-                if(or(now > planDeadline,
-                      pproj(keeps_ball(passPartner), rest_direct_pass(Own)) < abort_below),
-                   [ print('PLAN ABORTED.'), abortPlan ],
-                   nextCheck)) ])).
 
 % ---------------------------------------------------------------------------
 % Prolog helpers of the predicting projection

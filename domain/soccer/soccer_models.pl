@@ -223,16 +223,7 @@ run_cycles_(N0, M, N) :- N1 is N0+1, run_cycles_(N1, M, N).
 %   turning) and stops there.
 
 run_at(run(P0, Target, Delay, T0), T, Pos) :-
-    N is max(0, floor(T - T0 - Delay + 1.0e-9)),
-    dash_distance(N, M),
-    vec_sub(Target, P0, V),
-    vec_norm(V, Dist),
-    (   M >= Dist
-    ->  Pos = Target
-    ;   vec_unit(V, U),
-        vec_scale(M, U, Off),
-        vec_add(P0, Off, Pos)
-    ).
+    dash_at(dash(P0, 0.0, Target, Delay, T0), T, Pos).
 
 %!  dash_distance_v(+Cycles, +Speed0, -Metres) is det.
 %
@@ -260,8 +251,13 @@ dash_distance_v(N, V0, M) :-
 
 dash_at(dash(P0, V0, Target, Delay, T0), T, Pos) :-
     N is max(0, floor(T - T0 - Delay + 1.0e-9)),
-    ( Delay > 0 -> U = 0.0 ; U = V0 ),
-    dash_distance_v(N, U, M),
+    (   ( Delay > 0 ; V0 =:= 0 )
+    ->  dash_distance(N, M)                  % from rest (after turning)
+    ;   dash_distance_v(N, V0, M)
+    ),
+    dash_to(P0, Target, M, Pos).
+
+dash_to(P0, Target, M, Pos) :-
     vec_sub(Target, P0, V),
     vec_norm(V, Dist),
     (   M >= Dist
