@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
   signal(SIGTERM, on_signal);
   try {
     icp::agent::bb::BodyBlackboard bb(name);
-    if (fake_version != 0) bb.segment().header.layout_version = static_cast<std::uint32_t>(fake_version);
+    if (fake_version != 0)
+      bb.segment().header.layout_version = static_cast<std::uint32_t>(fake_version);
     std::printf("icp_bb_echo ready %s\n", name.c_str());
     std::fflush(stdout);
     using clock = std::chrono::steady_clock;

@@ -18,21 +18,27 @@ int main(int argc, char** argv) {
   icp::agent::AgentConfig cfg;
   std::string level = "info";
   app.add_option("--team", cfg.team, "team name")->required();
-  app.add_option("--unum", cfg.unum, "uniform number (expected from the server; names the blackboard)")
+  app.add_option("--unum", cfg.unum,
+                 "uniform number (expected from the server; names the blackboard)")
       ->required()
       ->check(CLI::Range(1, 11));
   app.add_flag("--goalie", cfg.goalie, "connect as the goalie");
   app.add_flag("--reconnect", cfg.reconnect, "take over player UNUM with (reconnect TEAM UNUM)");
   app.add_option("--host", cfg.host, "soccer server host")->capture_default_str();
-  app.add_option("--port", cfg.port, "soccer server player port")->capture_default_str()->check(CLI::Range(1, 65535));
-  app.add_option("--blackboard", cfg.blackboard, "shared-memory segment name (default /icp_bb_<team>_<unum>)");
+  app.add_option("--port", cfg.port, "soccer server player port")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  app.add_option("--blackboard", cfg.blackboard,
+                 "shared-memory segment name (default /icp_bb_<team>_<unum>)");
   app.add_option("--log-level", level, "error, warn, info or debug")
       ->capture_default_str()
       ->check(CLI::IsMember({"error", "warn", "info", "debug"}));
   app.add_flag("--sync", cfg.sync, "synchronous mode: act on (think), answer (done)");
-  app.add_option("--server-timeout", cfg.server_timeout_s, "seconds of server silence before exiting")
+  app.add_option("--server-timeout", cfg.server_timeout_s,
+                 "seconds of server silence before exiting")
       ->capture_default_str();
-  app.add_option("--ball-filter", cfg.ball_filter, "1 = use full state as is; <1 blends with the prediction")
+  app.add_option("--ball-filter", cfg.ball_filter,
+                 "1 = use full state as is; <1 blends with the prediction")
       ->capture_default_str()
       ->check(CLI::Range(0.05, 1.0));
   app.add_option("--await-controller", cfg.await_controller_s,

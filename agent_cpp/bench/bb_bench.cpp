@@ -64,14 +64,19 @@ int main(int argc, char** argv) {
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
   std::sort(us.begin(), us.end());
-  auto pct = [&](double p) { return us[std::min(us.size() - 1, static_cast<std::size_t>(p * us.size()))]; };
+  auto pct = [&](double p) {
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(p * us.size()))];
+  };
   const double mean = std::accumulate(us.begin(), us.end(), 0.0) / static_cast<double>(us.size());
   std::printf("C++ -> C++ -> C++ (ControllerBlackboard), %d round trips\n", rounds);
-  std::printf("  median %.2f us   p99 %.2f us   mean %.2f us   max %.1f us\n", pct(0.5), pct(0.99), mean, us.back());
+  std::printf("  median %.2f us   p99 %.2f us   mean %.2f us   max %.1f us\n", pct(0.5), pct(0.99),
+              mean, us.back());
   if (!out.empty()) {
     FILE* f = std::fopen(out.c_str(), "w");
     if (f) {
-      std::fprintf(f, "| C++ -> C++ -> C++ (ControllerBlackboard, for comparison) | %.2f | %.2f | %.2f | %.1f |\n",
+      std::fprintf(f,
+                   "| C++ -> C++ -> C++ (ControllerBlackboard, for comparison) | %.2f | %.2f | "
+                   "%.2f | %.1f |\n",
                    pct(0.5), pct(0.99), mean, us.back());
       std::fclose(f);
     }

@@ -17,9 +17,12 @@ struct Args {
   const bb::Command& c;
   std::size_t size() const { return c.num_params; }
   bool is_number(std::size_t i) const {
-    return i < c.num_params && (c.params[i].kind == Param::kInt || c.params[i].kind == Param::kFloat);
+    return i < c.num_params &&
+           (c.params[i].kind == Param::kInt || c.params[i].kind == Param::kFloat);
   }
-  bool is_point(std::size_t i) const { return i < c.num_params && c.params[i].kind == Param::kPoint; }
+  bool is_point(std::size_t i) const {
+    return i < c.num_params && c.params[i].kind == Param::kPoint;
+  }
   bool is_atom(std::size_t i) const { return i < c.num_params && c.params[i].kind == Param::kAtom; }
   double num(std::size_t i) const { return c.params[i].x; }
   Vec2 point(std::size_t i) const { return {c.params[i].x, c.params[i].y}; }
@@ -32,13 +35,15 @@ std::unique_ptr<Ability> build(std::string_view name, const Args& a, std::string
   reason = "bad_params";
   const std::size_t n = a.size();
   if (name == "kick") {
-    if (n == 2 && a.is_number(0) && a.is_number(1)) return std::make_unique<Kick>(a.num(0), a.num(1));
+    if (n == 2 && a.is_number(0) && a.is_number(1))
+      return std::make_unique<Kick>(a.num(0), a.num(1));
   } else if (name == "dash") {
     if (n == 1 && a.is_number(0)) return std::make_unique<Dash>(a.num(0));
   } else if (name == "turn") {
     if (n == 1 && a.is_number(0)) return std::make_unique<Turn>(a.num(0));
   } else if (name == "move") {
-    if (n == 2 && a.is_number(0) && a.is_number(1)) return std::make_unique<Move>(a.num(0), a.num(1));
+    if (n == 2 && a.is_number(0) && a.is_number(1))
+      return std::make_unique<Move>(a.num(0), a.num(1));
     if (n == 1 && a.is_point(0)) return std::make_unique<Move>(a.point(0).x(), a.point(0).y());
   } else if (name == "turnToPoint") {
     if (n == 1 && a.is_point(0)) return std::make_unique<TurnToPoint>(a.point(0));
@@ -57,7 +62,7 @@ std::unique_ptr<Ability> build(std::string_view name, const Args& a, std::string
     if (n == 1 && a.is_point(0)) return std::make_unique<Dribble>(a.point(0));
   } else if (name == "directPass") {
     if (n >= 1 && n <= 2 && a.is_number(0)) {
-      const double speed = n == 2 && a.is_atom(1) ? DirectPass::end_speed_of(a.atom(1))
+      const double speed = n == 2 && a.is_atom(1)     ? DirectPass::end_speed_of(a.atom(1))
                            : n == 2 && a.is_number(1) ? a.num(1)
                                                       : DirectPass::end_speed_of("normal");
       if (speed >= 0) return std::make_unique<DirectPass>(static_cast<int>(a.num(0)), speed);
@@ -72,7 +77,8 @@ std::unique_ptr<Ability> build(std::string_view name, const Args& a, std::string
     if (n == 0) return std::make_unique<GoalShot>();
   } else if (name == "holdBall") {
     if (n == 0) return std::make_unique<HoldBall>(1);
-    if (n == 1 && a.is_number(0) && a.num(0) >= 1) return std::make_unique<HoldBall>(static_cast<int>(a.num(0)));
+    if (n == 1 && a.is_number(0) && a.num(0) >= 1)
+      return std::make_unique<HoldBall>(static_cast<int>(a.num(0)));
     if (n == 2 && a.is_number(0) && a.num(0) >= 1 && a.is_point(1))
       return std::make_unique<HoldBall>(static_cast<int>(a.num(0)), a.point(1));
   } else if (name == "stop") {

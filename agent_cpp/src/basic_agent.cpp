@@ -21,7 +21,8 @@ std::string BasicAgent::default_blackboard_name(const std::string& team, int unu
 BasicAgent::BasicAgent(AgentConfig config, Logger& log)
     : config_(std::move(config)),
       log_(log),
-      bb_(config_.blackboard.empty() ? default_blackboard_name(config_.team, config_.unum) : config_.blackboard),
+      bb_(config_.blackboard.empty() ? default_blackboard_name(config_.team, config_.unum)
+                                     : config_.blackboard),
       socket_(config_.host, static_cast<std::uint16_t>(config_.port)),
       sync_(config_.sync) {
   wm_.set_ball_filter(config_.ball_filter);
@@ -30,15 +31,18 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
 
 void BasicAgent::connect() {
   if (config_.await_controller_s > 0) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.await_controller_s);
-    while (bb_.controller().state != bb::PeerState::kAttached && std::chrono::steady_clock::now() < deadline)
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(config_.await_controller_s);
+    while (bb_.controller().state != bb::PeerState::kAttached &&
+           std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     log_.log(Logger::kInfo, "controller {}", bb::to_string(bb_.controller().state));
   }
   const std::string hello =
       config_.reconnect
           ? protocol::format_command(protocol::ReconnectCmd{config_.team, config_.unum})
-          : protocol::format_command(protocol::InitCmd{config_.team, static_cast<double>(config_.version), config_.goalie});
+          : protocol::format_command(protocol::InitCmd{
+                config_.team, static_cast<double>(config_.version), config_.goalie});
   for (int attempt = 0; attempt < 10; ++attempt) {
     socket_.send(hello);
     for (int waited = 0; waited < 1000; waited += 100) {
@@ -50,7 +54,8 @@ void BasicAgent::connect() {
       if (const auto* init = std::get_if<protocol::InitReply>(&*m)) {
         wm_.set_identity(init->side, init->unum);
         if (init->unum != config_.unum)
-          log_.log(Logger::kWarn, "server assigned uniform number {} (asked for {})", init->unum, config_.unum);
+          log_.log(Logger::kWarn, "server assigned uniform number {} (asked for {})", init->unum,
+                   config_.unum);
         log_.log(Logger::kInfo, "connected as {} {} ({})", init->side, init->unum, init->play_mode);
         return;
       }
@@ -63,10 +68,12 @@ void BasicAgent::connect() {
         throw std::runtime_error("server refused " + hello + ": " + err->word);
     }
   }
-  throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" + std::to_string(config_.port));
+  throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" +
+                           std::to_string(config_.port));
 }
 
-void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason, int player) {
+void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text,
+                      const std::string& reason, int player) {
   bb::Event e;
   e.kind = kind;
   e.id = id;
@@ -77,7 +84,8 @@ void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text, co
   if (bb_.push_event(e)) {
     dropped_ = 0;
   } else if (dropped_++ % 100 == 0) {
-    log_.log(Logger::kWarn, "event queue full: {} event(s) dropped (the controller is told)", dropped_);
+    log_.log(Logger::kWarn, "event queue full: {} event(s) dropped (the controller is told)",
+             dropped_);
   }
 }
 
@@ -96,8 +104,12 @@ void BasicAgent::on_fullstate(const protocol::FullState& fs) {
         log_.log(Logger::kDebug, "cycle {}: play mode {}", wm_.cycle(), e.playmode);
         push(bb::Event::kPlaymode, 0, e.playmode.c_str());
         break;
-      case WorldEvent::kBallKicked: push(bb::Event::kBallKicked, 0, nullptr, {}, e.player); break;
-      case WorldEvent::kPassReceived: push(bb::Event::kPassReceived, 0, nullptr, {}, e.player); break;
+      case WorldEvent::kBallKicked:
+        push(bb::Event::kBallKicked, 0, nullptr, {}, e.player);
+        break;
+      case WorldEvent::kPassReceived:
+        push(bb::Event::kPassReceived, 0, nullptr, {}, e.player);
+        break;
     }
   }
   push(bb::Event::kCycle, 0, nullptr);
@@ -106,7 +118,8 @@ void BasicAgent::on_fullstate(const protocol::FullState& fs) {
 
 void BasicAgent::end_current(bool ok, const std::string& reason) {
   if (!current_) return;
-  log_.log(Logger::kDebug, "cycle {}: {} {} {}", wm_.cycle(), current_->name(), ok ? "done" : "failed", reason);
+  log_.log(Logger::kDebug, "cycle {}: {} {} {}", wm_.cycle(), current_->name(),
+           ok ? "done" : "failed", reason);
   push(ok ? bb::Event::kDone : bb::Event::kFailed, current_id_, current_->name(), reason);
   current_.reset();
 }
@@ -116,12 +129,14 @@ void BasicAgent::act() {
   acted_ = true;
   const bb::PeerStatus ctl = bb_.controller();
   if (ctl.state != controller_state_) {
-    log_.log(ctl.state == bb::PeerState::kDied ? Logger::kWarn : Logger::kInfo, "controller {} (pid {})",
-             bb::to_string(ctl.state), ctl.pid);
+    log_.log(ctl.state == bb::PeerState::kDied ? Logger::kWarn : Logger::kInfo,
+             "controller {} (pid {})", bb::to_string(ctl.state), ctl.pid);
     controller_state_ = ctl.state;
   }
-  if (current_ && (ctl.state != bb::PeerState::kAttached || ctl.generation != current_generation_)) {
-    log_.log(Logger::kInfo, "cycle {}: stopping {}: its controller is gone", wm_.cycle(), current_->name());
+  if (current_ &&
+      (ctl.state != bb::PeerState::kAttached || ctl.generation != current_generation_)) {
+    log_.log(Logger::kInfo, "cycle {}: stopping {}: its controller is gone", wm_.cycle(),
+             current_->name());
     current_.reset();  // nobody to tell: a new controller discards old events
   }
   while (auto c = bb_.pop_command()) {
@@ -150,7 +165,8 @@ void BasicAgent::act() {
 
 void BasicAgent::wait_for_controller_idle() {
   if (config_.wait_controller_ms <= 0 || acted_) return;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.wait_controller_ms);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.wait_controller_ms);
   while (bb_.controller().state == bb::PeerState::kAttached && !bb_.controller_idle()) {
     if (std::chrono::steady_clock::now() >= deadline) {
       log_.log(Logger::kDebug, "cycle {}: controller busy, acting without it", wm_.cycle());
@@ -204,7 +220,9 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                      wm_.set_params(p);
                      log_.log(Logger::kDebug, "server_param: {} parameters taken", used);
                    },
-                   [&](const protocol::ErrorMessage& err) { log_.log(Logger::kWarn, "server error: {}", err.word); },
+                   [&](const protocol::ErrorMessage& err) {
+                     log_.log(Logger::kWarn, "server error: {}", err.word);
+                   },
                    [&](const protocol::HearReferee& hear) {
                      // The body stays (its controller may still be finishing) until the
                      // server falls silent or it is stopped.

@@ -6,11 +6,16 @@ namespace icp::agent {
 
 std::optional<protocol::PlayerCommand> BodyCommand::to_command() const {
   switch (kind) {
-    case kKick: return protocol::KickCmd{a, b};
-    case kDash: return protocol::DashCmd{a, 0.0};
-    case kTurn: return protocol::TurnCmd{a};
-    case kMove: return protocol::MoveCmd{a, b};
-    case kNone: break;
+    case kKick:
+      return protocol::KickCmd{a, b};
+    case kDash:
+      return protocol::DashCmd{a, 0.0};
+    case kTurn:
+      return protocol::TurnCmd{a};
+    case kMove:
+      return protocol::MoveCmd{a, b};
+    case kNone:
+      break;
   }
   return std::nullopt;
 }

@@ -10,7 +10,8 @@ void simulate(BodySim& s, const BodyCommand& c, const protocol::ServerParams& sp
   if (c.kind == BodyCommand::kDash) {
     const double power = std::clamp(c.a, sp.min_power, sp.max_power);
     const double dir_rate = power >= 0 ? 1.0 : 0.7;  // backward dashes are weaker
-    accel = polar(std::abs(power) * s.effort * sp.dash_power_rate * dir_rate, power >= 0 ? s.body : s.body + 180.0);
+    accel = polar(std::abs(power) * s.effort * sp.dash_power_rate * dir_rate,
+                  power >= 0 ? s.body : s.body + 180.0);
     if (accel.norm() > sp.player_accel_max) accel *= sp.player_accel_max / accel.norm();
   } else if (c.kind == BodyCommand::kTurn) {
     const double moment = std::clamp(c.a, sp.min_moment, sp.max_moment);
@@ -34,7 +35,8 @@ double kick_rate(const BodySim& p, const Vec2& ball, const protocol::ServerParam
   return sp.kick_power_rate * std::max(0.0, factor);
 }
 
-KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp) {
+KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel,
+                        const protocol::ServerParams& sp) {
   KickPlan plan;
   const double rate = kick_rate(p, ball, sp);
   const double wanted = std::min(accel.norm(), sp.ball_accel_max);
@@ -49,14 +51,17 @@ double first_speed_for(double distance, double end_speed, const protocol::Server
   return std::min(sp.ball_speed_max, end_speed + distance * (1.0 - sp.ball_decay));
 }
 
-BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const protocol::ServerParams& sp) {
+BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius,
+                       const protocol::ServerParams& sp) {
   const Vec2 to = target - s.pos;
   const double dist = to.norm();
   if (dist <= stop_radius) return BodyCommand::none();
   const double angle = normalize_angle(direction_of(to) - s.body);
   // Accept the heading if the straight line passes within half the stop radius.
-  const double tolerance = std::max(3.0, rad2deg(std::asin(std::min(1.0, 0.5 * stop_radius / dist))));
-  if (std::abs(angle) > tolerance) return BodyCommand::turn(turn_moment_for(angle, s.vel.norm(), sp));
+  const double tolerance =
+      std::max(3.0, rad2deg(std::asin(std::min(1.0, 0.5 * stop_radius / dist))));
+  if (std::abs(angle) > tolerance)
+    return BodyCommand::turn(turn_moment_for(angle, s.vel.norm(), sp));
   const Vec2 heading = polar(1.0, s.body);
   const double along = to.dot(heading);
   const double vel_along = s.vel.dot(heading);
@@ -64,8 +69,8 @@ BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius,
   return BodyCommand::dash(std::clamp(needed, 0.0, sp.max_power));
 }
 
-std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p, double radius,
-                                                 int horizon) {
+std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p,
+                                                 double radius, int horizon) {
   const protocol::ServerParams& sp = wm.params();
   const double stop = std::max(0.1, radius - 0.3);
   for (int k = 0; k <= horizon; ++k) {

@@ -148,7 +148,8 @@ const PlayerState* WorldModel::find(PlayerId id) const {
 const PlayerState* WorldModel::ball_owner() const {
   const PlayerState* best = nullptr;
   for (const auto& p : players_)
-    if (p.kickable && (best == nullptr || (p.pos - ball_.pos).norm() < (best->pos - ball_.pos).norm()))
+    if (p.kickable &&
+        (best == nullptr || (p.pos - ball_.pos).norm() < (best->pos - ball_.pos).norm()))
       best = &p;
   return best;
 }

@@ -22,8 +22,8 @@ namespace {
 struct AbilityRun {
   AbilityStep::Status status = AbilityStep::kRunning;
   std::string reason;
-  int cycles = 0;     ///< steps until the end
-  int end_cycle = 0;  ///< server cycle of the world in which it ended
+  int cycles = 0;        ///< steps until the end
+  int end_cycle = 0;     ///< server cycle of the world in which it ended
   WorldModel end_world;  ///< the world in which it ended
 };
 
@@ -68,9 +68,25 @@ bb::Command command(const char* name, std::initializer_list<bb::Param> params) {
   for (const auto& p : params) c.params[c.num_params++] = p;
   return c;
 }
-bb::Param num(double v) { bb::Param p; p.kind = bb::Param::kFloat; p.x = v; return p; }
-bb::Param pt(double x, double y) { bb::Param p; p.kind = bb::Param::kPoint; p.x = x; p.y = y; return p; }
-bb::Param atom(const char* a) { bb::Param p; p.kind = bb::Param::kAtom; std::snprintf(p.atom, sizeof p.atom, "%s", a); return p; }
+bb::Param num(double v) {
+  bb::Param p;
+  p.kind = bb::Param::kFloat;
+  p.x = v;
+  return p;
+}
+bb::Param pt(double x, double y) {
+  bb::Param p;
+  p.kind = bb::Param::kPoint;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+bb::Param atom(const char* a) {
+  bb::Param p;
+  p.kind = bb::Param::kAtom;
+  std::snprintf(p.atom, sizeof p.atom, "%s", a);
+  return p;
+}
 
 struct Scene {
   FieldSim f;
@@ -173,7 +189,10 @@ TEST(Coarse, MultiKickFromBehindThePlayer) {
   double best = 1e9, speed = 0;
   for (int i = 0; i < 60; ++i) {
     const double d = (s.f.fs.ball_pos - Vec2(20, 0)).norm();
-    if (d < best) { best = d; speed = s.f.fs.ball_vel.norm() / s.f.sp.ball_decay; }
+    if (d < best) {
+      best = d;
+      speed = s.f.fs.ball_vel.norm() / s.f.sp.ball_decay;
+    }
     s.f.step(BodyCommand::none());
   }
   EXPECT_LT(best, 2.0);

@@ -1,7 +1,7 @@
 // The blackboard across processes: header refusal, seqlock, both queues,
 // liveness after SIGKILL of either side, restart detection.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -31,9 +31,18 @@ std::string unique_name(const char* what) {
 struct Signal {
   int fds[2];
   Signal() { EXPECT_EQ(pipe(fds), 0); }
-  ~Signal() { close(fds[0]); close(fds[1]); }
-  void post() { char c = 1; (void)!write(fds[1], &c, 1); }
-  void await() { char c; (void)!read(fds[0], &c, 1); }
+  ~Signal() {
+    close(fds[0]);
+    close(fds[1]);
+  }
+  void post() {
+    char c = 1;
+    (void)!write(fds[1], &c, 1);
+  }
+  void await() {
+    char c;
+    (void)!read(fds[0], &c, 1);
+  }
 };
 
 int wait_child(pid_t pid) {
@@ -72,11 +81,14 @@ TEST(BlackboardHeader, ControllerRefusesOtherLayoutVersion) {
   } catch (const BlackboardError& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("layout version " + std::to_string(kLayoutVersion + 98) + " (written by the body"),
-              std::string::npos) << msg;
+    EXPECT_NE(
+        msg.find("layout version " + std::to_string(kLayoutVersion + 98) + " (written by the body"),
+        std::string::npos)
+        << msg;
     EXPECT_NE(msg.find("controller (foreign library) speaks layout version " +
                        std::to_string(kLayoutVersion)),
-              std::string::npos) << msg;
+              std::string::npos)
+        << msg;
   }
 }
 
@@ -90,7 +102,8 @@ TEST(BlackboardHeader, ControllerRefusesOtherSizes) {
   } catch (const BlackboardError& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
     EXPECT_NE(std::string(e.what()).find("the event size is " + std::to_string(sizeof(Event) + 8)),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -140,7 +153,8 @@ TEST(BlackboardHeader, RestartingBodyRefusesOtherLayout) {
   } catch (const BlackboardError& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kVersionMismatch);
     EXPECT_NE(std::string(e.what()).find("written by an earlier body), but this body speaks"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   shm_unlink(name.c_str());
 }
@@ -150,8 +164,9 @@ TEST(BlackboardWorld, NoTornReadsUnderAWriterInAnotherProcess) {
   BodyBlackboard body(name);
   ControllerBlackboard ctl(name);
   // The writer runs until the reader has seen enough different snapshots.
-  auto* stop = static_cast<std::atomic<int>*>(
-      mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+  auto* stop =
+      static_cast<std::atomic<int>*>(mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE,
+                                          MAP_SHARED | MAP_ANONYMOUS, -1, 0));
   new (stop) std::atomic<int>(0);
   const pid_t child = fork();
   if (child == 0) {

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "icp/agent/body_command.hpp"
-#include "icp/protocol/full_state.hpp"
 #include "icp/agent/motion.hpp"
 #include "icp/agent/world_model.hpp"
+#include "icp/protocol/full_state.hpp"
 
 namespace icp::agent::testing {
 
@@ -47,12 +47,17 @@ struct FieldSim {
     for (std::size_t i = 0; i < fs.players.size(); ++i) {
       auto& p = fs.players[i];
       BodySim s{p.pos, p.vel, p.body, p.effort};
-      simulate(s, i == self && (c.kind == BodyCommand::kDash || c.kind == BodyCommand::kTurn) ? c : BodyCommand::none(), sp);
+      simulate(s,
+               i == self && (c.kind == BodyCommand::kDash || c.kind == BodyCommand::kTurn)
+                   ? c
+                   : BodyCommand::none(),
+               sp);
       p.pos = s.pos;
       p.vel = s.vel;
       p.body = s.body;
     }
-    if (fs.ball_vel.norm() > sp.ball_speed_max) fs.ball_vel *= sp.ball_speed_max / fs.ball_vel.norm();
+    if (fs.ball_vel.norm() > sp.ball_speed_max)
+      fs.ball_vel *= sp.ball_speed_max / fs.ball_vel.norm();
     fs.ball_pos += fs.ball_vel;
     fs.ball_vel *= sp.ball_decay;
     ++fs.time;

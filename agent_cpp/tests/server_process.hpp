@@ -28,9 +28,18 @@ class ServerProcess {
       close(fds[0]);
       close(fds[1]);
       const std::string seed_s = std::to_string(seed);
-      std::vector<const char*> argv = {exe.c_str(), "--port", "0", "--trainer-port", "0",
-                                       "--noise", noise ? "on" : "off", "--seed", seed_s.c_str(), "--quiet",
-                                       "--scenario", scenario.c_str()};
+      std::vector<const char*> argv = {exe.c_str(),
+                                       "--port",
+                                       "0",
+                                       "--trainer-port",
+                                       "0",
+                                       "--noise",
+                                       noise ? "on" : "off",
+                                       "--seed",
+                                       seed_s.c_str(),
+                                       "--quiet",
+                                       "--scenario",
+                                       scenario.c_str()};
       if (sync) argv.push_back("--sync");
       argv.push_back(nullptr);
       execv(exe.c_str(), const_cast<char* const*>(argv.data()));

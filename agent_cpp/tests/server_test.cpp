@@ -12,9 +12,9 @@
 #include <optional>
 #include <thread>
 
+#include "icp/agent/abilities/coarse.hpp"
 #include "icp/agent/basic_agent.hpp"
 #include "icp/agent/blackboard/controller_blackboard.hpp"
-#include "icp/agent/abilities/coarse.hpp"
 #include "icp/agent/motion.hpp"
 #include "server_process.hpp"
 
@@ -25,15 +25,32 @@ namespace {
 
 std::string scenario(const char* name) { return std::string(ICP_AGENT_SCENARIO_DIR) + "/" + name; }
 
-bb::Param num(double v) { bb::Param p; p.kind = bb::Param::kFloat; p.x = v; return p; }
-bb::Param pt(double x, double y) { bb::Param p; p.kind = bb::Param::kPoint; p.x = x; p.y = y; return p; }
-bb::Param atom(const char* a) { bb::Param p; p.kind = bb::Param::kAtom; std::snprintf(p.atom, sizeof p.atom, "%s", a); return p; }
+bb::Param num(double v) {
+  bb::Param p;
+  p.kind = bb::Param::kFloat;
+  p.x = v;
+  return p;
+}
+bb::Param pt(double x, double y) {
+  bb::Param p;
+  p.kind = bb::Param::kPoint;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+bb::Param atom(const char* a) {
+  bb::Param p;
+  p.kind = bb::Param::kAtom;
+  std::snprintf(p.atom, sizeof p.atom, "%s", a);
+  return p;
+}
 
 /// One basic agent connected to the server, running in a thread, with the
 /// controller side of its blackboard.
 class Player {
  public:
-  Player(int port, int unum, bool sync = true, double ball_filter = 1.0) : log_(Logger::kWarn, "agent") {
+  Player(int port, int unum, bool sync = true, double ball_filter = 1.0)
+      : log_(Logger::kWarn, "agent") {
     AgentConfig cfg;
     cfg.ball_filter = ball_filter;
     cfg.team = "icptest";
@@ -134,7 +151,9 @@ class Player {
   std::uint64_t next_id_ = 0;
 };
 
-std::string reason_of(const std::optional<bb::Event>& e) { return e ? std::string(e->reason) : "timeout"; }
+std::string reason_of(const std::optional<bb::Event>& e) {
+  return e ? std::string(e->reason) : "timeout";
+}
 
 }  // namespace
 
@@ -155,8 +174,9 @@ TEST(InServer, InterceptReachesTheRollingBallWithinOneCycleOfItsPrediction) {
                                          Intercept::kHorizon);
   ASSERT_TRUE(plan.has_value());
   const int predicted = static_cast<int>(started->cycle) + plan->cycles;
-  std::printf("intercept: started %lld, predicted %d, done %lld\n", static_cast<long long>(started->cycle),
-              predicted, static_cast<long long>(end->cycle));
+  std::printf("intercept: started %lld, predicted %d, done %lld\n",
+              static_cast<long long>(started->cycle), predicted,
+              static_cast<long long>(end->cycle));
   EXPECT_GT(plan->cycles, 5);
   EXPECT_LE(std::abs(static_cast<int>(end->cycle) - predicted), 1)
       << "done at " << end->cycle << ", predicted " << predicted;
@@ -180,7 +200,8 @@ TEST(InServer, DirectPassReachesAStandingTeammate) {
     if (cycle < end->cycle) continue;
     const PlayerState* r = w.find(3);
     if (r != nullptr && r->kickable && !reached) {
-      std::printf("directPass: done %lld, at the receiver in cycle %d\n", static_cast<long long>(end->cycle), cycle);
+      std::printf("directPass: done %lld, at the receiver in cycle %d\n",
+                  static_cast<long long>(end->cycle), cycle);
       reached = true;
     }
   }
@@ -202,8 +223,8 @@ TEST(InServer, KickToStopsWithinOneMetreOfItsTarget) {
   p.wait_cycle(static_cast<int>(end->cycle) + 80);
   const auto w = p.world_at(p.latest_cycle());
   ASSERT_TRUE(w.has_value());
-  std::printf("kickTo: done %lld, ball rests %.3f m from the target\n", static_cast<long long>(end->cycle),
-              (w->ball().pos - Vec2(14.0, -6.0)).norm());
+  std::printf("kickTo: done %lld, ball rests %.3f m from the target\n",
+              static_cast<long long>(end->cycle), (w->ball().pos - Vec2(14.0, -6.0)).norm());
   EXPECT_LT(w->ball().vel.norm(), 0.05);
   EXPECT_LT((w->ball().pos - Vec2(14.0, -6.0)).norm(), 1.0) << w->ball().pos.transpose();
 }
@@ -236,7 +257,8 @@ TEST(InServer, GoalShotScoresAgainstAnEmptyGoalFrom20m) {
   ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
   p.wait_cycle(static_cast<int>(end->cycle) + 30);
   bool goal = false;
-  for (const auto& e : p.seen()) goal |= e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0;
+  for (const auto& e : p.seen())
+    goal |= e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0;
   EXPECT_TRUE(goal);
   const auto w = p.world_at(p.latest_cycle());
   ASSERT_TRUE(w.has_value());
@@ -288,11 +310,13 @@ TEST(InServer, DirectPassThenReceivePassBetweenTwoAgents) {
   ASSERT_EQ(e2->kind, bb::Event::kDone) << reason_of(e2);
   const auto w = receiver.world_at(static_cast<int>(e2->cycle));
   ASSERT_TRUE(w.has_value());
-  std::printf("receivePass: done %lld, ball speed %.3f\n", static_cast<long long>(e2->cycle), w->ball().vel.norm());
+  std::printf("receivePass: done %lld, ball speed %.3f\n", static_cast<long long>(e2->cycle),
+              w->ball().vel.norm());
   EXPECT_TRUE(w->self()->kickable);
   EXPECT_LT(w->ball().vel.norm(), 0.15);
   bool pass_event = false;
-  for (const auto& e : receiver.seen()) pass_event |= e.kind == bb::Event::kPassReceived && e.player == 3;
+  for (const auto& e : receiver.seen())
+    pass_event |= e.kind == bb::Event::kPassReceived && e.player == 3;
   EXPECT_TRUE(pass_event);
 }
 
@@ -307,8 +331,8 @@ TEST(InServer, DribbleTakesTheBallToItsTarget) {
   ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
   const auto w = p.world_at(static_cast<int>(end->cycle));
   ASSERT_TRUE(w.has_value());
-  std::printf("dribble: done %lld, ball %.3f m from the target\n", static_cast<long long>(end->cycle),
-              (w->ball().pos - Vec2(15.0, 5.0)).norm());
+  std::printf("dribble: done %lld, ball %.3f m from the target\n",
+              static_cast<long long>(end->cycle), (w->ball().pos - Vec2(15.0, 5.0)).norm());
   EXPECT_TRUE(w->self()->kickable);
   EXPECT_LE((w->ball().pos - Vec2(15.0, 5.0)).norm(), 1.5);
 }
@@ -324,7 +348,10 @@ TEST(InServer, GoalShotAgainstTheBlockingGoalieOfTheSimScenario) {
   ASSERT_EQ(end->kind, bb::Event::kDone) << reason_of(end);
   // The scenario ends with the goal.
   EXPECT_TRUE(p.wait_for(
-      [](const bb::Event& e) { return e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0; }, 10));
+      [](const bb::Event& e) {
+        return e.kind == bb::Event::kPlaymode && std::strcmp(e.text, "goal_own") == 0;
+      },
+      10));
 }
 
 TEST(InServer, RightSideSeesAndMovesInItsOwnFrame) {

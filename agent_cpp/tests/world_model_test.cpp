@@ -1,8 +1,9 @@
 // The world model: frames, play modes, kickable, kicks and passes, prediction.
+#include "icp/agent/world_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include "field_sim.hpp"
-#include "icp/agent/world_model.hpp"
 
 using namespace icp::agent;
 using icp::agent::testing::FieldSim;

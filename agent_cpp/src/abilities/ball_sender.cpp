@@ -10,7 +10,8 @@ namespace {
 
 /// How far short of the wanted acceleration a kick from `ball` (relative to
 /// player `s`) falls: 0 if it can be given exactly.
-double shortfall(const BodySim& s, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp) {
+double shortfall(const BodySim& s, const Vec2& ball, const Vec2& accel,
+                 const protocol::ServerParams& sp) {
   const double can = std::min(sp.ball_accel_max, sp.max_power * kick_rate(s, ball, sp));
   return std::max(0.0, accel.norm() - can);
 }
@@ -29,7 +30,8 @@ AbilityStep BallSender::step(const WorldModel& wm, const Vec2& target, double en
   const double touch = sp.player_size + sp.ball_size + 0.05;
 
   auto wanted_from = [&](const Vec2& from) {
-    return polar(first_speed_for((target - from).norm(), end_speed, sp), direction_of(target - from));
+    return polar(first_speed_for((target - from).norm(), end_speed, sp),
+                 direction_of(target - from));
   };
   const Vec2 wanted = wanted_from(ball);
   const KickPlan direct = kick_for_accel(s, ball, wanted - ball_vel, sp);
@@ -109,7 +111,8 @@ Vec2 GoalShot::best_target(const WorldModel& wm) {
       const double reach = (p.goalie ? 2.0 : sp.kickable_distance()) + 1.0 * cycles;
       score = std::min(score, off - reach);
     }
-    if (score > best_score + 1e-9 || (std::abs(score - best_score) <= 1e-9 && std::abs(y) < std::abs(best.y()))) {
+    if (score > best_score + 1e-9 ||
+        (std::abs(score - best_score) <= 1e-9 && std::abs(y) < std::abs(best.y()))) {
       best_score = score;
       best = t;
     }

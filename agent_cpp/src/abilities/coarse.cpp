@@ -11,7 +11,8 @@ namespace {
 double control_radius(const protocol::ServerParams& sp) { return sp.kickable_distance() - 0.03; }
 
 /// One cycle of running to the interception point (also the plan's step).
-std::optional<BodyCommand> intercept_step(const WorldModel& wm, const PlayerState& me, int* cycles) {
+std::optional<BodyCommand> intercept_step(const WorldModel& wm, const PlayerState& me,
+                                          int* cycles) {
   const protocol::ServerParams& sp = wm.params();
   const double radius = control_radius(sp);
   const auto plan = predict_interception(wm, me, radius, Intercept::kHorizon);
@@ -81,7 +82,8 @@ AbilityStep ReceivePass::step(const WorldModel& wm) {
   if (me == nullptr) return AbilityStep::failed("self_not_seen");
   if (me->kickable) {
     if (wm.ball().vel.norm() < 0.15) return AbilityStep::done();
-    const KickPlan stop = kick_for_accel(BodySim::of(*me), wm.ball().pos, -wm.ball().vel, wm.params());
+    const KickPlan stop =
+        kick_for_accel(BodySim::of(*me), wm.ball().pos, -wm.ball().vel, wm.params());
     return AbilityStep::running(stop.command);
   }
   if (++steps_ > 200) return AbilityStep::failed("timeout");
@@ -130,7 +132,8 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
       if (std::fabs(off) < 60.0) side += off > 0 ? off - 60.0 : off + 60.0;  // 60 degrees off it
     }
   }
-  const Vec2 q = me_next + polar(0.5 * (sp.player_size + sp.ball_size + sp.kickable_distance()), side);
+  const Vec2 q =
+      me_next + polar(0.5 * (sp.player_size + sp.ball_size + sp.kickable_distance()), side);
   const Vec2 ball = wm.ball().pos;
   return AbilityStep::running(kick_for_accel(s, ball, (q - ball) - wm.ball().vel, sp).command);
 }

@@ -11,9 +11,7 @@
 namespace icp::agent::bb {
 namespace {
 
-std::uint64_t load_magic(const Header& h) {
-  return __atomic_load_n(&h.magic, __ATOMIC_ACQUIRE);
-}
+std::uint64_t load_magic(const Header& h) { return __atomic_load_n(&h.magic, __ATOMIC_ACQUIRE); }
 
 }  // namespace
 
@@ -92,7 +90,9 @@ std::optional<Command> BodyBlackboard::pop_command() {
   return std::nullopt;
 }
 
-bool BodyBlackboard::wait_command(std::int64_t timeout_ns) { return seg_->commands.wait(timeout_ns); }
+bool BodyBlackboard::wait_command(std::int64_t timeout_ns) {
+  return seg_->commands.wait(timeout_ns);
+}
 
 bool BodyBlackboard::push_event(const Event& event) { return seg_->events.push(event); }
 
@@ -101,8 +101,12 @@ PeerStatus BodyBlackboard::controller() const {
   s.generation = seg_->live.controller_generation.load();
   s.pid = seg_->live.controller_pid.load();
   switch (detail::probe(seg_->live.controller_mutex)) {
-    case detail::ProbeResult::kHeld: s.state = PeerState::kAttached; break;
-    case detail::ProbeResult::kOwnerDied: s.state = PeerState::kDied; break;
+    case detail::ProbeResult::kHeld:
+      s.state = PeerState::kAttached;
+      break;
+    case detail::ProbeResult::kOwnerDied:
+      s.state = PeerState::kDied;
+      break;
     case detail::ProbeResult::kFree:
       // A controller that detaches cleanly clears its pid first.
       s.state = s.pid != 0 ? PeerState::kDied : PeerState::kAbsent;

@@ -28,9 +28,9 @@ ControllerBlackboard::ControllerBlackboard(const std::string& name) {
     case detail::LockResult::kTimeout: {
       const auto pid = seg_->live.controller_pid.load();
       seg_ = nullptr;
-      throw BlackboardError(ErrorKind::kBusy, "blackboard '" + name +
-                                                  "' already has a controller (pid " +
-                                                  std::to_string(pid) + ")");
+      throw BlackboardError(
+          ErrorKind::kBusy,
+          "blackboard '" + name + "' already has a controller (pid " + std::to_string(pid) + ")");
     }
     case detail::LockResult::kLocked:
     case detail::LockResult::kPreviousOwnerDied:
@@ -69,7 +69,9 @@ bool ControllerBlackboard::send(Command command) {
 
 std::optional<Event> ControllerBlackboard::pop_event() { return seg_->events.pop(); }
 
-bool ControllerBlackboard::wait_event(std::int64_t timeout_ns) { return seg_->events.wait(timeout_ns); }
+bool ControllerBlackboard::wait_event(std::int64_t timeout_ns) {
+  return seg_->events.wait(timeout_ns);
+}
 
 std::uint32_t ControllerBlackboard::event_overflows() const { return seg_->events.overflows(); }
 
@@ -78,8 +80,12 @@ PeerStatus ControllerBlackboard::body() const {
   s.generation = seg_->live.body_generation.load();
   s.pid = seg_->live.body_pid.load();
   switch (detail::probe(seg_->live.body_mutex)) {
-    case detail::ProbeResult::kHeld: s.state = PeerState::kAttached; break;
-    case detail::ProbeResult::kOwnerDied: s.state = PeerState::kDied; break;
+    case detail::ProbeResult::kHeld:
+      s.state = PeerState::kAttached;
+      break;
+    case detail::ProbeResult::kOwnerDied:
+      s.state = PeerState::kDied;
+      break;
     case detail::ProbeResult::kFree:
       s.state = seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited)
                     ? PeerState::kAbsent

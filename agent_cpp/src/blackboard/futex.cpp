@@ -14,11 +14,13 @@ void futex_wait(std::atomic<std::uint32_t>& word, std::uint32_t expected, std::i
   ts.tv_sec = static_cast<time_t>(timeout_ns / 1'000'000'000);
   ts.tv_nsec = static_cast<long>(timeout_ns % 1'000'000'000);
   // Shared (not FUTEX_PRIVATE_FLAG): the word lives in a segment mapped by two processes.
-  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT, expected, &ts, nullptr, 0);
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT, expected, &ts, nullptr,
+          0);
 }
 
 void futex_wake_all(std::atomic<std::uint32_t>& word) {
-  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE, INT_MAX, nullptr, nullptr,
+          0);
 }
 
 }  // namespace icp::agent::bb

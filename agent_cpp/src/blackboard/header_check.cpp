@@ -32,9 +32,12 @@ void ControllerBlackboard::check_header(const Header& found, const std::string& 
                               "), but " + who_reads + " speaks layout version " +
                               std::to_string(want.layout_version));
   check_field(name, "the header size", found.header_size, want.header_size, who_wrote, who_reads);
-  check_field(name, "the segment size", found.segment_size, want.segment_size, who_wrote, who_reads);
-  check_field(name, "the world snapshot size", found.world_size, want.world_size, who_wrote, who_reads);
-  check_field(name, "the command size", found.command_size, want.command_size, who_wrote, who_reads);
+  check_field(name, "the segment size", found.segment_size, want.segment_size, who_wrote,
+              who_reads);
+  check_field(name, "the world snapshot size", found.world_size, want.world_size, who_wrote,
+              who_reads);
+  check_field(name, "the command size", found.command_size, want.command_size, who_wrote,
+              who_reads);
   check_field(name, "the event size", found.event_size, want.event_size, who_wrote, who_reads);
   check_field(name, "the command queue capacity", found.command_capacity, want.command_capacity,
               who_wrote, who_reads);

@@ -25,9 +25,12 @@ Header expected_header() {
 
 const char* to_string(PeerState state) {
   switch (state) {
-    case PeerState::kAttached: return "attached";
-    case PeerState::kAbsent: return "absent";
-    case PeerState::kDied: return "died";
+    case PeerState::kAttached:
+      return "attached";
+    case PeerState::kAbsent:
+      return "absent";
+    case PeerState::kDied:
+      return "died";
   }
   return "unknown";
 }

@@ -31,13 +31,15 @@ LockResult lock_for(pthread_mutex_t& m, int timeout_ms) {
     deadline.tv_nsec -= 1'000'000'000;
   }
   const int rc = pthread_mutex_timedlock(&m, &deadline);
-  if (rc == 0 || rc == EDEADLK) return LockResult::kLocked;  // EDEADLK: this thread holds it already
+  if (rc == 0 || rc == EDEADLK)
+    return LockResult::kLocked;  // EDEADLK: this thread holds it already
   if (rc == EOWNERDEAD) {
     pthread_mutex_consistent(&m);
     return LockResult::kPreviousOwnerDied;
   }
   if (rc == ETIMEDOUT) return LockResult::kTimeout;
-  throw BlackboardError(ErrorKind::kSystem, "pthread_mutex_timedlock failed: " + std::to_string(rc));
+  throw BlackboardError(ErrorKind::kSystem,
+                        "pthread_mutex_timedlock failed: " + std::to_string(rc));
 }
 
 ProbeResult probe(pthread_mutex_t& m) {

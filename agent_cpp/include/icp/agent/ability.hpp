@@ -17,7 +17,9 @@ struct AbilityStep {
 
   static AbilityStep running(BodyCommand c) { return {kRunning, c, {}}; }
   static AbilityStep done(BodyCommand c = BodyCommand::none()) { return {kDone, c, {}}; }
-  static AbilityStep failed(std::string why) { return {kFailed, BodyCommand::none(), std::move(why)}; }
+  static AbilityStep failed(std::string why) {
+    return {kFailed, BodyCommand::none(), std::move(why)};
+  }
 };
 
 /// A skill of the basic agent. step() is called once per server cycle, with

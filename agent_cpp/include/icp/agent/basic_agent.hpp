@@ -9,21 +9,22 @@
 #include "icp/agent/ability.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/log.hpp"
-#include "icp/protocol/udp_client.hpp"
 #include "icp/agent/world_model.hpp"
+#include "icp/protocol/udp_client.hpp"
 
 namespace icp::agent {
 
 /// Everything needed to start one basic agent.
 struct AgentConfig {
   std::string team = "icp";
-  int unum = 1;                 ///< expected uniform number (the server assigns it; also names the blackboard)
+  int unum = 1;  ///< expected uniform number (the server assigns it; also names the blackboard)
   bool goalie = false;
-  bool reconnect = false;       ///< take over player `unum` with (reconnect TEAM UNUM) instead of (init ...)
+  bool reconnect =
+      false;  ///< take over player `unum` with (reconnect TEAM UNUM) instead of (init ...)
   std::string host = "127.0.0.1";
   int port = 6000;
-  std::string blackboard;       ///< default /icp_bb_<team>_<unum>
-  bool sync = false;            ///< act on (think) only; also switched on by the first (think)
+  std::string blackboard;  ///< default /icp_bb_<team>_<unum>
+  bool sync = false;       ///< act on (think) only; also switched on by the first (think)
   int version = 15;
   double server_timeout_s = 10.0;  ///< give up when the server is silent this long
   double ball_filter = 1.0;        ///< 1: full state as is; < 1: blend with prediction
@@ -60,7 +61,8 @@ class BasicAgent {
   void on_fullstate(const protocol::FullState& fs);
   void act();
   void wait_for_controller_idle();
-  void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {}, int player = 0);
+  void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {},
+            int player = 0);
   void end_current(bool ok, const std::string& reason);
 
   AgentConfig config_;
@@ -74,8 +76,9 @@ class BasicAgent {
   bb::PeerState controller_state_ = bb::PeerState::kAbsent;
   bool sync_ = false;
   bool acted_ = true;
-  bool time_over_ = false;  ///< the referee called time_over
-  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)  ///< acted on the latest full state (the server's clock may stand still)
+  bool time_over_ = false;     ///< the referee called time_over
+  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)  ///< acted on the latest
+                               ///< full state (the server's clock may stand still)
   std::function<void(const WorldModel&)> hook_;
 };
 

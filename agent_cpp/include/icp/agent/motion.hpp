@@ -4,8 +4,8 @@
 
 #include "icp/agent/body_command.hpp"
 #include "icp/agent/geometry.hpp"
-#include "icp/protocol/server_params.hpp"
 #include "icp/agent/world_model.hpp"
+#include "icp/protocol/server_params.hpp"
 
 /// The server's motion model, used to predict and to plan: one cycle is
 /// `vel += accel` (clamped), `pos += vel`, `vel *= decay`.
@@ -15,7 +15,7 @@ namespace icp::agent {
 struct BodySim {
   Vec2 pos = Vec2::Zero();
   Vec2 vel = Vec2::Zero();
-  double body = 0;    ///< degrees
+  double body = 0;  ///< degrees
   double effort = 1;
   static BodySim of(const PlayerState& p) { return {p.pos, p.vel, p.body, p.effort}; }
 };
@@ -37,7 +37,8 @@ struct KickPlan {
   BodyCommand command;
   bool exact = false;
 };
-KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel, const protocol::ServerParams& sp);
+KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel,
+                        const protocol::ServerParams& sp);
 
 /// Speed a ball needs now to pass `distance` metres on with speed `end_speed`.
 double first_speed_for(double distance, double end_speed, const protocol::ServerParams& sp);
@@ -45,7 +46,8 @@ double first_speed_for(double distance, double end_speed, const protocol::Server
 /// The go-to policy shared by prediction and execution: turn towards
 /// `target` if the body points too far off, otherwise dash (less than full
 /// power when that would overshoot); nothing within `stop_radius`.
-BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius, const protocol::ServerParams& sp);
+BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius,
+                       const protocol::ServerParams& sp);
 
 /// Earliest cycle k (0 = now) at which player `p`, running the go-to policy
 /// towards the ball's position at k, has the ball within `radius`; the
@@ -54,7 +56,7 @@ struct Interception {
   int cycles = 0;
   Vec2 point = Vec2::Zero();  ///< ball position at that cycle
 };
-std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p, double radius,
-                                                 int horizon);
+std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p,
+                                                 double radius, int horizon);
 
 }  // namespace icp::agent

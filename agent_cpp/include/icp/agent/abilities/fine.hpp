@@ -21,7 +21,9 @@ class Dash : public Ability {
  public:
   explicit Dash(double power) : power_(power) {}
   const char* name() const override { return "dash"; }
-  AbilityStep step(const WorldModel&) override { return AbilityStep::done(BodyCommand::dash(power_)); }
+  AbilityStep step(const WorldModel&) override {
+    return AbilityStep::done(BodyCommand::dash(power_));
+  }
 
  private:
   double power_;
@@ -32,7 +34,9 @@ class Turn : public Ability {
  public:
   explicit Turn(double moment) : moment_(moment) {}
   const char* name() const override { return "turn"; }
-  AbilityStep step(const WorldModel&) override { return AbilityStep::done(BodyCommand::turn(moment_)); }
+  AbilityStep step(const WorldModel&) override {
+    return AbilityStep::done(BodyCommand::turn(moment_));
+  }
 
  private:
   double moment_;
@@ -43,7 +47,9 @@ class Move : public Ability {
  public:
   Move(double x, double y) : x_(x), y_(y) {}
   const char* name() const override { return "move"; }
-  AbilityStep step(const WorldModel&) override { return AbilityStep::done(BodyCommand::move(x_, y_)); }
+  AbilityStep step(const WorldModel&) override {
+    return AbilityStep::done(BodyCommand::move(x_, y_));
+  }
 
  private:
   double x_, y_;

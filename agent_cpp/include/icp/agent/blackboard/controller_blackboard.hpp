@@ -41,8 +41,8 @@ class ControllerBlackboard {
 
   /// Checks a header against this build's layout; throws kVersionMismatch /
   /// kNotABlackboard with a message naming `who_wrote` and `who_reads`.
-  static void check_header(const Header& found, const std::string& name,
-                           const char* who_wrote, const char* who_reads);
+  static void check_header(const Header& found, const std::string& name, const char* who_wrote,
+                           const char* who_reads);
 
  private:
   ShmSegment shm_;

@@ -21,11 +21,11 @@ inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
 inline constexpr std::uint32_t kLayoutVersion = 1;
 
 inline constexpr std::uint32_t kMaxPlayers = 22;
-inline constexpr std::uint32_t kCommandCapacity = 64;   ///< power of two
-inline constexpr std::uint32_t kEventCapacity = 256;    ///< power of two
-inline constexpr std::size_t kNameLen = 32;             ///< ability / play mode names
-inline constexpr std::size_t kReasonLen = 64;           ///< failure reasons
-inline constexpr std::size_t kAtomLen = 24;             ///< atom parameters
+inline constexpr std::uint32_t kCommandCapacity = 64;  ///< power of two
+inline constexpr std::uint32_t kEventCapacity = 256;   ///< power of two
+inline constexpr std::size_t kNameLen = 32;            ///< ability / play mode names
+inline constexpr std::size_t kReasonLen = 64;          ///< failure reasons
+inline constexpr std::size_t kAtomLen = 24;            ///< atom parameters
 inline constexpr std::uint32_t kMaxParams = 6;
 
 /// One player in the world snapshot. Positions in metres and velocities in
@@ -40,22 +40,22 @@ struct PlayerSlot {
   std::int32_t goalie = 0;
   std::int32_t kickable = 0;  ///< the ball is within this player's kickable distance
   std::int32_t ball_owner = 0;
-  std::int32_t kicked = 0;    ///< kicked the ball in the last cycle
+  std::int32_t kicked = 0;  ///< kicked the ball in the last cycle
 };
 
 /// The world model as the body published it for one server cycle.
 struct WorldSnapshot {
-  std::int64_t cycle = -1;           ///< -1 until the first full state
-  std::int32_t side = 0;             ///< 1 left, -1 right, 0 unknown
-  std::int32_t unum = 0;             ///< own uniform number
+  std::int64_t cycle = -1;  ///< -1 until the first full state
+  std::int32_t side = 0;    ///< 1 left, -1 right, 0 unknown
+  std::int32_t unum = 0;    ///< own uniform number
   std::int32_t score_own = 0, score_opp = 0;
-  char playmode[kNameLen] = {};      ///< rcssserver name, `_l`/`_r` made `_own`/`_opp`
+  char playmode[kNameLen] = {};  ///< rcssserver name, `_l`/`_r` made `_own`/`_opp`
   double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
   double ball_decay = 0.94, player_decay = 0.4;  ///< the server's, for the decay models
   std::int32_t ball_valid = 0;
   std::int32_t num_players = 0;
-  std::int32_t self_index = -1;      ///< index of self in players, -1 if not seen
-  std::int32_t last_kicker = 0;      ///< unum > 0 teammate, -unum opponent, 0 none
+  std::int32_t self_index = -1;  ///< index of self in players, -1 if not seen
+  std::int32_t last_kicker = 0;  ///< unum > 0 teammate, -unum opponent, 0 none
   PlayerSlot players[kMaxPlayers] = {};
 };
 
