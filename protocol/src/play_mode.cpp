@@ -65,6 +65,10 @@ char play_mode_side(PlayMode mode) {
   }
 }
 
+std::string_view goalie_catch_ball_name(char side) {
+  return side == 'r' ? "goalie_catch_ball_r" : "goalie_catch_ball_l";
+}
+
 bool is_restart(PlayMode mode) {
   switch (mode) {
     case PlayMode::KickOffL:

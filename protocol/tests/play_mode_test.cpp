@@ -25,6 +25,7 @@ TEST(PlayModes, SidesAndRestarts) {
   EXPECT_FALSE(is_restart(PlayMode::GoalL));
   EXPECT_FALSE(parse_play_mode("fly"));
   EXPECT_FALSE(parse_play_mode(""));
+  EXPECT_EQ(goalie_catch_ball_name('r'), "goalie_catch_ball_r");
 }
 
 }  // namespace

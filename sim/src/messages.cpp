@@ -30,8 +30,10 @@ std::string format_hear_player(int time, double dir, bool teammate, int unum,
 std::string play_mode_string(const Game& game) {
   const protocol::PlayMode m = game.play_mode();
   if (game.referee().ball_catcher()) {
-    if (m == protocol::PlayMode::FreeKickL) return "goalie_catch_ball_l";
-    if (m == protocol::PlayMode::FreeKickR) return "goalie_catch_ball_r";
+    if (m == protocol::PlayMode::FreeKickL)
+      return std::string(protocol::goalie_catch_ball_name('l'));
+    if (m == protocol::PlayMode::FreeKickR)
+      return std::string(protocol::goalie_catch_ball_name('r'));
   }
   return std::string(protocol::play_mode_name(m));
 }

@@ -99,7 +99,7 @@ void Referee::on_catch(World& world, std::size_t i, int time) {
   world.place_ball(world.ball().pos, {0.0, 0.0});
   const protocol::PlayMode fk =
       g.side == 'l' ? protocol::PlayMode::FreeKickL : protocol::PlayMode::FreeKickR;
-  call(fk, time, g.side == 'l' ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+  call(fk, time, std::string(protocol::goalie_catch_ball_name(g.side)));
   catcher_ = i;
   world.player(i).goalie_moves = 0;
 }

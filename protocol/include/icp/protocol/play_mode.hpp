@@ -37,6 +37,11 @@ std::optional<PlayMode> parse_play_mode(std::string_view name);
 /// Side letter owning a sided restart: 'l', 'r', or 0 when not sided.
 char play_mode_side(PlayMode mode);
 
+/// What rcssserver calls the free kick of side `side` ('l' or 'r') while its
+/// goalie holds the caught ball: `goalie_catch_ball_l` (referee call and
+/// play mode as players see it).
+std::string_view goalie_catch_ball_name(char side);
+
 /// True for the restarts (kick-off, kick-in, corner, goal kick, free kick)
 /// that end with the first kick of the side that has it.
 bool is_restart(PlayMode mode);
