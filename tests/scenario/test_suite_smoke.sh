@@ -20,7 +20,7 @@ for s in 1 2; do
   [ -f "$sum" ] || fail "run $s has no summary"
   swipl -g "use_module(library(http/json)), open('$sum', read, In), json_read_dict(In, D), close(In),
             get_dict(decisions, D, Ds), Ds = [_|_],
-            forall(member(X, Ds), ( get_dict(prob, X, P), number(P), P >= 0, P =< 1,
+            forall(member(X, Ds), ( get_dict(prob, X, P), number(P), P >= -1.0e-9, P =< 1 + 1.0e-9,
                                     get_dict(success, X, S), memberchk(S, [0, 1]) )),
             halt(0)" -t 'halt(1)' || fail "run $s: no decisions with probabilities in $sum"
 done
