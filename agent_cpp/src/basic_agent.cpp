@@ -234,6 +234,9 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                    // Answers to the connection's init, and what the body does not use.
                    [](const protocol::InitReply&) {},
                    [](const protocol::ReconnectReply&) {},
+                   [](const protocol::SenseBody&) {},
+                   [](const protocol::HearPlayer&) {},
+                   [](const protocol::ScoreMessage&) {},
                    [](const protocol::OtherMessage&) {},
                },
                *m);

@@ -95,6 +95,49 @@ bool parse_fullstate(const SExp& s, FullState& fs, std::string* error) {
   return true;
 }
 
+int integer_at(const SExp& form, std::size_t i) {
+  const SExp* e = form.at(i);
+  return static_cast<int>(e ? e->number().value_or(0) : 0);
+}
+
+void parse_sense_body(const SExp& s, SenseBody& sb) {
+  sb.time = integer_at(s, 1);
+  for (std::size_t i = 2; i < s.items.size(); ++i) {
+    const SExp& item = s.items[i];
+    const std::string_view h = item.head();
+    const auto number = [&](std::size_t k) {
+      return item.at(k) ? item.at(k)->number() : std::nullopt;
+    };
+    if (h == "view_mode" && item.items.size() >= 3) {
+      sb.view_quality = item.items[1].text;
+      sb.view_width = item.items[2].text;
+    } else if (h == "stamina") {
+      sb.stamina = number(1).value_or(sb.stamina);
+      sb.effort = number(2).value_or(sb.effort);
+      sb.capacity = number(3).value_or(sb.capacity);
+    } else if (h == "speed") {
+      sb.speed = number(1).value_or(0.0);
+      sb.speed_dir = integer_at(item, 2);
+    } else if (h == "head_angle") {
+      sb.head_angle = integer_at(item, 1);
+    } else if (h == "tackle") {
+      for (const SExp& part : item.items) {
+        if (part.is_form("expires")) sb.tackle_expires = integer_at(part, 1);
+        if (part.is_form("count")) sb.tackle_count = integer_at(part, 1);
+      }
+    } else {
+      const std::pair<std::string_view, int SenseBody::*> counts[] = {
+          {"kick", &SenseBody::kick},           {"dash", &SenseBody::dash},
+          {"turn", &SenseBody::turn},           {"say", &SenseBody::say},
+          {"turn_neck", &SenseBody::turn_neck}, {"catch", &SenseBody::catch_count},
+          {"move", &SenseBody::move},           {"change_view", &SenseBody::change_view}};
+      for (const auto& [name, member] : counts) {
+        if (h == name) sb.*member = integer_at(item, 1);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<ServerMessage> parse_server_message(std::string_view text, std::string* error) {
@@ -111,6 +154,14 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
     return fs;
   }
   if (head == "think") return Think{};
+  if (head == "sense_body") {
+    SenseBody sb;
+    parse_sense_body(*s, sb);
+    return sb;
+  }
+  if (head == "score" && s->items.size() == 4) {
+    return ScoreMessage{integer_at(*s, 1), integer_at(*s, 2), integer_at(*s, 3)};
+  }
   if (head == "init") {
     if (!is_side(s->at(1)) || !s->at(2) || !s->at(2)->number()) {
       if (error) *error = "init reply is not (init l|r UNUM PLAYMODE)";
@@ -129,6 +180,17 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
   if (head == "server_param") return ServerParamMessage{std::move(*s)};
   if (head == "hear" && s->items.size() >= 4 && s->items[2].text == "referee") {
     return HearReferee{static_cast<int>(s->items[1].number().value_or(0)), s->items[3].text};
+  }
+  if (head == "hear" && s->items.size() >= 4 && s->items[2].number()) {
+    HearPlayer h{integer_at(*s, 1), integer_at(*s, 2), s->items[3].text == "our", 0, {}};
+    const std::size_t message = h.teammate ? 5 : 4;
+    if (h.teammate) h.unum = integer_at(*s, 4);
+    if (!s->at(message)) {
+      if (error) *error = "hear from a player without a message";
+      return std::nullopt;
+    }
+    h.message = s->items[message].text;
+    return h;
   }
   if (head == "error") return ErrorMessage{s->at(1) ? s->items[1].text : std::string()};
   return OtherMessage{head};

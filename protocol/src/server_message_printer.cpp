@@ -36,10 +36,30 @@ struct ServerMessagePrinter {
     }
     return s + ")";
   }
+  std::string operator()(const SenseBody& b) const {
+    // No pointing arm, focus, collision or foul in this server: rcssserver's idle values.
+    return fmt::format(
+        "(sense_body {} (view_mode {} {}) (stamina {} {} {}) (speed {} {}) (head_angle {}) "
+        "(kick {}) (dash {}) (turn {}) (say {}) (turn_neck {}) (catch {}) (move {}) "
+        "(change_view {}) (arm (movable 0) (expires 0) (target 0 0) (count 0)) "
+        "(focus (target none) (count 0)) (tackle (expires {}) (count {})) (collision none) "
+        "(foul (charged 0) (card none)))",
+        b.time, b.view_quality, b.view_width, num(b.stamina), num(b.effort), num(b.capacity),
+        num(b.speed), b.speed_dir, b.head_angle, b.kick, b.dash, b.turn, b.say, b.turn_neck,
+        b.catch_count, b.move, b.change_view, b.tackle_expires, b.tackle_count);
+  }
   std::string operator()(const Think&) const { return "(think)"; }
   std::string operator()(const ServerParamMessage& m) const { return to_string(m.form); }
   std::string operator()(const HearReferee& m) const {
     return fmt::format("(hear {} referee {})", m.time, m.message);
+  }
+  std::string operator()(const HearPlayer& m) const {
+    if (m.teammate)
+      return fmt::format("(hear {} {} our {} \"{}\")", m.time, m.dir, m.unum, m.message);
+    return fmt::format("(hear {} {} opp \"{}\")", m.time, m.dir, m.message);
+  }
+  std::string operator()(const ScoreMessage& m) const {
+    return fmt::format("(score {} {} {})", m.time, m.own, m.opp);
   }
   std::string operator()(const ErrorMessage& m) const { return "(error " + m.word + ")"; }
   std::string operator()(const OtherMessage& m) const { return "(" + m.head + ")"; }

@@ -103,10 +103,25 @@ TEST(ServerMessages, EveryKindIsRecognised) {
   EXPECT_EQ(std::get<ErrorMessage>(parse_ok("(error illegal_command_form)")).word,
             "illegal_command_form");
   EXPECT_TRUE(std::holds_alternative<ServerParamMessage>(parse_ok("(server_param (a 1))")));
-  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(sense_body 0 (view_mode high normal))")).head,
-            "sense_body");
-  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(hear 3 -30 our 2 \"go\")")).head, "hear");
-  EXPECT_EQ(std::variant_size_v<ServerMessage>, 8u);
+  const auto sb = std::get<SenseBody>(
+      parse_ok("(sense_body 4 (view_mode low wide) (stamina 7945 0.9 130555) (speed 0.24 -3) "
+               "(head_angle 20) (dash 2) (tackle (expires 3) (count 1)))"));
+  EXPECT_EQ(sb.time, 4);
+  EXPECT_EQ(sb.view_width, "wide");
+  EXPECT_DOUBLE_EQ(sb.effort, 0.9);
+  EXPECT_DOUBLE_EQ(sb.speed, 0.24);
+  EXPECT_EQ(sb.speed_dir, -3);
+  EXPECT_EQ(sb.head_angle, 20);
+  EXPECT_EQ(sb.dash, 2);
+  EXPECT_EQ(sb.tackle_expires, 3);
+  EXPECT_EQ(sb.tackle_count, 1);
+  EXPECT_EQ(std::get<HearPlayer>(parse_ok("(hear 3 -30 our 2 \"go\")")),
+            (HearPlayer{3, -30, true, 2, "go"}));
+  EXPECT_EQ(std::get<HearPlayer>(parse_ok("(hear 3 10 opp \"go\")")),
+            (HearPlayer{3, 10, false, 0, "go"}));
+  EXPECT_EQ(std::get<ScoreMessage>(parse_ok("(score 30 1 0)")), (ScoreMessage{30, 1, 0}));
+  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(player_type (id 0))")).head, "player_type");
+  EXPECT_EQ(std::variant_size_v<ServerMessage>, 11u);
 }
 
 TEST(ServerMessages, MalformedInputIsAClearError) {
@@ -119,6 +134,7 @@ TEST(ServerMessages, MalformedInputIsAClearError) {
       {"(fullstate 1 ((p x 2 0) 1 2 3 4 5 6))", "fullstate player id is not (p l|r N ...)"},
       {"(think", "missing ')' at offset 6"},
       {"think", "message is not a (head ...) list"},
+      {"(hear 3 -30 our 2)", "hear from a player without a message"},
   };
   for (const auto& [text, message] : cases) {
     std::string error;

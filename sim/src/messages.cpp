@@ -10,7 +10,6 @@ namespace icp::sim {
 namespace {
 
 std::string num(double v) { return protocol::format_number(v); }
-std::string inum(double v) { return std::to_string(static_cast<long>(std::lround(v))); }
 
 const char* view_width_name(int w) { return w == 0 ? "narrow" : w == 2 ? "wide" : "normal"; }
 
@@ -18,13 +17,8 @@ const char* view_width_name(int w) { return w == 0 ? "narrow" : w == 2 ? "wide" 
 
 std::string format_hear_player(int time, double dir, bool teammate, int unum,
                                const std::string& message) {
-  std::string s = "(hear " + std::to_string(time) + " " + inum(dir);
-  if (teammate) {
-    s += " our " + std::to_string(unum);
-  } else {
-    s += " opp";
-  }
-  return s + " \"" + message + "\")";
+  return protocol::format_server_message(protocol::HearPlayer{
+      time, static_cast<int>(std::lround(dir)), teammate, teammate ? unum : 0, message});
 }
 
 std::string play_mode_string(const Game& game) {
@@ -45,29 +39,27 @@ std::string format_sense_body(int time, const PlayerState& p) {
       speed > 0.0 ? normalize_angle(protocol::rad2deg(std::atan2(p.vel.y(), p.vel.x())) - head)
                   : 0.0;
   const CommandCounts& c = p.counts;
-  std::string s = "(sense_body " + std::to_string(time);
-  s += std::string(" (view_mode ") + (p.high_quality ? "high" : "low") + " " +
-       view_width_name(p.view_width) + ")";
-  s += " (stamina " + num(std::floor(p.stamina + 0.5)) + " " + num(p.effort) + " " +
-       num(std::floor(p.capacity + 0.5)) + ")";
-  s += " (speed " + num(std::round(speed * 100.0) / 100.0) + " " + inum(speed_dir) + ")";
-  s += " (head_angle " + inum(p.neck) + ")";
-  s += " (kick " + std::to_string(c.kick) + ")";
-  s += " (dash " + std::to_string(c.dash) + ")";
-  s += " (turn " + std::to_string(c.turn) + ")";
-  s += " (say " + std::to_string(c.say) + ")";
-  s += " (turn_neck " + std::to_string(c.turn_neck) + ")";
-  s += " (catch " + std::to_string(c.catch_) + ")";
-  s += " (move " + std::to_string(c.move) + ")";
-  s += " (change_view " + std::to_string(c.change_view) + ")";
-  s += " (arm (movable 0) (expires 0) (target 0 0) (count 0))";
-  s += " (focus (target none) (count 0))";
-  s += " (tackle (expires " + std::to_string(p.tackle_cycles) + ") (count " +
-       std::to_string(c.tackle) + "))";
-  s += " (collision none)";
-  s += " (foul (charged 0) (card none))";
-  s += ")";
-  return s;
+  protocol::SenseBody sb;
+  sb.time = time;
+  sb.view_quality = p.high_quality ? "high" : "low";
+  sb.view_width = view_width_name(p.view_width);
+  sb.stamina = std::floor(p.stamina + 0.5);
+  sb.effort = p.effort;
+  sb.capacity = std::floor(p.capacity + 0.5);
+  sb.speed = std::round(speed * 100.0) / 100.0;
+  sb.speed_dir = static_cast<int>(std::lround(speed_dir));
+  sb.head_angle = static_cast<int>(std::lround(p.neck));
+  sb.kick = c.kick;
+  sb.dash = c.dash;
+  sb.turn = c.turn;
+  sb.say = c.say;
+  sb.turn_neck = c.turn_neck;
+  sb.catch_count = c.catch_;
+  sb.move = c.move;
+  sb.change_view = c.change_view;
+  sb.tackle_expires = p.tackle_cycles;
+  sb.tackle_count = c.tackle;
+  return protocol::format_server_message(sb);
 }
 
 std::string format_fullstate(const Game& game, std::size_t self) {
@@ -107,11 +99,9 @@ std::string format_fullstate(const Game& game, std::size_t self) {
 }
 
 std::string format_score(const Game& game, char side) {
-  int ours = game.referee().score()[0];
-  int theirs = game.referee().score()[1];
-  if (side == 'r') std::swap(ours, theirs);
-  return "(score " + std::to_string(game.time()) + " " + std::to_string(ours) + " " +
-         std::to_string(theirs) + ")";
+  protocol::ScoreMessage m{game.time(), game.referee().score()[0], game.referee().score()[1]};
+  if (side == 'r') std::swap(m.own, m.opp);
+  return protocol::format_server_message(m);
 }
 
 std::string format_look(const Game& game) {

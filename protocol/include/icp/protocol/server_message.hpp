@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "icp/protocol/full_state.hpp"
+#include "icp/protocol/sense_body.hpp"
 #include "icp/protocol/sexp.hpp"
 
 /// The server's messages to a player that both sides know, as values.
@@ -38,19 +39,36 @@ struct HearReferee {
   std::string message;
   bool operator==(const HearReferee&) const = default;
 };
+/// `(hear TIME DIR our UNUM "MSG")` or `(hear TIME DIR opp "MSG")`: a player
+/// said MSG; DIR in degrees relative to the head.
+struct HearPlayer {
+  int time = 0;
+  int dir = 0;
+  bool teammate = false;
+  int unum = 0;  ///< teammates only
+  std::string message;
+  bool operator==(const HearPlayer&) const = default;
+};
+/// `(score TIME OURS THEIRS)`: the answer to (score).
+struct ScoreMessage {
+  int time = 0;
+  int own = 0, opp = 0;
+  bool operator==(const ScoreMessage&) const = default;
+};
 /// `(error WORD)`
 struct ErrorMessage {
   std::string word;
   bool operator==(const ErrorMessage&) const = default;
 };
-/// A well-formed message of another kind (sense_body, see, player_param,
-/// player_type, hear from players, ...): only its head is kept.
+/// A well-formed message of another kind (see, player_param, player_type,
+/// ...): only its head is kept.
 struct OtherMessage {
   std::string head;
   bool operator==(const OtherMessage&) const = default;
 };
 
-using ServerMessage = std::variant<InitReply, ReconnectReply, FullState, Think, ServerParamMessage,
-                                   HearReferee, ErrorMessage, OtherMessage>;
+using ServerMessage =
+    std::variant<InitReply, ReconnectReply, FullState, SenseBody, Think, ServerParamMessage,
+                 HearReferee, HearPlayer, ScoreMessage, ErrorMessage, OtherMessage>;
 
 }  // namespace icp::protocol

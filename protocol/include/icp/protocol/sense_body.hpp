@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+
+/// rcssserver's `(sense_body ...)` message (v13+ form) as a value: the
+/// body's own senses, relative to the head.
+namespace icp::protocol {
+
+struct SenseBody {
+  int time = 0;
+  std::string view_quality = "high";
+  std::string view_width = "normal";
+  double stamina = 8000.0, effort = 1.0, capacity = 130600.0;
+  double speed = 0.0;  ///< metres per cycle
+  int speed_dir = 0;   ///< degrees, relative to the head
+  int head_angle = 0;  ///< the neck, degrees relative to the body
+  /// Commands executed so far, in the message's order.
+  int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0,
+      change_view = 0;
+  int tackle_expires = 0, tackle_count = 0;
+  bool operator==(const SenseBody&) const = default;
+};
+
+}  // namespace icp::protocol
