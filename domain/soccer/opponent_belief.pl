@@ -157,10 +157,6 @@ behaviour_likelihood(B, Obs0, Obs, O, L) :-
 dash_rate(intercept_late, 0.0048) :- !.
 dash_rate(_, 0.006).
 
-cap_speed(V, C) :-
-    vec_norm(V, N),
-    (   N > 1.05 -> K is 1.05 / N, vec_scale(K, V, C) ; C = V ).
-
 gauss(X, Mu, Sig, L) :-
     vec_dist(X, Mu, E),
     L is exp(-(E*E) / (2*Sig*Sig)).
@@ -196,13 +192,6 @@ target_(drop, _, _, Pos, _, _, T) :-
 ours_hold(obs(_, _, Ps), BVel) :-
     vec_norm(BVel, S), S < 0.3,
     member(p(P, _, _, true), Ps), integer(P), !.
-
-%   The point D metres from From on the way to the goal the opponents defend.
-toward_goal(From, D, T) :-
-    vec_sub([52.5, 0.0], From, V),
-    vec_unit(V, U),
-    vec_scale(D, U, Off),
-    vec_add(From, Off, T).
 
 %   Where an interceptor running at Scale of full speed first reaches the
 %   ball (the ball itself when it is slow and one of ours holds it).

@@ -622,12 +622,14 @@ known_motion(P, Pos, Vel) :-
 %   The value of a continuous fluent at time T under its model now.
 val_at(F, T, V) :-
     ll(F, M),
-    (   M = decay(_, _, _, _) -> decay_at(M, T, V, _)
-    ;   M = run(_, _, _, _) -> run_at(M, T, V)
-    ;   M = dash(_, _, _, _, _) -> dash_at(M, T, V)
-    ;   M = run_by(_, _, _, _) -> run_by_at(M, T, V)
-    ;   M = constant(V)
-    ).
+    model_value(M, T, V).
+
+%   The value at T of the motion models a player's position can have.
+model_value(M, T, V) :- M = decay(_, _, _, _), !, decay_at(M, T, V, _).
+model_value(M, T, V) :- M = run(_, _, _, _), !, run_at(M, T, V).
+model_value(M, T, V) :- M = dash(_, _, _, _, _), !, dash_at(M, T, V).
+model_value(M, T, V) :- M = run_by(_, _, _, _), !, run_by_at(M, T, V).
+model_value(constant(V), _, V).
 
 %   The opponent's dash to Target: at once if it already moves that way,
 %   else after Delay cycles of turning.
@@ -818,16 +820,19 @@ causes_val(setBehaviour(O, B), oppBehaviour(O), B, true).
 
 %  oppMove(O, Variant): the opponent heads where its behaviour takes it in
 %  the present situation; Variant (nominal, early, late) is the side of a
-%  close race for a rolling ball it is projected on.
-exog_action(oppMove(_Opp, _Variant)).
-poss(oppMove(_, _), true).
-causes_val(oppMove(O, V), playerPos(O), M, prolog(opp_move(O, V, M))).
-causes_val(oppMove(O, _), oppPhase(O), playPhase, true).
+%  close race for a rolling ball it is projected on, TOpp and TRec the
+%  cycles at which it and the receiver reach the ball (race_prob/4; -1:
+%  none).
+exog_action(oppMove(_Opp, _Variant, _TOpp, _TRec)).
+poss(oppMove(_, _, _, _), true).
+causes_val(oppMove(O, V, TO, TR), playerPos(O), M, prolog(opp_move(O, V, TO, TR, M))).
+causes_val(oppMove(O, _, _, _), oppPhase(O), playPhase, true).
 %  On the losing side of a race the opponent gets to the ball only after
 %  the receiver (its way may cross the ball's before that).
 prim_fluent(oppEarliest(O)) :- opponent(O).
 initial_val(oppEarliest(O), 0) :- opponent(O).
-causes_val(oppMove(O, V), oppEarliest(O), T, prolog(opp_earliest(O, V, T))).
+causes_val(oppMove(O, late, _, TR), oppEarliest(O), TR + 1, true).
+causes_val(oppMove(O, V, _, _), oppEarliest(O), 0, neg(V = late)).
 
 %  run_by(P0, Target, T0, TArr): from P0 at T0 to Target at TArr, in equal
 %  steps at whole cycles (the two sides of a close race).
@@ -880,9 +885,10 @@ proc(opponent_as(O, B),
 %  A close race for a rolling ball forks: with probability P the server's
 %  noise lets the opponent win it (soccer_models:race_win_probability/2).
 proc(opponent_moves(O),
-     pi(P, [ ?(prolog(race_prob(O, P))),
-             if(P < 0, oppMove(O, nominal),
-                prob(P, oppMove(O, early), oppMove(O, late))) ])).
+     pi(TO, pi(TR, pi(P,
+        [ ?(prolog(race_prob(O, TO, TR, P))),
+          if(P < 0, oppMove(O, nominal, TO, TR),
+             prob(P, oppMove(O, early, TO, TR), oppMove(O, late, TO, TR))) ])))).
 
 %  The candidate plans, projected against the opponents in play.
 %  A kick goes where it is meant to with the probability of
@@ -1251,30 +1257,31 @@ intercepting(intercept).
 intercepting(intercept_late).
 intercepting(press).
 
-%   The opponent model of soccer_models:intercept_point/6 a behaviour runs with.
-intercept_model(intercept_late, 2) :- !.
-intercept_model(_, 1).
-
-%   race_prob(+O, -P): the probability that O wins a close race for the
-%   rolling ball against its receiver; -1 when there is no such race (the
-%   ball is not rolling to a teammate, O does not go for it, or the race
-%   is not close: one side is certain).
-race_prob(O, P) :-
-    (   race(O, TOpp, TRec)
-    ->  race_win_probability(TRec - TOpp, P0),
+%   race_prob(+O, -TOpp, -TRec, -P): the cycles at which O, chasing the
+%   rolling ball by its behaviour, and the ball's receiver first reach it
+%   (-1: O does not go for it or never gets there; the receiver is not
+%   running for it yet), and the probability that O wins a close race; P
+%   is -1 when there is no such race (one side is certain, or one of them
+%   is not in it). Computed once per move and passed to oppMove/4.
+race_prob(O, TOpp, TRec, P) :-
+    (   chase_time(O, T1) -> TOpp = T1 ; TOpp = -1 ),
+    now(Now),
+    (   TOpp >= 0,
+        rolling_ball(Now, Ball, _),
+        val(passTarget, R), R \== nil, teammate(R),
+        receiver_arrival(R, Ball, Now, T2)
+    ->  TRec = T2,
+        race_win_probability(TRec - TOpp, P0),
         (   P0 > 0.03, P0 < 0.97 -> P = P0 ; P = -1 )
-    ;   P = -1
+    ;   TRec = -1, P = -1
     ).
 
-%   race(+O, -TOpp, -TRec): the cycles at which O (by its behaviour's
-%   model) and the ball's receiver first reach the rolling ball.
-race(O, TOpp, TRec) :-
+%   chase_time(+O, -TOpp): when O, going for the rolling ball, reaches it.
+chase_time(O, TOpp) :-
     val(oppBehaviour(O), B),
     intercepting(B),
     now(Now),
     rolling_ball(Now, Ball, Start),
-    val(passTarget, R), R \== nil, teammate(R),
-    receiver_arrival(R, Ball, Now, TRec),
     known_motion(O, OP, OV),
     chase_scale(B, Scale),
     chase(OP, OV, Scale, Ball, Start, TOpp, _).
@@ -1293,15 +1300,13 @@ receiver_arrival(R, Ball, Now, T) :-
     Tmax is T0 + 60,
     (   between(T0, Tmax, T),
         decay_at(Ball, T, BP, _),
-        model_at(M, T, RP),
+        model_value(M, T, RP),
         vec_dist(BP, RP, D),
         D =< 1.0
     ->  true
     ;   T = 1000
     ).
 
-model_at(M, T, P) :- M = run(_, _, _, _), !, run_at(M, T, P).
-model_at(M, T, P) :- dash_at(M, T, P).
 
 %   A teammate receiving a pass runs to where it meets the ball, from the
 %   velocity it has (no cycle lost when it already runs that way).
@@ -1321,13 +1326,14 @@ rolling_ball(Now, Ball, Start) :-
     vec_norm(V, S),
     S >= 0.3.
 
-%   opp_move(+O, +Variant, -Model): where O runs, by its behaviour.
-opp_move(O, Variant, Model) :-
+%   opp_move(+O, +Variant, +TOpp, +TRec, -Model): where O runs, by its
+%   behaviour and, for a rolling ball it goes for, the side of the race.
+opp_move(O, Variant, TOpp, TRec, Model) :-
     known_pos(O, P0),
     now(Now),
     val(oppBehaviour(O), B),
     (   intercepting(B), rolling_ball(Now, Ball, Start)
-    ->  intercept_run(B, O, P0, Ball, Start, Variant, Model)
+    ->  intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model)
     ;   intercepting(B)
     ->  val(ballPos, BP),
         (   B == press, ours_at_ball(BP)
@@ -1341,35 +1347,20 @@ opp_move(O, Variant, Model) :-
         dash_model(O, Target, 1, Now, Model)
     ).
 
-intercept_run(B, O, P0, Ball, Now, Variant, Model) :-
-    chase_scale(B, Scale),
-    known_motion(O, _, OV),
-    (   chase(P0, OV, Scale, Ball, Now, TOpp, Pos)
-    ->  (   Variant == nominal
-        ->  TArr = TOpp, Target = Pos
-        ;   val(passTarget, R),
-            receiver_arrival(R, Ball, Now, TRec)
-        ->  (   Variant == early
-            ->  TArr is max(ceiling(Now) + 1, min(TOpp, TRec - 1))
-            ;   TArr is max(TOpp, TRec + 1)
-            ),
-            decay_at(Ball, TArr, Target, _)
-        ;   TArr = TOpp, Target = Pos
+%   It arrives where the ball is at TOpp (nominal), a cycle before the
+%   receiver (early) or after it (late); it stays when it never gets there.
+intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
+    (   TOpp < 0
+    ->  Model = run(P0, P0, 1, Start)
+    ;   (   Variant == early, TRec >= 0
+        ->  TArr is max(ceiling(Start) + 1, min(TOpp, TRec - 1))
+        ;   Variant == late, TRec >= 0
+        ->  TArr is max(TOpp, TRec + 1)
+        ;   TArr = TOpp
         ),
-        Model = run_by(P0, Target, Now, TArr)
-    ;   Model = run(P0, P0, 1, Now)
+        decay_at(Ball, TArr, Target, _),
+        Model = run_by(P0, Target, Start, TArr)
     ).
-
-%   opp_earliest(+O, +Variant, -T): the first cycle O may take the ball:
-%   after the receiver on the losing side of a race, at once otherwise.
-opp_earliest(_, late, T) :-
-    now(Now),
-    rolling_ball(Now, Ball, _),
-    val(passTarget, R),
-    receiver_arrival(R, Ball, Now, TRec),
-    !,
-    T is TRec + 1.
-opp_earliest(_, _, 0).
 
 %   One of ours is at the ball.
 ours_at_ball(BP) :-

@@ -13,8 +13,9 @@
             run_by_at/3,                % +RunByModel, +T, -Pos
             dash_distance_v/3,          % +Cycles, +Speed0, -Metres
             dash_at/3,                  % +DashModel, +T, -Pos
-            intercept_point_v/7,        % +Model, +Pos, +Vel, +BallModel, +Now, -T, -BallPos
             chase/7,                    % +Pos, +Vel, +Scale, +BallModel, +Start, -T, -BallPos
+            cap_speed/2,                % +Vel, -Capped
+            toward_goal/3,              % +From, +Metres, -Point
             race_win_probability/2,     % +Margin, -P
             kick_cycles/4,              % +Kicker, +Ball, +Target, -Cycles
             pass_speed/3,               % +Dist, +EndSpeed, -Speed
@@ -267,29 +268,6 @@ dash_to(P0, Target, M, Pos) :-
         vec_add(P0, Off, Pos)
     ).
 
-%!  intercept_point_v(+Model, +Pos, +Vel, +Ball, +Now, -T, -BallPos) is semidet.
-%
-%   intercept_point/6 for a player that is moving: its velocity's part
-%   towards each point of the ball's way counts (a player already running
-%   that way does not lose the reaction cycle of the model).
-
-intercept_point_v(Model, OppPos, Vel, Ball, Now, T, Pos) :-
-    opponent_model(Model, Reaction, Reach, Scale),
-    T0 is ceiling(Now - 1.0e-9),
-    Tmax is T0 + 60,
-    between(T0, Tmax, T),
-    decay_at(Ball, T, Pos, _),
-    vec_sub(Pos, OppPos, To),
-    vec_norm(To, Dist),
-    vec_unit(To, U),
-    Vel = [VX, VY], U = [UX, UY],
-    Along is VX*UX + VY*UY,
-    (   Along >= 0.2 -> R = 0, V0 = Along ; R = Reaction, V0 = 0.0 ),
-    N is T - Now - R,
-    dash_distance_v(N, V0, Run),
-    Dist =< Reach + Scale*Run,
-    !.
-
 %!  chase(+Pos, +Vel, +Scale, +Ball, +Start, -T, -BallPos) is semidet.
 %
 %   The first cycle T at which a player chasing the ball as the server's
@@ -304,24 +282,13 @@ intercept_point_v(Model, OppPos, Vel, Ball, Now, T, Pos) :-
 %   Optimistic aims make it slower than an optimal interceptor
 %   (intercept_point/6). Fails after 40 cycles.
 
-%   The projection asks twice in a row (the race, then the run): the last
-%   answer is kept (the predicate is a function of its arguments).
 chase(P0, V0, Scale, Ball, Start, T, Pos) :-
-    Key = chase(P0, V0, Scale, Ball, Start),
-    (   nb_current(soccer_models_chase, Key-Answer)
-    ->  Answer = found(T, Pos)
-    ;   T0 is ceiling(Start - 1.0e-9),
-        decay_at(Ball, T0, B0, _),
-        (   vec_norm(V0, S0), S0 >= 0.1 -> vec_unit(V0, Dir0)
-        ;   vec_sub(B0, P0, ToB), vec_unit(ToB, Dir0)
-        ),
-        (   chase_(0, T0, 1, P0, V0, Dir0, Scale, Ball, T1, Pos1)
-        ->  Answer = found(T1, Pos1)
-        ;   Answer = none
-        ),
-        nb_setval(soccer_models_chase, Key-Answer),
-        Answer = found(T, Pos)
-    ).
+    T0 is ceiling(Start - 1.0e-9),
+    decay_at(Ball, T0, B0, _),
+    (   vec_norm(V0, S0), S0 >= 0.1 -> vec_unit(V0, Dir0)
+    ;   vec_sub(B0, P0, ToB), vec_unit(ToB, Dir0)
+    ),
+    chase_(0, T0, 1, P0, V0, Dir0, Scale, Ball, T, Pos).
 
 chase_(K, T0, J0, P, V, Dir, Scale, Ball, T, Pos) :-
     K =< 40,
@@ -376,6 +343,10 @@ chase_aim(P, V, Ball, Tk, J0, J, Aim) :-
     ->  Aim = B
     ;   J = 60, decay_at(Ball, Tk + 60, Aim, _)
     ).
+
+%!  cap_speed(+Vel, -Capped) is det.
+%
+%   Vel capped at the player's maximal speed (player_speed_max 1.05).
 
 cap_speed(V, C) :-
     vec_norm(V, N),
@@ -584,10 +555,18 @@ near_time(Run, C, Lead, T0, T) :-
 
 press_point(Ball, Point) :-
     soccer_param(press_distance, R),
-    vec_sub([52.5, 0.0], Ball, D),
-    vec_unit(D, U),
-    vec_scale(R, U, Off),
-    vec_add(Ball, Off, Point).
+    toward_goal(Ball, R, Point).
+
+%!  toward_goal(+From, +Metres, -Point) is det.
+%
+%   The point Metres from From on the way to the goal the opponents
+%   defend (x = +52.5).
+
+toward_goal(From, D, T) :-
+    vec_sub([52.5, 0.0], From, V),
+    vec_unit(V, U),
+    vec_scale(D, U, Off),
+    vec_add(From, Off, T).
 
 %!  free_space(+OwnPos, +OppPos, -Pos) is det.
 %
