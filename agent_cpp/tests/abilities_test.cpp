@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "ability_params.hpp"
 #include "field_sim.hpp"
 #include "icp/agent/abilities/ball_sender.hpp"
 #include "icp/agent/abilities/coarse.hpp"
@@ -15,6 +16,7 @@
 #include "icp/agent/motion.hpp"
 
 using namespace icp::agent;
+using namespace icp::agent::testing;
 using icp::agent::testing::FieldSim;
 
 namespace {
@@ -60,32 +62,6 @@ void run_to_end(Ability& a, FieldSim& f, WorldModel& wm, int max) {
     f.step(st.command);
   }
   wm.update(f.fs);
-}
-
-bb::Command command(const char* name, std::initializer_list<bb::Param> params) {
-  bb::Command c;
-  std::snprintf(c.ability, sizeof c.ability, "%s", name);
-  for (const auto& p : params) c.params[c.num_params++] = p;
-  return c;
-}
-bb::Param num(double v) {
-  bb::Param p;
-  p.kind = bb::Param::kFloat;
-  p.x = v;
-  return p;
-}
-bb::Param pt(double x, double y) {
-  bb::Param p;
-  p.kind = bb::Param::kPoint;
-  p.x = x;
-  p.y = y;
-  return p;
-}
-bb::Param atom(const char* a) {
-  bb::Param p;
-  p.kind = bb::Param::kAtom;
-  std::snprintf(p.atom, sizeof p.atom, "%s", a);
-  return p;
 }
 
 struct Scene {

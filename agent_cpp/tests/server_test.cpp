@@ -12,6 +12,7 @@
 #include <optional>
 #include <thread>
 
+#include "ability_params.hpp"
 #include "icp/agent/abilities/coarse.hpp"
 #include "icp/agent/basic_agent.hpp"
 #include "icp/agent/blackboard/controller_blackboard.hpp"
@@ -19,31 +20,12 @@
 #include "server_process.hpp"
 
 using namespace icp::agent;
+using namespace icp::agent::testing;
 using icp::agent::testing::ServerProcess;
 
 namespace {
 
 std::string scenario(const char* name) { return std::string(ICP_AGENT_SCENARIO_DIR) + "/" + name; }
-
-bb::Param num(double v) {
-  bb::Param p;
-  p.kind = bb::Param::kFloat;
-  p.x = v;
-  return p;
-}
-bb::Param pt(double x, double y) {
-  bb::Param p;
-  p.kind = bb::Param::kPoint;
-  p.x = x;
-  p.y = y;
-  return p;
-}
-bb::Param atom(const char* a) {
-  bb::Param p;
-  p.kind = bb::Param::kAtom;
-  std::snprintf(p.atom, sizeof p.atom, "%s", a);
-  return p;
-}
 
 /// One basic agent connected to the server, running in a thread, with the
 /// controller side of its blackboard.
