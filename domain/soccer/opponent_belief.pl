@@ -4,6 +4,7 @@
             prior_belief/1,             % -Belief
             observation/4,              % +Cycle, +Ball, +Players, -Obs
             belief_step/4,              % +Obs0, +Obs, +Beliefs0, -Beliefs
+            belief_observe/3,           % +State0, +Obs, -State
             behaviour_target/4,         % +Behaviour, +Obs, +Opp, -Target
             behaviour_likelihood/5      % +Behaviour, +Obs0, +Obs, +Opp, -Likelihood
           ]).
@@ -87,6 +88,24 @@ observation(C, Ball, Players, obs(C, Ball, Players)).
 %   Beliefs are `Opp-Belief` pairs for the opponents of Obs; an opponent
 %   without a belief starts from the prior. Obs0 = `none` (no earlier
 %   observation) leaves the beliefs as they are.
+
+%!  belief_observe(+State0, +Obs, -State) is det.
+%
+%   State is `bel(LastObs, Beliefs)`, `bel(none, [])` before the first
+%   observation. Beliefs are updated only by a move of exactly one cycle:
+%   an observation of the cycle already seen (the body reports a cycle
+%   more than once while the game has not started, and how often depends
+%   on process scheduling) only replaces the last observation, and after a
+%   gap the move of several cycles is not weighed (the likelihood is for
+%   one cycle's dash), so the belief depends on the game alone.
+
+belief_observe(bel(Obs0, B0), Obs, bel(Obs, B)) :-
+    (   Obs0 = obs(C0, _, _),
+        Obs = obs(C, _, _),
+        C =:= C0 + 1
+    ->  belief_step(Obs0, Obs, B0, B)
+    ;   belief_step(none, Obs, B0, B)
+    ).
 
 belief_step(none, obs(_, _, Ps), B0, B) :- !,
     findall(O-Bel, ( member(p(O, _, _, _), Ps), O = opp(_),

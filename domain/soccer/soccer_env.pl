@@ -135,22 +135,24 @@ env_wait(H, Timeout, Events) :-
     note_cycle(Events2, St),
     beliefs(Events2, St, Events).
 
-%   The world of the last time(C) in Events, as an observation, updates the
-%   beliefs; their set/2 events follow the world's.
+%   The latest world in Events, as an observation, updates the beliefs;
+%   their set/2 events follow the world's.
 beliefs(Events, St, Out) :-
     (   world_observation(Events, Obs)
-    ->  arg(5, St, bel(Obs0, B0)),
-        belief_step(Obs0, Obs, B0, B),
-        nb_setarg(5, St, bel(Obs, B)),
+    ->  arg(5, St, Bel0),
+        belief_observe(Bel0, Obs, Bel1),
+        nb_setarg(5, St, Bel1),
+        Bel1 = bel(_, B),
         findall(set(oppBelief(O), Bel), member(O-Bel, B), Sets),
         append(Events, Sets, Out)
     ;   Out = Events
     ).
 
+%   The cycle is the world's own (the snapshot may be newer than the
+%   batch's last time(C)).
 world_observation(Events, Obs) :-
-    last_time(Events, C),
     reverse(Events, Rev),                      % the latest value of each
-    memberchk(set(ballPos, decay(BP, BV, _, _)), Rev),
+    memberchk(set(ballPos, decay(BP, BV, C, _)), Rev),
     findall(Id, member(set(playerPos(Id), _), Rev), Ids0),
     sort(Ids0, Ids),
     findall(p(Id, P, V, K),

@@ -110,6 +110,32 @@ test(no_behaviour_ruled_out) :-
     once(belief_after(intercept, 10, Bel)),
     forall(member(_-W, Bel), assertion(W > 0.001)).
 
+%   The body reports cycle 0 once or many times before the kick-off, as the
+%   processes happen to be scheduled: the belief is the same.
+test(same_cycle_observed_again_changes_nothing) :-
+    start_obs(O0),
+    belief_observe(bel(none, []), O0, S1),
+    belief_observe(S1, O0, S2),
+    belief_observe(S2, O0, S3),
+    assertion(S3 == S1),
+    once(move(intercept, O0, O1)),
+    belief_observe(S1, O1, bel(_, B1)),
+    belief_observe(S3, O1, bel(_, B3)),
+    assertion(B1 == B3),
+    prior_belief(P), S1 = bel(_, [opp(1)-P1]),
+    assertion(P1 == P),
+    assertion(B1 \== [opp(1)-P]).
+
+%   A move over several cycles is not weighed as one cycle's dash.
+test(gap_in_cycles_not_weighed) :-
+    start_obs(O0),
+    belief_observe(bel(none, []), O0, S0),
+    once(( move(intercept, O0, O1), move(intercept, O1, O2) )),
+    belief_observe(S0, O2, bel(O, B)),
+    assertion(O == O2),
+    S0 = bel(_, B0),
+    assertion(B == B0).
+
 :- end_tests(opponent_belief).
 
 % ---------------------------------------------------------------------------
