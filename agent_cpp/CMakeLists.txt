@@ -16,7 +16,7 @@ set(ICP_BLACKBOARD_SOURCES
 
 add_library(icp_blackboard_core STATIC ${ICP_BLACKBOARD_SOURCES})
 target_include_directories(icp_blackboard_core PUBLIC include)
-target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt)
+target_link_libraries(icp_blackboard_core PUBLIC Threads::Threads rt icp_protocol)   # ServerParams: the models' parameters
 
 add_library(icp_agent_core STATIC
   src/body_command.cpp
@@ -43,7 +43,8 @@ add_library(icp_blackboard SHARED
   prolog/icp_blackboard.cpp
   ${ICP_BLACKBOARD_SOURCES}
 )
-target_include_directories(icp_blackboard PRIVATE include ${SWIPL_INCLUDE_DIRS})
+target_include_directories(icp_blackboard PRIVATE include ${SWIPL_INCLUDE_DIRS}
+  $<TARGET_PROPERTY:icp_protocol,INTERFACE_INCLUDE_DIRECTORIES>)   # header only: ServerParams
 target_link_libraries(icp_blackboard PRIVATE Threads::Threads rt)
 set_target_properties(icp_blackboard PROPERTIES PREFIX "lib" OUTPUT_NAME icp_blackboard)
 if(ICP_SANITIZE)

@@ -210,11 +210,11 @@ int put_world(term_t t, const WorldSnapshot& w, const PeerStatus& body) {
   if (!put_point(ball.add("pos"), w.ball_x, w.ball_y) || !put_point(ball.add("vel"), w.ball_vx, w.ball_vy) ||
       !put_bool(ball.add("valid"), w.ball_valid) || !ball.put(ball_dict))
     return FALSE;
-  DictBuilder params(2);
+  DictBuilder params(std::size(icp::agent::bb::kModelParamFields));
   term_t params_dict = PL_new_term_ref();
-  if (!PL_put_float(params.add("ball_decay"), w.ball_decay) ||
-      !PL_put_float(params.add("player_decay"), w.player_decay) || !params.put(params_dict))
-    return FALSE;
+  for (const auto& f : icp::agent::bb::kModelParamFields)
+    if (!PL_put_float(params.add(f.name), w.params.*f.model)) return FALSE;
+  if (!params.put(params_dict)) return FALSE;
   term_t score = PL_new_term_ref();
   term_t own = PL_new_term_ref();
   term_t opp = PL_new_term_ref();

@@ -179,8 +179,7 @@ bb::WorldSnapshot WorldModel::snapshot() const {
   w.ball_y = ball_.pos.y();
   w.ball_vx = ball_.vel.x();
   w.ball_vy = ball_.vel.y();
-  w.ball_decay = params_.ball_decay;
-  w.player_decay = params_.player_decay;
+  w.params = bb::model_params(params_);
   w.last_kicker = last_kicker_;
   const PlayerState* owner = ball_owner();
   int n = 0;

@@ -172,9 +172,10 @@ behaviour_likelihood(B, Obs0, Obs, O, L) :-
         L is max(LDash, LDrift / 3)
     ).
 
-%   dash_power_rate 0.006; the late interceptor runs at 80 %.
-dash_rate(intercept_late, 0.0048) :- !.
-dash_rate(_, 0.006).
+%   The server's dash_power_rate; the late interceptor runs at 80 %.
+dash_rate(B, R) :-
+    soccer_param(dash_power_rate, R0),
+    (   B == intercept_late -> R is 0.8 * R0 ; R = R0 ).
 
 gauss(X, Mu, Sig, L) :-
     vec_dist(X, Mu, E),

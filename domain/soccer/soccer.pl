@@ -123,8 +123,8 @@ initial_val(oppGoalie, nil).
 %  opponent models race for it.
 prim_action(directPass(_Sender, _Recipient, _Mode)).
 poss(directPass(X, Y, _), and(isBallKickable(X), seePlayer(Y))).
-causes_val(directPass(_, Y, Mode), ballPos, decay(ballPos, V, now + D, 0.94),
-           prolog(pass_kick(Y, Mode, V, D))).
+causes_val(directPass(_, Y, Mode), ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((pass_kick(Y, Mode, V, D), soccer_param(ball_decay, Dec)))).
 causes_val(directPass(X, _, _), kickable(X), false, true).
 causes_val(directPass(X, _, _), ballOwner(X), false, true).
 causes_val(directPass(X, _, _), lastKicker, X, true).
@@ -134,8 +134,8 @@ ends_when(directPass(X, Y, _), or(ball_left(X), ball_far(Y))).
 %  The other abilities of the basic agent used here.
 prim_action(kickTo(_P, _Pos, _EndSpeed)).
 poss(kickTo(P, _, _), isBallKickable(P)).
-causes_val(kickTo(P, Pos, End), ballPos, decay(ballPos, V, now + D, 0.94),
-           prolog(kick_to(P, Pos, End, V, D))).
+causes_val(kickTo(P, Pos, End), ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((kick_to(P, Pos, End, V, D), soccer_param(ball_decay, Dec)))).
 causes_val(kickTo(P, _, _), kickable(P), false, true).
 causes_val(kickTo(P, _, _), ballOwner(P), false, true).
 causes_val(kickTo(P, _, _), lastKicker, P, true).
@@ -144,8 +144,8 @@ ends_when(kickTo(P, _, _), ball_left(P)).
 
 prim_action(goalShot(_P)).
 poss(goalShot(P), isBallKickable(P)).
-causes_val(goalShot(_), ballPos, decay(ballPos, V, now + D, 0.94),
-           prolog(goal_shot_kick(V, D))).
+causes_val(goalShot(_), ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((goal_shot_kick(V, D), soccer_param(ball_decay, Dec)))).
 causes_val(goalShot(P), kickable(P), false, true).
 causes_val(goalShot(P), ballOwner(P), false, true).
 causes_val(goalShot(P), lastKicker, P, true).
@@ -285,17 +285,19 @@ def(ball_far(P), or(ball_lost, dist(ballPos, playerPos(P)) > 40)).
 def(ball_lost, kickable(opp(_))).
 
 %  The opponent models of Figure 7 reach the ball within reach(Model).
-def(reach(1), 1.085).
+def(reach(1), R) :- soccer_param(kickable_distance, R).
 def(reach(2), 0.8).
 def(opp_reaches_ball(O, M), dist(ballPos, playerPos(O)) =< reach(M)).
-def(goalie_reaches_ball(G), dist(ballPos, playerPos(G)) =< 1.14).
+def(goalie_reaches_ball(G), dist(ballPos, playerPos(G)) =< R) :-
+    soccer_param(catch_reach, R).
 
 %  Figure 8(c): the ball holder is near the free position.
 def(near_free_position(P), dist(playerPos(P), freePos) =< 4.0).
 
 %  The shot: the ball crosses the goal line between the posts.
-def(goal_reached, and(x_of(ballPos) >= 52.5, abs(y_of(ballPos)) =< 7.0)).
-def(oppGoal, [52.5, 0.0]).
+def(goal_reached, and(x_of(ballPos) >= L, abs(y_of(ballPos)) =< W)) :-
+    soccer_param(pitch_half_length, L), soccer_param(goal_half_width, W).
+def(oppGoal, G) :- opp_goal(G).
 def(shooting_range(P), dist(playerPos(P), oppGoal) =< 30).
 
 %  The teammate that plays the ball: the one who has it, else the one that
@@ -664,7 +666,8 @@ closest_opp_to_segment(From, To, Opp) :-
 %   The opponents' goalie: the opponent nearest the goal centre, if it is
 %   in its penalty area (the world does not say who the goalie is).
 goalie(G) :-
-    closest_opp_to_point([52.5, 0.0], G0),
+    opp_goal(Goal),
+    closest_opp_to_point(Goal, G0),
     known_pos(G0, [X, Y]),
     X >= 36.0, abs(Y) =< 20.16,
     !,
@@ -742,7 +745,7 @@ opp_intercept_run(O, M, Pos, Delay) :-
     ).
 
 ball_model(decay(P0, V0, T0, D), decay(P0, V0, T0, D)).
-ball_model(constant(P), decay(P, [0.0, 0.0], 0, 0.94)).
+ball_model(constant(P), decay(P, [0.0, 0.0], 0, D)) :- soccer_param(ball_decay, D).
 
 %  Executes the double pass without projecting it first (for experiments:
 %  run_scenario --proc force_double_pass).
@@ -848,7 +851,8 @@ ll_value(run_by(P0, Target, T0, TArr), T, Pos) :-
     run_by_at(run_by(P0, Target, T0, TArr), T, Pos).
 ll_steps(run_by(_, _, T0, _), T0, 1).
 
-def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< 1.085).
+def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< R) :-
+    soccer_param(kickable_distance, R).
 
 %  The goals of the plans: the ball with the player that should have it,
 %  and no opponent with it.
@@ -1364,7 +1368,8 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
 
 %   One of ours is at the ball.
 ours_at_ball(BP) :-
-    teammate(T), known_pos(T, TP), vec_dist(BP, TP, D), D =< 1.085, !.
+    soccer_param(kickable_distance, R),
+    teammate(T), known_pos(T, TP), vec_dist(BP, TP, D), D =< R, !.
 
 %   The projected situation as opponent O sees it: the ball where it comes
 %   to rest, every other player where its run ends, O where it is.

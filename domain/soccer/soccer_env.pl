@@ -10,6 +10,7 @@
 :- use_module(library(lists)).
 :- use_module(library(socket)).
 :- use_module(opponent_belief).
+:- use_module(soccer_models, [use_server_params/1]).
 
 :- multifile prolog:message//1.
 prolog:message(soccer_env(send_failed(A, R))) -->
@@ -190,7 +191,8 @@ last_time(Events, C) :-
     reverse(Events, Rev),
     memberchk(time(C), Rev).
 
-%   Until the first world update: the world the body already has. The
+%   Until the first world update: the world the body already has, and the
+%   server's parameters the body received (soccer_models:use_server_params/1). The
 %   body's events from before this controller attached (the first cycles,
 %   the first play mode) were meant for no controller; the snapshot gives
 %   the same updates.
@@ -212,6 +214,7 @@ snapshot_events(blackboard_env, bb_env(BB, _), [time(C)|Events]) :- !,
     C = W.cycle,
     C >= 0,
     get_dict(players, W, Ps), Ps \== [],      % a full state has arrived
+    use_server_params(W.params),               % the models take the server's physics
     (   get_dict(playmode, W, PM), PM \== unknown
     ->  Events = [exog(changePlaymode(PM))|Ups]
     ;   Events = Ups

@@ -1,5 +1,7 @@
 :- module(soccer_models,
           [ soccer_param/2,             % ?Name, ?Value
+            server_param/2,             % +Name, -Value
+            use_server_params/1,        % +Params:dict
             vec_add/3,                  % +A, +B, -C
             vec_sub/3,                  % +A, +B, -C
             vec_scale/3,                % +K, +A, -C
@@ -16,6 +18,7 @@
             chase/7,                    % +Pos, +Vel, +Scale, +BallModel, +Start, -T, -BallPos
             cap_speed/2,                % +Vel, -Capped
             toward_goal/3,              % +From, +Metres, -Point
+            opp_goal/1,                 % -Point
             race_win_probability/2,     % +Margin, -P
             kick_cycles/4,              % +Kicker, +Ball, +Target, -Cycles
             pass_speed/3,               % +Dist, +EndSpeed, -Speed
@@ -53,37 +56,105 @@ per-cycle motion (docs/SIM.md, "Physics and referee"; the values of
 
 Positions are `[X,Y]` lists in metres, in the team's own coordinates (own
 goal at x = -52.5, the opponent's goal at x = +52.5); times are server
-cycles. All predicates are pure: they take values and return values.
+cycles. All predicates take values and return values; the one input they
+share is the server's parameters (server_param/2), which the body received
+in `(server_param ...)` and the controller installs once, before the game
+(use_server_params/1), so a scenario that changes the server's physics
+changes every model with it. The numbers above are rcssserver's defaults.
 
 @see soccer.pl for the domain that calls these from `prolog/1` escapes.
 */
 
+%!  use_server_params(+Params:dict) is det.
+%
+%   Make Params (rcssserver names, e.g. `_{ball_decay: 0.9}`) the server's
+%   parameters the models use; a name not in Params keeps rcssserver's
+%   default. They are a fact of the run, fixed before the game starts,
+%   read by nearly every model: a process-wide table rather than an
+%   argument threaded through every model and every interpreter hook that
+%   calls one.
+
+:- dynamic server_param_in_force/2.
+
+use_server_params(Params) :-
+    must_be(dict, Params),
+    retractall(server_param_in_force(_, _)),
+    forall(( get_dict(K, Params, V), default_server_param(K, _) ),
+           ( must_be(number, V), assertz(server_param_in_force(K, V)) )).
+
+%!  server_param(+Name, -Value) is semidet.
+%
+%   The server's parameter Name in force: installed by use_server_params/1
+%   or rcssserver's default.
+
+server_param(Name, V) :-
+    (   server_param_in_force(Name, V0)
+    ->  V = V0
+    ;   default_server_param(Name, V)
+    ).
+
+default_server_param(ball_decay, 0.94).
+default_server_param(player_decay, 0.4).
+default_server_param(ball_size, 0.085).
+default_server_param(player_size, 0.3).
+default_server_param(kickable_margin, 0.7).
+default_server_param(ball_speed_max, 3.0).
+default_server_param(ball_accel_max, 2.7).
+default_server_param(kick_power_rate, 0.027).
+default_server_param(player_speed_max, 1.05).
+default_server_param(player_accel_max, 1.0).
+default_server_param(dash_power_rate, 0.006).
+default_server_param(max_dash_power, 100.0).
+default_server_param(catchable_area_l, 1.2).
+default_server_param(pitch_length, 105.0).
+default_server_param(pitch_width, 68.0).
+default_server_param(goal_width, 14.02).
+
 %!  soccer_param(?Name, ?Value) is nondet.
 %
-%   The server parameters the models use, with rcssserver's defaults.
+%   The quantities the models use: the server's parameters and what
+%   follows from them, and the domain's own constants.
 
-soccer_param(ball_decay, 0.94).
-soccer_param(player_decay, 0.4).
-soccer_param(ball_speed_max, 3.0).
-soccer_param(ball_accel_max, 2.7).
-soccer_param(player_accel, 0.6).          % dash 100 * dash_power_rate 0.006
-soccer_param(kickable_distance, 1.085).   % player_size + ball_size + kickable_margin
-soccer_param(pitch_half_length, 52.5).
-soccer_param(pitch_half_width, 34.0).
-soccer_param(goal_half_width, 7.01).
-soccer_param(max_kick_speed, 3.0).        % ball_speed_max: the basic agent kicks up to it
-soccer_param(shot_speed, 2.55).           % a goal shot's speed: a placing kick, then the shot
-soccer_param(shot_delay, 3).              % cycles from the decision to the shot
-soccer_param(catch_reach, 1.14).          % a goalie catches within 0.95 catchable_area_l
-soccer_param(goalie_guard_radius, 2.0).   % the goalie guards 2 m in front of its goal
-soccer_param(kick_delay, 1).              % cycles from the decision to the kick
-soccer_param(return_end_speed, 0.8).      % Figure 5: kickTo(..., freePos, 0.8)
-soccer_param(return_lead, 4.0).           % pass back when Own is this near freePos
-soccer_param(press_distance, 5.0).        % an opponent presses the ball holder at 5 m
-soccer_param(hold_distance, 0.735).       % holdBall: (player_size + ball_size + kickable) / 2
-soccer_param(kick_reliability, 0.92).     % a kick goes as projected (soccer.pl: kick_reliability/3)
-soccer_param(race_bias, 0.0).             % race_win_probability/2: a tie is even
-soccer_param(race_scale, 0.8).            % ... and one cycle of margin is 78 %
+soccer_param(ball_decay, V) :- server_param(ball_decay, V).
+soccer_param(player_decay, V) :- server_param(player_decay, V).
+soccer_param(ball_speed_max, V) :- server_param(ball_speed_max, V).
+soccer_param(ball_accel_max, V) :- server_param(ball_accel_max, V).
+soccer_param(player_speed_max, V) :- server_param(player_speed_max, V).
+soccer_param(player_accel, V) :-           % a full-power dash
+    server_param(max_dash_power, P), server_param(dash_power_rate, R),
+    server_param(player_accel_max, M),
+    V is min(M, P * R).
+soccer_param(dash_power_rate, V) :- server_param(dash_power_rate, V).
+soccer_param(kickable_distance, V) :-
+    server_param(player_size, P), server_param(ball_size, B), server_param(kickable_margin, K),
+    V is P + B + K.
+soccer_param(pitch_half_length, V) :- server_param(pitch_length, L), V is L / 2.
+soccer_param(pitch_half_width, V) :- server_param(pitch_width, W), V is W / 2.
+soccer_param(goal_half_width, V) :- server_param(goal_width, W), V is W / 2.
+soccer_param(max_kick_speed, V) :- server_param(ball_speed_max, V).   % the basic agent kicks up to it
+soccer_param(shot_speed, V) :-             % a goal shot: a placing kick, then the shot
+    server_param(ball_speed_max, M), V is 0.85 * M.
+soccer_param(shot_delay, 3).               % cycles from the decision to the shot
+soccer_param(catch_reach, V) :-            % a goalie catches within 0.95 catchable_area_l
+    server_param(catchable_area_l, L), V is 0.95 * L.
+soccer_param(goalie_guard_radius, 2.0).    % the goalie guards 2 m in front of its goal
+soccer_param(kick_delay, 1).               % cycles from the decision to the kick
+soccer_param(return_end_speed, 0.8).       % Figure 5: kickTo(..., freePos, 0.8)
+soccer_param(return_lead, 4.0).            % pass back when Own is this near freePos
+soccer_param(press_distance, 5.0).         % an opponent presses the ball holder at 5 m
+soccer_param(hold_distance, V) :-          % holdBall: midway in the kickable area
+    server_param(player_size, P), server_param(ball_size, B),
+    soccer_param(kickable_distance, K),
+    V is (P + B + K) / 2.
+soccer_param(kick_reliability, 0.92).      % a kick goes as projected (soccer.pl: kick_reliability/3)
+soccer_param(race_bias, 0.0).              % race_win_probability/2: a tie is even
+soccer_param(race_scale, 0.8).             % ... and one cycle of margin is 78 %
+
+%!  opp_goal(-Point) is det.
+%
+%   The centre of the goal the opponents defend.
+
+opp_goal([X, 0.0]) :- soccer_param(pitch_half_length, X).
 
 %   vector helpers ------------------------------------------------------
 
@@ -332,6 +403,7 @@ turn_needed(V, [UX, UY]) :-
 
 chase_aim(P, V, Ball, Tk, J0, J, Aim) :-
     soccer_param(kickable_distance, R),
+    soccer_param(player_speed_max, Speed),
     (   between(J0, 60, J),
         Tj is Tk + J,
         decay_at(Ball, Tj, B, _),
@@ -339,18 +411,19 @@ chase_aim(P, V, Ball, Tk, J0, J, Aim) :-
         vec_norm(To, D),
         vec_unit(To, U),
         ( turn_needed(V, U), D > 0.8*R -> Turn = 1 ; Turn = 0 ),
-        max(0.0, D - 0.8*R) =< (J - Turn) * 1.05 * 0.95
+        max(0.0, D - 0.8*R) =< (J - Turn) * Speed * 0.95
     ->  Aim = B
     ;   J = 60, decay_at(Ball, Tk + 60, Aim, _)
     ).
 
 %!  cap_speed(+Vel, -Capped) is det.
 %
-%   Vel capped at the player's maximal speed (player_speed_max 1.05).
+%   Vel capped at the player's maximal speed (player_speed_max).
 
 cap_speed(V, C) :-
+    soccer_param(player_speed_max, Max),
     vec_norm(V, N),
-    (   N > 1.05 -> K is 1.05 / N, vec_scale(K, V, C) ; C = V ).
+    (   N > Max -> K is Max / N, vec_scale(K, V, C) ; C = V ).
 
 %!  run_by_at(+Model, +T, -Pos) is det.
 %
@@ -405,7 +478,7 @@ kick_cycles(Kicker, Ball, Target, K) :-
 %   a teammate's receivePass (one cycle to react, stops the ball within
 %   1 m).
 
-opponent_model(1, 1, 1.085, 1.0).
+opponent_model(1, 1, Reach, 1.0) :- soccer_param(kickable_distance, Reach).
 opponent_model(2, 3, 0.8, 0.8).
 opponent_model(own, 1, 1.0, 1.0).           % a teammate receiving a pass
 
@@ -437,11 +510,12 @@ intercept_point(Model, OppPos, Ball, Now, T, Pos) :-
 
 goal_target(Ball, Opps, Target) :-
     soccer_param(goal_half_width, W),
+    soccer_param(pitch_half_length, GX),
     Half is W - 0.6,
     N is round(2*Half/0.25),
     findall(S-T, ( between(0, N, I),
                    Y is -Half + 0.25*I,
-                   T = [52.5, Y],
+                   T = [GX, Y],
                    shot_score(Ball, T, Opps, S0),
                    S is -S0 ), Scored),
     keysort(Scored, [Best-_|_]),
@@ -462,9 +536,11 @@ opp_margin(Ball, U, Len, Pos-Goalie, S0, S) :-
     vec_scale(Along, U, A),
     vec_add(Ball, A, Q),
     vec_dist(Pos, Q, Off),
-    V is 3.0*0.9,
-    Frac is Along*0.06/V,
-    (   Frac < 1.0 -> Cycles is log(1.0 - Frac)/log(0.94) ; Cycles = 1.0e9 ),
+    soccer_param(ball_decay, Dec),
+    soccer_param(ball_speed_max, Max),
+    V is Max*0.9,
+    Frac is Along*(1 - Dec)/V,
+    (   Frac < 1.0 -> Cycles is log(1.0 - Frac)/log(Dec) ; Cycles = 1.0e9 ),
     (   Goalie == true -> R0 = 2.0 ; soccer_param(kickable_distance, R0) ),
     Reach is R0 + Cycles,
     S is min(S0, Off - Reach).
@@ -477,7 +553,7 @@ opp_margin(Ball, U, Len, Pos-Goalie, S0, S) :-
 
 goalie_guard_point(Ball, Target, Point) :-
     soccer_param(goalie_guard_radius, R),
-    G = [52.5, 0.0],
+    opp_goal(G),
     vec_sub(Target, Ball, Path),
     vec_unit(Path, U),
     vec_scale(-3.0, U, Back),
@@ -509,7 +585,8 @@ free_space(Ball, Own, Partner, Opp, Pos) :-
     pass_end_speed(pass_NORMAL, E1),
     soccer_param(kick_delay, KD),
     pass_velocity(Ball, Partner, E1, V1),
-    M1 = decay(Ball, V1, KD, 0.94),
+    soccer_param(ball_decay, Dec),
+    M1 = decay(Ball, V1, KD, Dec),
     intercept_point(own, Partner, M1, 0, T1, R1),
     \+ ( intercept_point(1, Opp, M1, 0, TI, _), TI =< T1 ),
     press_point(R1, O1),
@@ -529,7 +606,8 @@ candidate_score(C, R1, T1, Own, O1, Score) :-
     near_time(Run, C, Lead, T1, TNear),
     T2 is max(T1 + 2, TNear) + KD,
     pass_velocity(R1, C, E2, V2),
-    M2 = decay(R1, V2, T2, 0.94),
+    soccer_param(ball_decay, Dec),
+    M2 = decay(R1, V2, T2, Dec),
     run_at(Run, T2, OwnAt),
     intercept_point(own, OwnAt, M2, T2, TOwn, _),
     (   intercept_point(1, O1, M2, T2, TOpp, _) -> true ; TOpp = 1000 ),
@@ -563,7 +641,8 @@ press_point(Ball, Point) :-
 %   defend (x = +52.5).
 
 toward_goal(From, D, T) :-
-    vec_sub([52.5, 0.0], From, V),
+    opp_goal(G),
+    vec_sub(G, From, V),
     vec_unit(V, U),
     vec_scale(D, U, Off),
     vec_add(From, Off, T).

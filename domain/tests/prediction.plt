@@ -269,3 +269,29 @@ test(monitor_abandons_plan) :-
     assertion(\+ memberchk(kickTo(3, _, _), Executed)).
 
 :- end_tests(ranked_choice).
+
+% ---------------------------------------------------------------------------
+% The server's parameters: installed from the body, every model follows.
+
+:- begin_tests(server_params, [cleanup(use_server_params(_{}))]).
+
+test(defaults_are_rcssserver_s) :-
+    use_server_params(_{}),
+    soccer_param(ball_decay, D), assertion(D =:= 0.94),
+    soccer_param(kickable_distance, K), assertion(abs(K - 1.085) < 1e-9),
+    soccer_param(player_accel, A), assertion(abs(A - 0.6) < 1e-9).
+
+test(models_follow_installed_params) :-
+    use_server_params(_{ball_decay: 0.9, kickable_margin: 0.8, pitch_length: 100.0}),
+    soccer_param(kickable_distance, K), assertion(abs(K - 1.185) < 1e-9),
+    pass_speed(10.0, 1.0, S), assertion(abs(S - 2.0) < 1e-9),
+    decay_at(decay([0.0, 0.0], [1.0, 0.0], 0, 0.9), 2, [X, _], _),
+    assertion(abs(X - 1.9) < 1e-9),
+    opp_goal(G), assertion(G == [50.0, 0.0]),
+    use_server_params(_{}),
+    soccer_param(ball_decay, D), assertion(D =:= 0.94).
+
+test(unknown_names_ignored_non_numbers_refused, [error(type_error(number, fast))]) :-
+    use_server_params(_{synch_mode: 1, ball_decay: fast}).
+
+:- end_tests(server_params).

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "icp/agent/blackboard/seqlock.hpp"
+#include "icp/protocol/server_params.hpp"
 #include "icp/agent/blackboard/spsc_queue.hpp"
 
 /// The blackboard segment: one POSIX shared-memory object per player,
@@ -18,7 +19,7 @@ namespace icp::agent::bb {
 /// "ICPBBRD1" read as a little-endian 64-bit integer.
 inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
 /// Bumped whenever any struct of this file changes.
-inline constexpr std::uint32_t kLayoutVersion = 1;
+inline constexpr std::uint32_t kLayoutVersion = 2;
 
 inline constexpr std::uint32_t kMaxPlayers = 22;
 inline constexpr std::uint32_t kCommandCapacity = 64;  ///< power of two
@@ -43,6 +44,52 @@ struct PlayerSlot {
   std::int32_t kicked = 0;  ///< kicked the ball in the last cycle
 };
 
+/// The server's parameters the controller's models use, as the body
+/// received them in `(server_param ...)`: a scenario that changes the
+/// server's physics changes the projection with it.
+struct ModelParams {
+  double ball_decay = 0, player_decay = 0;
+  double ball_size = 0, player_size = 0, kickable_margin = 0;
+  double ball_speed_max = 0, ball_accel_max = 0, kick_power_rate = 0;
+  double player_speed_max = 0, player_accel_max = 0, dash_power_rate = 0, max_dash_power = 0;
+  double catchable_area_l = 0;
+  double pitch_length = 0, pitch_width = 0, goal_width = 0;
+};
+
+/// One field of ModelParams: its rcssserver name, where it is in
+/// ModelParams and in the server's parameters.
+struct ModelParamField {
+  const char* name;
+  double ModelParams::*model;
+  double protocol::ServerParams::*server;
+};
+
+inline constexpr ModelParamField kModelParamFields[] = {
+    {"ball_decay", &ModelParams::ball_decay, &protocol::ServerParams::ball_decay},
+    {"player_decay", &ModelParams::player_decay, &protocol::ServerParams::player_decay},
+    {"ball_size", &ModelParams::ball_size, &protocol::ServerParams::ball_size},
+    {"player_size", &ModelParams::player_size, &protocol::ServerParams::player_size},
+    {"kickable_margin", &ModelParams::kickable_margin, &protocol::ServerParams::kickable_margin},
+    {"ball_speed_max", &ModelParams::ball_speed_max, &protocol::ServerParams::ball_speed_max},
+    {"ball_accel_max", &ModelParams::ball_accel_max, &protocol::ServerParams::ball_accel_max},
+    {"kick_power_rate", &ModelParams::kick_power_rate, &protocol::ServerParams::kick_power_rate},
+    {"player_speed_max", &ModelParams::player_speed_max, &protocol::ServerParams::player_speed_max},
+    {"player_accel_max", &ModelParams::player_accel_max, &protocol::ServerParams::player_accel_max},
+    {"dash_power_rate", &ModelParams::dash_power_rate, &protocol::ServerParams::dash_power_rate},
+    {"max_dash_power", &ModelParams::max_dash_power, &protocol::ServerParams::max_dash_power},
+    {"catchable_area_l", &ModelParams::catchable_area_l, &protocol::ServerParams::catchable_area_l},
+    {"pitch_length", &ModelParams::pitch_length, &protocol::ServerParams::pitch_length},
+    {"pitch_width", &ModelParams::pitch_width, &protocol::ServerParams::pitch_width},
+    {"goal_width", &ModelParams::goal_width, &protocol::ServerParams::goal_width},
+};
+
+/// The model parameters of the server's parameters sp.
+constexpr ModelParams model_params(const protocol::ServerParams& sp) {
+  ModelParams m;
+  for (const auto& f : kModelParamFields) m.*f.model = sp.*f.server;
+  return m;
+}
+
 /// The world model as the body published it for one server cycle.
 struct WorldSnapshot {
   std::int64_t cycle = -1;  ///< -1 until the first full state
@@ -51,7 +98,7 @@ struct WorldSnapshot {
   std::int32_t score_own = 0, score_opp = 0;
   char playmode[kNameLen] = {};  ///< rcssserver name, `_l`/`_r` made `_own`/`_opp`
   double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
-  double ball_decay = 0.94, player_decay = 0.4;  ///< the server's, for the decay models
+  ModelParams params = model_params(protocol::ServerParams{});  ///< the server's, for the models
   std::int32_t ball_valid = 0;
   std::int32_t num_players = 0;
   std::int32_t self_index = -1;  ///< index of self in players, -1 if not seen
