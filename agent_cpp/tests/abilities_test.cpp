@@ -288,6 +288,26 @@ TEST(Coarse, HoldBallTowardTheNextKickNeedsOneKick) {
   }
 }
 
+// With no opponent near, the hold turns the player to face the next kick
+// once the ball rests beside it, so that kick has nearly its full power: a
+// pass back of 16 m at 0.8 m/cycle (1.76 m/cycle at the foot) is one kick,
+// where the ball behind a player facing away allows at most 1.69.
+TEST(Coarse, HoldBallTurnsToFaceTheNextKick) {
+  const Vec2 next_kick(-16, 0);
+  Scene s({0, 0}, 0, {0.7, 0.0}, {0.0, 0});
+  s.f.add_player('r', 3, {6, 4});
+  HoldBall hold(6, next_kick);
+  run_to_end(hold, s.f, s.wm, 7);
+  s.wm.update(s.f.fs);
+  ASSERT_TRUE(s.wm.self()->kickable);
+  EXPECT_LT(std::fabs(normalize_angle(s.wm.self()->body - 180.0)), 10.0);
+  KickTo kick(next_kick, 0.8);
+  const AbilityRun r = run(kick, s.f, s.wm, 10);
+  ASSERT_EQ(r.status, AbilityStep::kDone);
+  EXPECT_EQ(r.cycles, 0) << "one kick";
+  EXPECT_NEAR(s.f.fs.ball_vel.norm() / s.f.sp.ball_decay, 1.76, 0.05);
+}
+
 // An opponent within 3 m on the side of the next kick: the ball is kept 60
 // degrees off that side, away from it.
 TEST(Coarse, HoldBallTowardTheNextKickAvoidsANearOpponent) {

@@ -3,7 +3,7 @@
 # in a server whose ball decays faster (ball_decay 0.9 instead of 0.94),
 # synchronous, seed 1, no noise. The projection's first pass rolls where
 # the game log has the ball, cycle by cycle (with 0.94 in the models it is
-# 1.3 m off), and the arrivals stay within the report's usual errors.
+# 1.3 m off), and the arrivals are projected to within one and two cycles.
 #   tests/scenario/test_server_params.sh BUILD_DIR
 source "$(dirname "$0")/lib.sh"
 scenario="$build/test-logs/scenario/double_pass_decay_0.9.json"
@@ -21,4 +21,9 @@ awk -v e="${err#max_error=}" 'BEGIN { exit !(e <= 0.05) }' \
 line=$(grep -E '^  2 +double_pass +0 +first_pass' "$dir.log") || fail "no arrival line"
 cycles=$(sed -E 's/.* (-?[0-9]+) cycles, .*/\1/' <<<"$line")
 [ "${cycles#-}" -le 1 ] || fail "first pass arrival off by $cycles cycles"
-echo "PASS: $err, first pass arrival off by $cycles cycles ($result)"
+# the pass back: held facing it, one kick, as projected (4 cycles late
+# when the hold left the partner facing away and it took three kicks)
+line=$(grep -E '^  2 +double_pass +0 +pass_back' "$dir.log") || fail "no pass back arrival line"
+back=$(sed -E 's/.* (-?[0-9]+) cycles, .*/\1/' <<<"$line")
+[ "${back#-}" -le 2 ] || fail "pass back arrival off by $back cycles"
+echo "PASS: $err, arrivals off by $cycles and $back cycles ($result)"

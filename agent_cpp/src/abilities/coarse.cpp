@@ -123,6 +123,16 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
     }
   }
   double side = away;
+  if (toward_ && (*toward_ - me->pos).norm() > 0.5 && nearest >= 3.0) {
+    // A ball at rest beside a still player stays where it is for a cycle:
+    // turn to face the next kick, whose power is largest straight ahead.
+    const double face = normalize_angle(direction_of(*toward_ - me->pos) - me->body);
+    const Vec2 ball_next = wm.ball().pos + wm.ball().vel;
+    const bool steady = (wm.ball().vel - s.vel).norm() < 0.05 && s.vel.norm() < 0.05 &&
+                        (ball_next - me_next).norm() < sp.kickable_distance() - 0.15;
+    if (steady && std::fabs(face) > 10.0)
+      return AbilityStep::running(BodyCommand::turn(turn_moment_for(face, s.vel.norm(), sp)));
+  }
   if (toward_ && (*toward_ - me->pos).norm() > 0.5) {
     // The next kick goes to `toward_`: a ball on that side leaves cleanly
     // in one kick; a ball behind the player needs placing kicks first.
