@@ -15,6 +15,8 @@
 :- multifile prolog:message//1.
 prolog:message(soccer_env(send_failed(A, R))) -->
     [ 'soccer_env: sending ~q to the body: ~q'-[A, R] ].
+prolog:message(soccer_env(no_world_yet)) -->
+    [ 'soccer_env: no full world state from the body yet; starting without it' ].
 
 /** <module> The soccer agent's environment: the blackboard, as the domain speaks it
 
@@ -57,7 +59,8 @@ bel(LastObservation, Beliefs))` changed with nb_setarg/3.
 %!  env_open(+Options, -Handle) is det.
 %
 %   Options: inner(Module) (default `blackboard_env`), gate(Port), agent(A),
-%   and the inner environment's own options, passed on.
+%   world_timeout(Seconds) (how long to wait for the body's first full
+%   state, default 10), and the inner environment's own options, passed on.
 
 env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, [], bel(none, [])))) :-
     option(inner(Inner), Options, blackboard_env),
@@ -68,7 +71,30 @@ env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, [], bel
         Gate = gate(S, Port)
     ;   Gate = none
     ),
-    Inner:env_open(Options, IH).
+    Inner:env_open(Options, IH),
+    option(world_timeout(WT), Options, 10),
+    await_world(Inner, IH, WT).
+
+%   The controller starts on the body's world, not before it: the program's
+%   first step then sees the same world (play mode, positions) whichever
+%   process happened to start first.
+await_world(Inner, IH, Timeout) :-
+    get_time(T0),
+    Deadline is T0 + Timeout,
+    await_world_(Inner, IH, Deadline).
+
+await_world_(Inner, IH, Deadline) :-
+    (   \+ snapshot_events(Inner, IH, _)
+    ->  get_time(Now),
+        (   Inner \== blackboard_env
+        ->  true                                   % no body: nothing to wait for
+        ;   Now >= Deadline
+        ->  print_message(warning, soccer_env(no_world_yet))
+        ;   sleep(0.01),
+            await_world_(Inner, IH, Deadline)
+        )
+    ;   true
+    ).
 
 %!  env_close(+Handle) is det.
 env_close(soccer_env(Inner, IH, _, Gate, _)) :-
