@@ -123,8 +123,8 @@ initial_val(oppGoalie, nil).
 %  opponent models race for it.
 prim_action(directPass(_Sender, _Recipient, _Mode)).
 poss(directPass(X, Y, _), and(isBallKickable(X), seePlayer(Y))).
-causes_val(directPass(_, Y, Mode), ballPos, decay(ballPos, V, now + D, Dec),
-           prolog((pass_kick(Y, Mode, V, D), soccer_param(ball_decay, Dec)))).
+causes_val(directPass(X, Y, Mode), ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((pass_kick(X, Y, Mode, V, D), soccer_param(ball_decay, Dec)))).
 causes_val(directPass(X, _, _), kickable(X), false, true).
 causes_val(directPass(X, _, _), ballOwner(X), false, true).
 causes_val(directPass(X, _, _), lastKicker, X, true).
@@ -186,6 +186,9 @@ poss(holdBall(P, _, _), isBallKickable(P)).
 causes_val(holdBall(P, _, Toward), ballPos, constant(Pos), prolog(held_ball_pos(P, Toward, Pos))).
 causes_val(holdBall(P, _, _), playerPos(P), constant(playerPos(P)), true).
 causes_val(holdBall(P, _, _), kickable(P), true, true).
+%  ... and turns the player to face Toward (the body's hold does, while no
+%  opponent is near), so the next kick there has the most power.
+causes_val(holdBall(P, _, Toward), playerDir(P), Dir, prolog(facing(P, Toward, Dir))).
 causes_val(holdBall(_, _, _), playPhase, playPhase + 1, true).
 
 %  look_for_free_space(Own, Partner) sets freePos: a free point behind the
@@ -520,13 +523,29 @@ ball_holder(P) :-
     ),
     !.
 
-pass_kick(Y, Mode, V, Delay) :-
+pass_kick(P, Y, Mode, V, Delay) :-
     val(ballPos, B),
     rest_pos(Y, To),
     pass_end_speed(Mode, End),
     pass_velocity(B, To, End, V),
     soccer_param(kick_delay, D0),
-    rolling_extra(D0, Delay).
+    kicks(P, B, To, V, K),
+    D1 is D0 + K - 1,
+    rolling_extra(D1, Delay).
+
+%   The kicks the body needs (soccer_models:kick_cycles/6): a placing kick
+%   first when the ball is behind the kicker or one kick from where it lies
+%   cannot give it the speed.
+kicks(P, B, To, V, K) :-
+    (   known_pos(P, PP)
+    ->  vec_norm(V, S),
+        body_dir(P, Dir),
+        kick_cycles(PP, Dir, B, To, S, K)
+    ;   K = 1
+    ).
+
+body_dir(P, Dir) :-
+    (   catch(val(playerDir(P), D), _, fail), number(D) -> Dir = D ; Dir = none ).
 
 %   kick_reliability(+P, +Target, -Pr): how likely the basic agent's kick
 %   by P sends the ball as projected, under the server's kick and ball
@@ -551,15 +570,20 @@ rolling_extra(D0, D) :-
     ).
 
 %   The basic agent's kickTo: one kick when the ball lies on the side of
-%   the target (within 90 degrees of it, seen from the kicker), else a
-%   placing kick first (soccer_models:kick_cycles/4).
+%   the target (within 90 degrees of it, seen from the kicker) and one kick
+%   can give it the speed, else a placing kick first (kicks/5).
 kick_to(P, Pos, End, V, Delay) :-
     val(ballPos, B),
     pass_velocity(B, Pos, End, V),
     soccer_param(kick_delay, D0),
-    (   known_pos(P, PP) -> kick_cycles(PP, B, Pos, K) ; K = 1 ),
+    kicks(P, B, Pos, V, K),
     D1 is D0 + K - 1,
     rolling_extra(D1, Delay).
+
+facing(P, Toward, Dir) :-
+    known_pos(P, [X0, Y0]),
+    Toward = [X, Y],
+    Dir is atan2(Y - Y0, X - X0) * 180 / pi.
 
 %   Where holdBall(P, _, Toward) keeps the ball: half-way out of the
 %   kickable area towards Toward.

@@ -21,6 +21,8 @@
             opp_goal/1,                 % -Point
             race_win_probability/2,     % +Margin, -P
             kick_cycles/4,              % +Kicker, +Ball, +Target, -Cycles
+            kick_cycles/6,              % +Kicker, +BodyDir, +Ball, +Target, +Speed, -Cycles
+            kick_reach/4,               % +Kicker, +BodyDir, +Ball, -Speed
             pass_speed/3,               % +Dist, +EndSpeed, -Speed
             pass_velocity/4,            % +From, +To, +EndSpeed, -Vel
             pass_end_speed/2,           % ?Mode, ?EndSpeed
@@ -101,6 +103,7 @@ default_server_param(kickable_margin, 0.7).
 default_server_param(ball_speed_max, 3.0).
 default_server_param(ball_accel_max, 2.7).
 default_server_param(kick_power_rate, 0.027).
+default_server_param(max_power, 100.0).
 default_server_param(player_speed_max, 1.05).
 default_server_param(player_accel_max, 1.0).
 default_server_param(dash_power_rate, 0.006).
@@ -467,6 +470,54 @@ kick_cycles(Kicker, Ball, Target, K) :-
     vec_sub(Target, Kicker, B),
     A = [AX, AY], B = [BX, BY],
     (   AX*BX + AY*BY >= 0 -> K = 1 ; K = 2 ).
+
+%!  kick_cycles(+Kicker, +BodyDir, +Ball, +Target, +Speed, -Cycles) is det.
+%
+%   kick_cycles/4 for a kick that must give the ball Speed: when one kick
+%   from where the ball lies cannot (kick_reach/4), the body places the
+%   ball in front of the player first, and when not even a kick from there
+%   can, it kicks a third time. BodyDir is the kicker's body direction in
+%   degrees, or `none` when unknown (taken as 90 degrees off the ball).
+
+kick_cycles(Kicker, Dir, Ball, Target, Speed, K) :-
+    kick_cycles(Kicker, Ball, Target, K0),
+    kick_reach(Kicker, Dir, Ball, Reach),
+    (   Speed =< Reach + 1.0e-9
+    ->  K = K0
+    ;   placed_reach(Reach2),
+        (   Speed =< Reach2 + 1.0e-9 -> K is max(K0, 2) ; K = 3 )
+    ).
+
+%!  kick_reach(+Kicker, +BodyDir, +Ball, -Speed) is det.
+%
+%   The largest speed one kick gives a ball at rest at Ball: rcssserver's
+%   effective kick power, less the farther the ball is from the player's
+%   edge and the farther it lies off the body direction.
+
+kick_reach(Kicker, Dir, Ball, Speed) :-
+    vec_sub(Ball, Kicker, Rel),
+    vec_norm(Rel, Dist),
+    (   Dir == none
+    ->  Off = 90.0
+    ;   Rel = [RX, RY],
+        A is atan2(RY, RX) * 180 / pi - Dir,
+        Off is abs(A - 360 * round(A / 360))
+    ),
+    kick_speed(Dist, Off, Speed).
+
+%   A ball placed just in front of the player (0.1 m from its edge, the
+%   body's placing kick) kicked straight ahead.
+placed_reach(Speed) :-
+    server_param(player_size, P), server_param(ball_size, B),
+    kick_speed(P + B + 0.1, 0.0, Speed).
+
+kick_speed(Dist, Off, Speed) :-
+    server_param(player_size, P), server_param(ball_size, B),
+    server_param(kickable_margin, M), server_param(kick_power_rate, R),
+    server_param(max_power, Pow), server_param(ball_accel_max, AMax),
+    Edge is max(0.0, Dist - P - B),
+    Factor is max(0.0, 1 - 0.25 * Off / 180 - 0.25 * Edge / M),
+    Speed is min(AMax, Pow * R * Factor).
 
 %!  opponent_model(?Model, -Reaction, -Reach, -SpeedScale) is nondet.
 %

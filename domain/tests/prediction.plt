@@ -295,3 +295,33 @@ test(unknown_names_ignored_non_numbers_refused, [error(type_error(number, fast))
     use_server_params(_{synch_mode: 1, ball_decay: fast}).
 
 :- end_tests(server_params).
+
+% ---------------------------------------------------------------------------
+% The kick model: how many kicks the body needs for a wanted speed.
+
+:- begin_tests(kick_model).
+
+%   The ball 0.7 m straight ahead: 2.7 x (1 - 0.25 x 0.315/0.7) = 2.40.
+test(reach_straight_ahead) :-
+    kick_reach([0.0, 0.0], 0.0, [0.7, 0.0], S),
+    assertion(abs(S - 2.39625) < 1e-6).
+
+%   The same ball behind a player facing away: 2.7 x 0.6375 = 1.72.
+test(reach_behind) :-
+    kick_reach([0.0, 0.0], 180.0, [0.7, 0.0], S),
+    assertion(abs(S - 1.72125) < 1e-6).
+
+%   A pass back of 16 m at 0.8 m/cycle needs 1.76 m/cycle: one kick for a
+%   player facing it with the ball on that side, a placing kick first for
+%   one facing away, three kicks for a speed not even a placed ball allows.
+test(kicks_for_speed) :-
+    kick_cycles([0.0, 0.0], 180.0, [-0.7, 0.0], [-16.0, 0.0], 1.76, K1),
+    assertion(K1 == 1),
+    kick_cycles([0.0, 0.0], 0.0, [-0.7, 0.0], [-16.0, 0.0], 1.76, K2),
+    assertion(K2 == 2),
+    kick_cycles([0.0, 0.0], 0.0, [-0.7, 0.0], [-16.0, 0.0], 2.9, K3),
+    assertion(K3 == 3),
+    kick_cycles([0.0, 0.0], none, [0.7, 0.0], [16.0, 0.0], 1.5, K4),
+    assertion(K4 == 1).
+
+:- end_tests(kick_model).

@@ -19,7 +19,7 @@ namespace icp::agent::bb {
 /// "ICPBBRD1" read as a little-endian 64-bit integer.
 inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
 /// Bumped whenever any struct of this file changes.
-inline constexpr std::uint32_t kLayoutVersion = 2;
+inline constexpr std::uint32_t kLayoutVersion = 3;
 
 inline constexpr std::uint32_t kMaxPlayers = 22;
 inline constexpr std::uint32_t kCommandCapacity = 64;  ///< power of two
@@ -50,7 +50,7 @@ struct PlayerSlot {
 struct ModelParams {
   double ball_decay = 0, player_decay = 0;
   double ball_size = 0, player_size = 0, kickable_margin = 0;
-  double ball_speed_max = 0, ball_accel_max = 0, kick_power_rate = 0;
+  double ball_speed_max = 0, ball_accel_max = 0, kick_power_rate = 0, max_power = 0;
   double player_speed_max = 0, player_accel_max = 0, dash_power_rate = 0, max_dash_power = 0;
   double catchable_area_l = 0;
   double pitch_length = 0, pitch_width = 0, goal_width = 0;
@@ -73,6 +73,7 @@ inline constexpr ModelParamField kModelParamFields[] = {
     {"ball_speed_max", &ModelParams::ball_speed_max, &protocol::ServerParams::ball_speed_max},
     {"ball_accel_max", &ModelParams::ball_accel_max, &protocol::ServerParams::ball_accel_max},
     {"kick_power_rate", &ModelParams::kick_power_rate, &protocol::ServerParams::kick_power_rate},
+    {"max_power", &ModelParams::max_power, &protocol::ServerParams::max_power},
     {"player_speed_max", &ModelParams::player_speed_max, &protocol::ServerParams::player_speed_max},
     {"player_accel_max", &ModelParams::player_accel_max, &protocol::ServerParams::player_accel_max},
     {"dash_power_rate", &ModelParams::dash_power_rate, &protocol::ServerParams::dash_power_rate},
