@@ -66,8 +66,9 @@ gtest_discover_tests(icp_blackboard_tests)
 add_executable(icp_agent_tests
   tests/world_model_test.cpp
   tests/abilities_test.cpp
+  tests/lockstep_test.cpp
 )
-target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main)
+target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
 gtest_discover_tests(icp_agent_tests)
 
 # Abilities in the project's soccer server (started as a child process).

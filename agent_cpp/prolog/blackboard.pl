@@ -5,6 +5,7 @@
             bb_send/4,          % +BB, +Ability, +Params, -Id
             bb_send/5,          % +BB, +Ability, +Params, +Tag, -Id
             bb_wait_event/3,    % +BB, +Timeout, -Events
+            bb_ready/1,         % +BB
             bb_alive/1,         % +BB
             bb_status/2,        % +BB, -Status:dict
             icp_blackboard_library/1 % -Path
@@ -108,6 +109,15 @@ load_icp_blackboard :-
 %   Blocks at most Timeout seconds until at least one event is pending
 %   and returns all pending events (`[]` on timeout). Waits on a futex in
 %   slices of 20 ms, handling Prolog signals in between.
+
+%!  bb_ready(+BB) is det.
+%
+%   Tells the body that every event bb_wait_event/3 has returned so far has
+%   been dealt with and the commands decided on them are queued. A body in
+%   synchronous lockstep (`icp_agent --wait-controller-ms`) answers the
+%   server's (think) with (done) only after this report for the cycle's
+%   events; the commands then start in the next cycle. Call it when the
+%   controller has nothing more to do until the next event.
 
 %!  bb_alive(+BB) is semidet.
 %

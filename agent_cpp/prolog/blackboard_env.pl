@@ -172,6 +172,9 @@ send_error(E, _) :- throw(E).
 %
 %   Blocks at most Timeout seconds until at least one event is available
 %   and returns all pending events in arrival order (`[]` on timeout).
+%   Before it blocks (Timeout > 0: the interpreter has nothing to do until
+%   the next event) it reports the controller ready with bb_ready/1, so
+%   that a body in synchronous lockstep ends the cycle.
 
 env_wait(bb_env(BB, _), Timeout, Events) :-
     must_be(number, Timeout),
@@ -182,6 +185,7 @@ env_wait(bb_env(BB, _), Timeout, Events) :-
 wait_loop(BB, Deadline, Events) :-
     get_time(Now),
     Left is max(0, Deadline - Now),
+    (   Left > 0 -> bb_ready(BB) ; true ),
     bb_wait_event(BB, Left, Raw),
     translate(Raw, BB, Events0),
     (   Events0 == [], Raw \== [], Left > 0

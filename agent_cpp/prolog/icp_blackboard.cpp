@@ -490,6 +490,13 @@ foreign_t pl_bb_wait_event(term_t bb_t, term_t timeout_t, term_t events_t) {
   }
 }
 
+foreign_t pl_bb_ready(term_t bb_t) {
+  Handle* h = nullptr;
+  if (!get_handle(bb_t, h, "bb_ready/1")) return FALSE;
+  h->bb->report_ready();
+  return TRUE;
+}
+
 foreign_t pl_bb_alive(term_t bb_t) {
   Handle* h = nullptr;
   if (!get_handle(bb_t, h, "bb_alive/1")) return FALSE;
@@ -520,6 +527,7 @@ extern "C" install_t install_icp_blackboard() {
   PL_register_foreign_in_module(m, "bb_send", 4, reinterpret_cast<pl_function_t>(pl_bb_send4), 0);
   PL_register_foreign_in_module(m, "bb_send", 5, reinterpret_cast<pl_function_t>(pl_bb_send5), 0);
   PL_register_foreign_in_module(m, "bb_wait_event", 3, reinterpret_cast<pl_function_t>(pl_bb_wait_event), 0);
+  PL_register_foreign_in_module(m, "bb_ready", 1, reinterpret_cast<pl_function_t>(pl_bb_ready), 0);
   PL_register_foreign_in_module(m, "bb_alive", 1, reinterpret_cast<pl_function_t>(pl_bb_alive), 0);
   PL_register_foreign_in_module(m, "bb_status", 2, reinterpret_cast<pl_function_t>(pl_bb_status), 0);
 }

@@ -139,7 +139,7 @@ void BasicAgent::act() {
              current_->name());
     current_.reset();  // nobody to tell: a new controller discards old events
   }
-  while (auto c = bb_.pop_command()) {
+  while (auto c = next_command(ctl)) {
     if (current_) end_current(false, "preempted");
     std::string reason;
     auto ability = make_ability(*c, reason);
@@ -163,17 +163,34 @@ void BasicAgent::act() {
   if (step.status == AbilityStep::kFailed) end_current(false, step.reason);
 }
 
-void BasicAgent::wait_for_controller_idle() {
-  if (config_.wait_controller_ms <= 0 || acted_) return;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.wait_controller_ms);
-  while (bb_.controller().state == bb::PeerState::kAttached && !bb_.controller_idle()) {
-    if (std::chrono::steady_clock::now() >= deadline) {
-      log_.log(Logger::kDebug, "cycle {}: controller busy, acting without it", wm_.cycle());
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+std::optional<bb::Command> BasicAgent::next_command(const bb::PeerStatus& controller) {
+  if (!lockstep()) return bb_.pop_command();
+  while (!next_commands_.empty()) {
+    const bb::Command c = next_commands_.front();
+    next_commands_.pop_front();
+    if (c.controller_generation == controller.generation) return c;
   }
+  return std::nullopt;
+}
+
+void BasicAgent::await_controller() {
+  if (config_.wait_controller_ms <= 0) return;
+  ++lockstep_cycles_;
+  if (bb_.controller().state == bb::PeerState::kAttached &&
+      !bb_.wait_controller_ready(std::int64_t{config_.wait_controller_ms} * 1'000'000) &&
+      bb_.controller().state == bb::PeerState::kAttached) {
+    ++lockstep_late_;
+    log_.log(Logger::kInfo, "cycle {}: no report from the controller within {} ms, going on",
+             wm_.cycle(), config_.wait_controller_ms);
+  }
+  // Everything queued up to the report was decided on this cycle or before.
+  while (auto c = bb_.pop_command()) next_commands_.push_back(*c);
+}
+
+void BasicAgent::log_lockstep() const {
+  if (lockstep_cycles_ == 0) return;
+  log_.log(Logger::kInfo, "lockstep: {} cycles, {} of them without the controller's report",
+           lockstep_cycles_, lockstep_late_);
 }
 
 int BasicAgent::run(const std::atomic<bool>& stop) {
@@ -191,6 +208,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
       const double silent = std::chrono::duration<double>(clock::now() - last_heard).count();
       if (silent > config_.server_timeout_s) {
         log_.log(Logger::kWarn, "the server was silent for {:.1f} s", silent);
+        log_lockstep();
         return time_over_ || wm_.playmode() == "time_over" ? 0 : 3;
       }
       continue;
@@ -210,8 +228,9 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                    [&](const protocol::Think&) {
                      if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
                      sync_ = true;
-                     wait_for_controller_idle();
+                     const bool new_cycle = !acted_;
                      act();
+                     if (new_cycle) await_controller();
                      socket_.send(protocol::format_command(protocol::DoneCmd{}));
                    },
                    [&](const protocol::ServerParamMessage& sp) {
@@ -242,6 +261,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                *m);
   }
   socket_.send(protocol::format_command(protocol::ByeCmd{}));
+  log_lockstep();
   return 0;
 }
 

@@ -22,7 +22,7 @@
         (150) end it otherwise. What else a run achieved (a completed direct
         pass, the ball kept) report.pl reads from the game log;
       - the synchronous server waits up to 4 s a cycle for the agents
-        (run_scenario's cycle gate, 3 s): a run does not depend on how fast
+        (the bodies' lockstep, 3 s): a run does not depend on how fast
         the machine deliberates (decision latency is a benchmark).
 
     The description field says what was drawn.

@@ -2,7 +2,7 @@
     top-level procedure on-line against a basic agent's blackboard.
 
     usage: swipl domain/soccer/run_agent.pl --unum N --blackboard NAME
-                 [--trace FILE] [--json FILE] [--gate PORT] [--proc NAME]
+                 [--trace FILE] [--json FILE] [--proc NAME]
                  [--quiet]
 
     The human-readable trace (Figure 9 style) goes to --trace and, unless
@@ -13,7 +13,6 @@
 */
 :- use_module(library(optparse)).
 :- use_module(library(option)).
-:- use_module(library(lists)).
 
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/../..'], Root0),
@@ -37,8 +36,6 @@ opts_spec(
        help('file for the human-readable trace')],
       [opt(json), type(atom), default(''), longflags([json]),
        help('file for the JSON-lines trace')],
-      [opt(gate), type(integer), default(0), longflags([gate]),
-       help('UDP port of the cycle gate (synchronous runs), 0 for none')],
       [opt(proc), type(atom), default(soccer_agent), longflags([proc]),
        help('the procedure to run')],
       [opt(quiet), type(boolean), default(false), longflags([quiet]),
@@ -77,9 +74,7 @@ run(U, BB, Opts, Status) :-
     human_stream(Quiet, HumanFile, Human),
     trace_sink([human(Human), json(Json), agent(U)], Sink),
     icp_context(Dom, [agent(U), sink(Sink), max_idle(60)], Ctx),
-    option(gate(Gate), Opts),
-    (   Gate > 0 -> GateOpt = [gate(Gate)] ; GateOpt = [] ),
-    append([[name(BB), agent(U), open_timeout(20)], GateOpt], EnvOpts),
+    EnvOpts = [name(BB), agent(U), open_timeout(20)],
     format(user_error, "run_agent ~w: ready, attaching to ~w~n", [U, BB]),
     flush_output(user_error),
     soccer_env:env_open(EnvOpts, H),

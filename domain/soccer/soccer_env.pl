@@ -6,15 +6,11 @@
             env_wait/3          % +Handle, +Timeout, -Events
           ]).
 :- use_module(library(option)).
-:- use_module(library(error)).
 :- use_module(library(lists)).
-:- use_module(library(socket)).
 :- use_module(opponent_belief).
 :- use_module(soccer_models, [use_server_params/1]).
 
 :- multifile prolog:message//1.
-prolog:message(soccer_env(send_failed(A, R))) -->
-    [ 'soccer_env: sending ~q to the body: ~q'-[A, R] ].
 prolog:message(soccer_env(no_world_yet)) -->
     [ 'soccer_env: no full world state from the body yet; starting without it' ].
 
@@ -31,12 +27,6 @@ the soccer domain (`soccer.pl`):
     events of those cycles went to no controller) is reported once, on the
     first wait: `time(C)`, `exog(changePlaymode(PM))` and the world updates
     of the latest snapshot;
-  - with the option `gate(Port)`, every time the interpreter blocks (waits
-    with a timeout > 0) the environment tells the cycle gate on that UDP
-    port of loopback that this agent is idle at the current cycle
-    (`idle(Agent, Cycle).`), so that in synchronous mode the server starts
-    the next cycle only when both ICPGolog agents have decided (see
-    cycle_gate.pl).
 
   - a player that keeps the ball kicks it every cycle: `exog(ballKicked(P))`
     is passed on only when P is not the last kicker already reported.
@@ -46,31 +36,24 @@ the soccer domain (`soccer.pl`):
     `set(oppBelief(O), Belief)`: every teammate gets the same world, so
     the same belief.
 
-  - in gated runs the abilities decided in one cycle are sent together
-    when the interpreter blocks (a moment after the body has acted on that
-    cycle), so that the body starts them in the next cycle, never in the
-    same one: the run does not depend on which process was faster.
+Synchronous runs are lock-stepped by the body and the blackboard
+environment underneath (docs/ARCHITECTURE.md section 3): the blackboard
+environment reports the controller ready whenever the interpreter blocks,
+and the body starts the abilities decided in a cycle in the next one.
 
-The handle is `soccer_env(InnerModule, InnerHandle, Agent, Gate, State)`,
-State a mutable record `st(SnapshotSent, Cycle, LastKicker, Pending,
-bel(LastObservation, Beliefs))` changed with nb_setarg/3.
+The handle is `soccer_env(InnerModule, InnerHandle, State)`, State a
+mutable record `st(SnapshotSent, LastKicker, bel(LastObservation,
+Beliefs))` changed with nb_setarg/3.
 */
 
 %!  env_open(+Options, -Handle) is det.
 %
-%   Options: inner(Module) (default `blackboard_env`), gate(Port), agent(A),
-%   world_timeout(Seconds) (how long to wait for the body's first full
-%   state, default 10), and the inner environment's own options, passed on.
+%   Options: inner(Module) (default `blackboard_env`), world_timeout(Seconds)
+%   (how long to wait for the body's first full state, default 10), and the
+%   inner environment's own options (agent(A), ...), passed on.
 
-env_open(Options, soccer_env(Inner, IH, Agent, Gate, st(false, -1, none, [], bel(none, [])))) :-
+env_open(Options, soccer_env(Inner, IH, st(false, none, bel(none, [])))) :-
     option(inner(Inner), Options, blackboard_env),
-    option(agent(Agent), Options, self),
-    (   option(gate(Port), Options)
-    ->  must_be(positive_integer, Port),
-        udp_socket(S),
-        Gate = gate(S, Port)
-    ;   Gate = none
-    ),
     Inner:env_open(Options, IH),
     option(world_timeout(WT), Options, 10),
     await_world(Inner, IH, WT).
@@ -97,44 +80,17 @@ await_world_(Inner, IH, Deadline) :-
     ).
 
 %!  env_close(+Handle) is det.
-env_close(soccer_env(Inner, IH, _, Gate, _)) :-
-    (   Gate = gate(S, _) -> catch(tcp_close_socket(S), _, true) ; true ),
+env_close(soccer_env(Inner, IH, _)) :-
     Inner:env_close(IH).
 
 %!  env_time(+Handle, -Now) is det.
-env_time(soccer_env(Inner, IH, _, _, _), Now) :-
+env_time(soccer_env(Inner, IH, _), Now) :-
     Inner:env_time(IH, Now).
 
 %!  env_execute(+Handle, +Action, -Result) is det.
-env_execute(soccer_env(Inner, IH, _, Gate, St), Action0, Result) :-
+env_execute(soccer_env(Inner, IH, _), Action0, Result) :-
     body_action(Action0, Action),
-    (   Gate == none
-    ->  Inner:env_execute(IH, Action, Result)
-    ;   known_ability(Inner, Action)
-    ->  arg(4, St, Q), nb_setarg(4, St, [Action|Q]),
-        Result = ok
-    ;   Inner:env_execute(IH, Action, Result)      % the inner env names the problem
-    ).
-
-known_ability(blackboard_env, A) :- !,
-    compound(A), compound_name_arity(A, N, Ar),
-    blackboard_env:soccer_ability(N, Ar).
-known_ability(_, _).
-
-%   Gated runs: the actions of one cycle are sent when the interpreter
-%   blocks, a moment after the body has acted on the cycle, so that the body
-%   always starts them in the next cycle (not sometimes in this one).
-flush(soccer_env(Inner, IH, _, _, St)) :-
-    arg(4, St, Q),
-    (   Q == []
-    ->  true
-    ;   nb_setarg(4, St, []),
-        sleep(0.005),
-        reverse(Q, As),
-        forall(member(A, As),
-               ( Inner:env_execute(IH, A, R),
-                 ( R == ok -> true ; print_message(warning, soccer_env(send_failed(A, R))) ) ))
-    ).
+    Inner:env_execute(IH, Action, Result).
 
 %!  body_action(+Action, -BodyAction) is det.
 %
@@ -149,26 +105,19 @@ pass_mode(pass_FAST, fast).
 
 %!  env_wait(+Handle, +Timeout, -Events) is det.
 env_wait(H, Timeout, Events) :-
-    H = soccer_env(Inner, IH, Agent, Gate, St),
-    (   Timeout > 0
-    ->  arg(2, St, Cycle),
-        flush(H),
-        report_idle(Gate, Agent, Cycle)
-    ;   true
-    ),
+    H = soccer_env(Inner, IH, St),
     Inner:env_wait(IH, Timeout, Events0),
     initial_mode(H, Events0, Events1),
     new_kicks(Events1, St, Events2),
-    note_cycle(Events2, St),
     beliefs(Events2, St, Events).
 
 %   The latest world in Events, as an observation, updates the beliefs;
 %   their set/2 events follow the world's.
 beliefs(Events, St, Out) :-
     (   world_observation(Events, Obs)
-    ->  arg(5, St, Bel0),
+    ->  arg(3, St, Bel0),
         belief_observe(Bel0, Obs, Bel1),
-        nb_setarg(5, St, Bel1),
+        nb_setarg(3, St, Bel1),
         Bel1 = bel(_, B),
         findall(set(oppBelief(O), Bel), member(O-Bel, B), Sets),
         append(Events, Sets, Out)
@@ -190,39 +139,26 @@ world_observation(Events, Obs) :-
     Ps \== [],
     observation(C, ball(BP, BV), Ps, Obs).
 
-report_idle(none, _, _) :- !.
-report_idle(gate(S, Port), Agent, Cycle) :-
-    format(string(Msg), "~q.~n", [idle(Agent, Cycle)]),
-    catch(udp_send(S, Msg, ip(127,0,0,1):Port, []), E,
-          print_message(warning, E)).
-
 %   A player dribbling or holding the ball kicks it every cycle; only a new
 %   kicker is news for the domain (lastKicker).
 new_kicks([], _, []).
 new_kicks([E|Es], St, Out) :-
     (   E = exog(ballKicked(P))
-    ->  (   arg(3, St, P)
+    ->  (   arg(2, St, P)
         ->  Out = Out1
-        ;   nb_setarg(3, St, P),
+        ;   nb_setarg(2, St, P),
             Out = [E|Out1]
         )
     ;   Out = [E|Out1]
     ),
     new_kicks(Es, St, Out1).
 
-note_cycle(Events, St) :-
-    (   last_time(Events, C) -> nb_setarg(2, St, C) ; true ).
-
-last_time(Events, C) :-
-    reverse(Events, Rev),
-    memberchk(time(C), Rev).
-
 %   Until the first world update: the world the body already has, and the
 %   server's parameters the body received (soccer_models:use_server_params/1). The
 %   body's events from before this controller attached (the first cycles,
 %   the first play mode) were meant for no controller; the snapshot gives
 %   the same updates.
-initial_mode(soccer_env(Inner, IH, _, _, St), Events0, Events) :-
+initial_mode(soccer_env(Inner, IH, St), Events0, Events) :-
     (   arg(1, St, false)
     ->  (   snapshot_events(Inner, IH, Snap)
         ->  nb_setarg(1, St, true),

@@ -1,13 +1,10 @@
 /*  soccer_env (the soccer agent's environment adapter) around the
     interpreter's simulated environment: pass modes, repeated kicks, the
-    deferred sending of a cycle's abilities and the idle reports to the
-    cycle gate.
+    beliefs about the opponents.
 
     run: swipl tests/run_plunit.pl domain/tests/soccer_env.plt
 */
 :- use_module(library(plunit)).
-:- use_module(library(socket)).
-:- use_module(library(time)).
 
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/../../interpreter/prolog/icp_simenv'], Sim),
@@ -18,7 +15,7 @@
 open_env(Script, Extra, H) :-
     soccer_env:env_open([inner(icp_simenv), agent(2), script(Script)|Extra], H).
 
-inner_handle(soccer_env(_, IH, _, _, _), IH).
+inner_handle(soccer_env(_, IH, _), IH).
 
 executed(H, As) :- inner_handle(H, IH), icp_simenv:sim_executed(IH, As).
 
@@ -42,28 +39,6 @@ test(repeated_kicks_reported_once) :-
     findall(K, ( between(1, 4, _), soccer_env:env_wait(H, 1, Es),
                  member(exog(ballKicked(K)), Es) ), Ks),
     assertion(Ks == [3, 2, 3]).
-
-test(gated_actions_wait_for_the_block_and_idle_is_reported) :-
-    udp_socket(S),
-    tcp_bind(S, ip(127,0,0,1):Port),
-    open_env([at(5, set(playmode, play_on))], [gate(Port)], H),
-    soccer_env:env_wait(H, 0, _),
-    soccer_env:env_execute(H, receivePass(2), R),
-    assertion(R == ok),
-    executed(H, Before),
-    assertion(Before == []),
-    soccer_env:env_wait(H, 10, Events),
-    executed(H, After),
-    assertion(After == [receivePass(2)]),
-    assertion(memberchk(time(5), Events)),
-    call_with_time_limit(5, udp_receive(S, Text, _, [as(string)])),
-    term_string(Idle, Text),
-    assertion(Idle == idle(2, -1)),
-    soccer_env:env_wait(H, 10, _),
-    call_with_time_limit(5, udp_receive(S, Text2, _, [as(string)])),
-    term_string(Idle2, Text2),
-    assertion(Idle2 == idle(2, 5)),
-    tcp_close_socket(S).
 
 %   Two world updates in which the opponent runs straight at the ball the
 %   ball holder has: the second one carries the belief about it, which

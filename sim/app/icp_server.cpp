@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   std::string see = "off";
   app.add_option("--see", see, "also send (see ...) messages every cycle")
       ->check(CLI::IsMember({"on", "off"}));
+  std::string playmode_at;
+  app.add_option("--playmode-at", playmode_at,
+                 "CYCLE:MODE,...: change the play mode after these cycles (as a trainer would)");
   app.add_flag("--quiet", opt.quiet, "no diagnostics on stderr, no outcome line");
   CLI11_PARSE(app, argc, argv);
   opt.player_port = static_cast<std::uint16_t>(port);
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
   opt.trainer_port = static_cast<std::uint16_t>(trainer_port);
 
   try {
+    opt.mode_changes = icp::sim::parse_mode_changes(playmode_at);
     icp::protocol::ServerParams params;
     icp::sim::Scenario scenario;
     if (scenario_path.empty()) {

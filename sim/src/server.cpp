@@ -2,11 +2,13 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "icp/protocol/command_parser.hpp"
 #include "icp/protocol/overloaded.hpp"
@@ -34,6 +36,34 @@ int ms_until(Clock::time_point t) {
 }
 
 }  // namespace
+
+std::vector<ModeChange> parse_mode_changes(const std::string& text) {
+  std::vector<ModeChange> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    const std::size_t colon = part.find(':');
+    std::optional<protocol::PlayMode> mode;
+    int cycle = -1;
+    if (colon != std::string::npos) {
+      mode = protocol::parse_play_mode(part.substr(colon + 1));
+      try {
+        std::size_t used = 0;
+        cycle = std::stoi(part.substr(0, colon), &used);
+        if (used != colon) cycle = -1;
+      } catch (const std::exception&) {
+        cycle = -1;
+      }
+    }
+    if (!mode || cycle < 0)
+      throw std::invalid_argument("bad play-mode change '" + part +
+                                  "' (expected CYCLE:MODE, e.g. 12:free_kick_r)");
+    out.push_back({cycle, *mode});
+    start = comma + 1;
+  }
+  return out;
+}
 
 Server::Server(const ServerOptions& options, const protocol::ServerParams& params,
                Scenario scenario)
@@ -314,6 +344,12 @@ void Server::send_cycle_messages() {
 }
 
 void Server::step_cycle() {
+  for (const ModeChange& m : options_.mode_changes) {
+    if (m.cycle != game_.time()) continue;
+    info("change_mode " + std::string(protocol::play_mode_name(m.mode)) + " after cycle " +
+         std::to_string(m.cycle));
+    game_.trainer_change_mode(m.mode);
+  }
   game_.step();
   ++cycles_;
   if (options_.max_cycles > 0 && game_.time() >= options_.max_cycles) game_.end("cycle_limit");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The icp_server command line contract: the start line, bad scenario files,
-# a port in use, missing clients, the outcome file.
+# a port in use, missing clients, the outcome file, scripted play-mode changes.
 #   tests/sim/test_server_cli.sh BUILD_DIR
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -49,9 +49,24 @@ set -e
 [ "$rc" -eq 1 ] || fail "port in use: exit $rc, expected 1"
 grep -q "bind 127.0.0.1:$port" "$work/e4" || fail "port in use message: $(cat "$work/e4")"
 
+# --playmode-at: the server changes the play mode itself after that cycle
+# (as a trainer's change_mode answered in it would); a bad one is refused.
+"$server" --sync --scenario sim/scenarios/double_pass.json --port 0 --trainer-port 0 \
+  --wait-clients 0 --max-cycles 4 --playmode-at 2:free_kick_r --log-dir "$work/pm" --log-name pm \
+  >"$work/o5" 2>"$work/e5" || fail "--playmode-at run: $(cat "$work/e5")"
+grep -A1 '"cycle": 2,' "$work/pm/pm.json" | grep -q '"mode": "free_kick_r"' \
+  || fail "no free_kick_r at cycle 2: $(grep -A8 referee "$work/pm/pm.json")"
+grep -q 'change_mode free_kick_r after cycle 2' "$work/e5" || fail "the change is not reported"
+set +e
+"$server" --port 0 --trainer-port 0 --playmode-at 5:no_such_mode >"$work/o6" 2>"$work/e6"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "bad --playmode-at: exit $rc, expected 1"
+grep -q "bad play-mode change '5:no_such_mode'" "$work/e6" || fail "bad --playmode-at message: $(cat "$work/e6")"
+
 # --help lists the interface options.
 help=$("$server" --help)
-for opt in --port --trainer-port --sync --scenario --seed --noise --log-dir --max-cycles --quiet --see; do
+for opt in --port --trainer-port --sync --scenario --seed --noise --log-dir --max-cycles --quiet --see --playmode-at; do
   grep -q -- "$opt" <<<"$help" || fail "--help does not list $opt"
 done
-echo "ok: start line, bad scenario, missing clients, port in use, --help"
+echo "ok: start line, bad scenario, missing clients, port in use, --playmode-at, --help"

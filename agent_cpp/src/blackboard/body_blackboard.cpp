@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <new>
 
 #include "icp/agent/blackboard/controller_blackboard.hpp"
@@ -95,6 +97,23 @@ bool BodyBlackboard::wait_command(std::int64_t timeout_ns) {
 }
 
 bool BodyBlackboard::push_event(const Event& event) { return seg_->events.push(event); }
+
+bool BodyBlackboard::wait_controller_ready(std::int64_t timeout_ns) const {
+  using clock = std::chrono::steady_clock;
+  constexpr std::int64_t kSliceNs = 10'000'000;  // liveness is probed between slices
+  const auto deadline = clock::now() + std::chrono::nanoseconds(timeout_ns);
+  std::atomic<std::uint32_t>& ready = seg_->live.controller_ready;
+  for (;;) {
+    const std::uint32_t seen = ready.load(std::memory_order_acquire);
+    // Wrapping counters: ready when the report is not behind what was pushed.
+    if (static_cast<std::int32_t>(seen - seg_->events.pushed()) >= 0) return true;
+    if (controller().state != PeerState::kAttached) return false;
+    const std::int64_t left =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - clock::now()).count();
+    if (left <= 0) return false;
+    futex_wait(ready, seen, std::min(left, kSliceNs));
+  }
+}
 
 PeerStatus BodyBlackboard::controller() const {
   PeerStatus s;

@@ -73,6 +73,12 @@ bool ControllerBlackboard::wait_event(std::int64_t timeout_ns) {
   return seg_->events.wait(timeout_ns);
 }
 
+void ControllerBlackboard::report_ready() {
+  // Release: the body that sees the report also sees the commands queued before it.
+  seg_->live.controller_ready.store(seg_->events.popped(), std::memory_order_release);
+  futex_wake_all(seg_->live.controller_ready);
+}
+
 std::uint32_t ControllerBlackboard::event_overflows() const { return seg_->events.overflows(); }
 
 PeerStatus ControllerBlackboard::body() const {

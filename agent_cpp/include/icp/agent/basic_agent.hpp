@@ -2,8 +2,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "icp/agent/ability.hpp"
@@ -30,9 +32,10 @@ struct AgentConfig {
   double ball_filter = 1.0;        ///< 1: full state as is; < 1: blend with prediction
   /// Before connecting, wait this long for a controller to attach (0: don't).
   double await_controller_s = 0.0;
-  /// Synchronous mode: on (think), wait at most this long for an attached
-  /// controller to take the cycle's events and block again (0: don't), so
-  /// that it can react to every cycle before the body acts (lockstep).
+  /// Synchronous lockstep (0: off): on (think) the body acts, then waits at
+  /// most this long for an attached controller to report (bb_ready) that it
+  /// has dealt with every event of the cycle before it answers (done); the
+  /// commands queued until then start in the next cycle.
   int wait_controller_ms = 0;
 };
 
@@ -60,7 +63,10 @@ class BasicAgent {
  private:
   void on_fullstate(const protocol::FullState& fs);
   void act();
-  void wait_for_controller_idle();
+  bool lockstep() const { return sync_ && config_.wait_controller_ms > 0; }
+  std::optional<bb::Command> next_command(const bb::PeerStatus& controller);
+  void await_controller();
+  void log_lockstep() const;
   void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {},
             int player = 0);
   void end_current(bool ok, const std::string& reason);
@@ -75,10 +81,14 @@ class BasicAgent {
   std::uint32_t current_generation_ = 0;
   bb::PeerState controller_state_ = bb::PeerState::kAbsent;
   bool sync_ = false;
-  bool acted_ = true;
-  bool time_over_ = false;     ///< the referee called time_over
-  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)  ///< acted on the latest
-                               ///< full state (the server's clock may stand still)
+  bool acted_ = true;       ///< acted on the latest full state (the server's clock may stand still)
+  bool time_over_ = false;  ///< the referee called time_over
+  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)
+  /// Lockstep: the commands queued up to the controller's report of the last
+  /// cycle, started in this one (never those it queues while this cycle runs).
+  std::deque<bb::Command> next_commands_;
+  std::uint64_t lockstep_cycles_ = 0;
+  std::uint64_t lockstep_late_ = 0;  ///< cycles ended without the controller's report
   std::function<void(const WorldModel&)> hook_;
 };
 

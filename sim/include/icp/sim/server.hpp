@@ -19,6 +19,18 @@
 /// synch_timeout_ms).
 namespace icp::sim {
 
+/// A play-mode change the server makes itself after a given cycle, as a
+/// trainer's (change_mode ...) answered in that cycle would (scripted
+/// referee decisions, e.g. a free kick that interrupts a plan).
+struct ModeChange {
+  int cycle = 0;
+  protocol::PlayMode mode = protocol::PlayMode::PlayOn;
+};
+
+/// Parses `CYCLE:MODE[,CYCLE:MODE...]` (e.g. `12:free_kick_r`); throws
+/// std::invalid_argument naming the bad part.
+std::vector<ModeChange> parse_mode_changes(const std::string& text);
+
 struct ServerOptions {
   std::string host = "127.0.0.1";
   std::uint16_t player_port = 6000;   ///< 0: any free port
@@ -32,6 +44,7 @@ struct ServerOptions {
   bool see = false;                ///< also send (see ...) messages (partial observability)
   int wait_clients = -1;           ///< clients to wait for before cycle 0; -1: all external slots
   int connect_timeout_ms = 30000;  ///< then the run ends with outcome "missing_clients"
+  std::vector<ModeChange> mode_changes;  ///< applied when the cycle's (done)s are in
 };
 
 class Server {

@@ -34,8 +34,11 @@ class BodyBlackboard {
   /// False when the event queue is full (counted, the controller reports it).
   bool push_event(const Event& event);
 
-  /// The controller has taken every event and is blocked waiting for more.
-  bool controller_idle() const { return seg_->events.size() == 0 && seg_->events.waiters() > 0; }
+  /// Synchronous lockstep: blocks at most `timeout_ns` until the controller
+  /// reports that it has dealt with every event pushed so far (its commands
+  /// for them are then queued). False on timeout or when no controller is
+  /// attached (a dead one is noticed within 10 ms).
+  bool wait_controller_ready(std::int64_t timeout_ns) const;
 
   /// Probes the controller's liveness mutex (non-blocking, ~100 ns).
   PeerStatus controller() const;

@@ -33,6 +33,10 @@ class ControllerBlackboard {
   std::optional<Event> pop_event();
   /// Blocks at most `timeout_ns` for an event; true if one is pending.
   bool wait_event(std::int64_t timeout_ns);
+  /// Synchronous lockstep: tells the body that every event taken so far has
+  /// been dealt with (and the commands for them are queued), so it may end
+  /// the cycle. Called when the controller blocks for more events.
+  void report_ready();
   /// Events the body could not queue because the queue was full, since creation.
   std::uint32_t event_overflows() const;
 

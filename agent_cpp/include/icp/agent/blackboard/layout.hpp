@@ -19,7 +19,7 @@ namespace icp::agent::bb {
 /// "ICPBBRD1" read as a little-endian 64-bit integer.
 inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
 /// Bumped whenever any struct of this file changes.
-inline constexpr std::uint32_t kLayoutVersion = 3;
+inline constexpr std::uint32_t kLayoutVersion = 4;
 
 inline constexpr std::uint32_t kMaxPlayers = 22;
 inline constexpr std::uint32_t kCommandCapacity = 64;  ///< power of two
@@ -173,7 +173,10 @@ struct Liveness {
   std::atomic<std::int32_t> body_pid;
   std::atomic<std::int32_t> controller_pid;
   std::atomic<std::uint32_t> body_state;
-  std::atomic<std::uint32_t> pad;
+  /// The controller's last report (`ControllerBlackboard::report_ready`): the
+  /// number of events it had taken and dealt with. Synchronous lockstep: the
+  /// body ends a cycle when this reaches the events it has pushed (a futex word).
+  std::atomic<std::uint32_t> controller_ready;
 };
 
 struct alignas(64) Segment {

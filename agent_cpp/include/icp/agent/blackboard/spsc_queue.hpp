@@ -59,6 +59,10 @@ class SpscQueue {
   /// Consumer: drops everything pending.
   void clear() { tail_.store(head_.load(std::memory_order_acquire), std::memory_order_release); }
 
+  /// Elements pushed and popped since creation (wrapping counters).
+  std::uint32_t pushed() const { return head_.load(std::memory_order_acquire); }
+  std::uint32_t popped() const { return tail_.load(std::memory_order_acquire); }
+
   std::uint32_t size() const {
     return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
   }
