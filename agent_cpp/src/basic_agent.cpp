@@ -81,12 +81,19 @@ void BasicAgent::push(std::uint32_t kind, std::uint64_t id, const char* text,
   e.player = player;
   if (text) std::snprintf(e.text, sizeof e.text, "%s", text);
   std::snprintf(e.reason, sizeof e.reason, "%s", reason.c_str());
-  if (bb_.push_event(e)) {
-    dropped_ = 0;
-  } else if (dropped_++ % 100 == 0) {
-    log_.log(Logger::kWarn, "event queue full: {} event(s) dropped (the controller is told)",
-             dropped_);
+  outbox_.push_back(e);
+}
+
+void BasicAgent::flush_events() {
+  if (outbox_.empty()) return;
+  const std::size_t queued = bb_.push_events(outbox_);
+  if (queued == outbox_.size()) dropped_ = 0;
+  for (std::size_t i = queued; i < outbox_.size(); ++i) {
+    if (dropped_++ % 100 == 0)
+      log_.log(Logger::kWarn, "event queue full: {} event(s) dropped (the controller is told)",
+               dropped_);
   }
+  outbox_.clear();
 }
 
 void BasicAgent::on_fullstate(const protocol::FullState& fs) {
@@ -206,6 +213,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
         current_.reset();
       }
       const double silent = std::chrono::duration<double>(clock::now() - last_heard).count();
+      if (silent > 0.1) flush_events();  // a full state that no (think) followed
       if (silent > config_.server_timeout_s) {
         log_.log(Logger::kWarn, "the server was silent for {:.1f} s", silent);
         log_lockstep();
@@ -220,16 +228,22 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
       log_.log(Logger::kWarn, "unparsable message ({}): {:.80}", error, *text);
       continue;
     }
+    // In sync mode a cycle's events go out with those of its (think), in one
+    // batch: the controller never sees part of a cycle.
+    bool hold = false;
     std::visit(protocol::Overloaded{
                    [&](const protocol::FullState& fs) {
+                     flush_events();
                      on_fullstate(fs);
                      if (!sync_) act();
+                     hold = sync_;
                    },
                    [&](const protocol::Think&) {
                      if (!sync_) log_.log(Logger::kInfo, "server is in synchronous mode");
                      sync_ = true;
                      const bool new_cycle = !acted_;
                      act();
+                     flush_events();
                      if (new_cycle) await_controller();
                      socket_.send(protocol::format_command(protocol::DoneCmd{}));
                    },
@@ -259,6 +273,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                    [](const protocol::OtherMessage&) {},
                },
                *m);
+    if (!hold) flush_events();
   }
   socket_.send(protocol::format_command(protocol::ByeCmd{}));
   log_lockstep();

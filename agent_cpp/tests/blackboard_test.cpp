@@ -13,6 +13,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/blackboard/controller_blackboard.hpp"
@@ -293,6 +294,23 @@ TEST(BlackboardQueues, OverflowIsRefusedAndCounted) {
   std::uint32_t sent = 0;
   for (std::uint32_t i = 0; i < kCommandCapacity + 5; ++i) sent += ctl.send(c) ? 1 : 0;
   EXPECT_EQ(sent, kCommandCapacity);
+}
+
+TEST(BlackboardQueues, ABatchGoesInAtOnceAndWhatDoesNotFitIsCounted) {
+  const auto name = unique_name("batch");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  for (std::uint32_t i = 1; i <= kEventCapacity - 3; ++i) body.push_event(numbered_event(i));
+  std::vector<Event> batch;
+  for (std::uint64_t i = 1001; i <= 1005; ++i) batch.push_back(numbered_event(i));
+  EXPECT_EQ(body.push_events(batch), 3u);
+  EXPECT_EQ(ctl.event_overflows(), 2u);
+  std::vector<std::uint64_t> ids;
+  while (auto e = ctl.pop_event()) ids.push_back(e->id);
+  ASSERT_EQ(ids.size(), kEventCapacity);
+  EXPECT_EQ(ids[kEventCapacity - 3], 1001u);
+  EXPECT_EQ(ids.back(), 1003u);
+  EXPECT_EQ(body.push_events(batch), 5u);
 }
 
 TEST(BlackboardQueues, WaitTimesOutWithoutEvents) {

@@ -11,18 +11,17 @@ b="$dir"
 cmp "$a/run.rcg" "$b/run.rcg" || fail "the two game logs differ"
 end=$(sed -E 's/.* cycles=([0-9]+) .*/\1/' <<<"$result")
 end=$((end - 2))   # the last cycles are cut off by the end of the run
-# the traces up to the outcome (after it, the agents run on until stopped),
-# without the waits: whether an agent blocks once more before a world update
-# arrives depends on process scheduling, what it decides and sends does not
-# Every event before the end, without its cycle: the same decisions, projections
-# and actions in the same order. (The cycle at which an agent notices a
-# teammate's ability has ended may differ by one between runs with identical
-# game logs: it depends on whether the body's event for it arrives before or
-# after the agent has reported the cycle done.)
-upto() { awk -v end="$end" '/"kind":"wait"/ { next } match($0, /"time":[0-9.]+/) { t = substr($0, RSTART+7, RLENGTH-7) + 0; if (t < end) { sub(/, "time":[0-9.]+/, ""); print } }' "$1"; }
+# The traces up to the outcome (after it, the agents run on until stopped),
+# without the waits (whether an agent blocks once more before the first
+# world arrives depends on process scheduling): every event with its cycle,
+# i.e. the same decisions, projections and actions at the same cycles. The
+# body hands a cycle's events over in one batch and ends the cycle only
+# when its agent has dealt with all of them, so nothing here depends on
+# which process was faster.
+upto() { awk -v end="$end" '/"kind":"wait"/ { next } match($0, /"time":[0-9.]+/) { t = substr($0, RSTART+7, RLENGTH-7) + 0; if (t < end) print }' "$1"; }
 for p in 2 3; do
   [ "$(upto "$a/trace$p.jsonl" | wc -l)" -gt 10 ] || fail "player $p's trace is too short"
   diff <(upto "$a/trace$p.jsonl") <(upto "$b/trace$p.jsonl") >/dev/null \
-    || fail "player $p's traces differ before cycle $end"
+    || { diff <(upto "$a/trace$p.jsonl") <(upto "$b/trace$p.jsonl") | head -6; fail "player $p's traces differ before cycle $end"; }
 done
 echo "PASS: identical game logs and traces ($(wc -l <"$a/run.rcg") log lines)"

@@ -98,6 +98,10 @@ bool BodyBlackboard::wait_command(std::int64_t timeout_ns) {
 
 bool BodyBlackboard::push_event(const Event& event) { return seg_->events.push(event); }
 
+std::size_t BodyBlackboard::push_events(std::span<const Event> events) {
+  return seg_->events.push_all(events.data(), static_cast<std::uint32_t>(events.size()));
+}
+
 bool BodyBlackboard::wait_controller_ready(std::int64_t timeout_ns) const {
   using clock = std::chrono::steady_clock;
   constexpr std::int64_t kSliceNs = 10'000'000;  // liveness is probed between slices

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "icp/agent/ability.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
@@ -67,8 +68,10 @@ class BasicAgent {
   std::optional<bb::Command> next_command(const bb::PeerStatus& controller);
   void await_controller();
   void log_lockstep() const;
+  /// Queues an event in the outbox; flush_events() sends the outbox in one batch.
   void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {},
             int player = 0);
+  void flush_events();
   void end_current(bool ok, const std::string& reason);
 
   AgentConfig config_;
@@ -83,7 +86,8 @@ class BasicAgent {
   bool sync_ = false;
   bool acted_ = true;       ///< acted on the latest full state (the server's clock may stand still)
   bool time_over_ = false;  ///< the referee called time_over
-  std::uint64_t dropped_ = 0;  ///< events refused in a row (queue full)
+  std::uint64_t dropped_ = 0;      ///< events refused in a row (queue full)
+  std::vector<bb::Event> outbox_;  ///< events not yet on the blackboard
   /// Lockstep: the commands queued up to the controller's report of the last
   /// cycle, started in this one (never those it queues while this cycle runs).
   std::deque<bb::Command> next_commands_;

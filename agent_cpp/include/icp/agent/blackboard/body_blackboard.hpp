@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "icp/agent/blackboard/layout.hpp"
@@ -33,6 +34,9 @@ class BodyBlackboard {
   bool wait_command(std::int64_t timeout_ns);
   /// False when the event queue is full (counted, the controller reports it).
   bool push_event(const Event& event);
+  /// Pushes `events` at once: the controller takes all of them in one batch
+  /// (those that do not fit are refused and counted). Returns how many went in.
+  std::size_t push_events(std::span<const Event> events);
 
   /// Synchronous lockstep: blocks at most `timeout_ns` until the controller
   /// reports that it has dealt with every event pushed so far (its commands

@@ -33,6 +33,21 @@ class SpscQueue {
     return true;
   }
 
+  /// Producer: appends `values[0..n)` at once, so that the consumer sees all
+  /// of them or none; what does not fit is refused (and counted). Returns
+  /// how many were appended.
+  std::uint32_t push_all(const T* values, std::uint32_t n) {
+    const std::uint32_t h = head_.load(std::memory_order_relaxed);
+    const std::uint32_t room = N - (h - tail_.load(std::memory_order_acquire));
+    const std::uint32_t k = n < room ? n : room;
+    for (std::uint32_t i = 0; i < k; ++i) slots_[(h + i) % N] = values[i];
+    if (k < n) overflows_.fetch_add(n - k, std::memory_order_relaxed);
+    if (k == 0) return 0;
+    head_.store(h + k, std::memory_order_seq_cst);
+    if (waiters_.load(std::memory_order_seq_cst) != 0) futex_wake_all(head_);
+    return k;
+  }
+
   /// Consumer: removes the oldest element.
   std::optional<T> pop() {
     const std::uint32_t t = tail_.load(std::memory_order_relaxed);
