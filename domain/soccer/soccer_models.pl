@@ -80,9 +80,11 @@ changes every model with it. The numbers above are rcssserver's defaults.
 
 use_server_params(Params) :-
     must_be(dict, Params),
+    findall(K-V, ( get_dict(K, Params, V), default_server_param(K, _) ), KVs),
+    forall(member(_-V, KVs), must_be(number, V)),
     retractall(server_param_in_force(_, _)),
-    forall(( get_dict(K, Params, V), default_server_param(K, _) ),
-           ( must_be(number, V), assertz(server_param_in_force(K, V)) )).
+    forall(member(K-V, KVs), assertz(server_param_in_force(K, V))),
+    refresh_params.
 
 %!  server_param(+Name, -Value) is semidet.
 %
@@ -116,42 +118,54 @@ default_server_param(goal_width, 14.02).
 %!  soccer_param(?Name, ?Value) is nondet.
 %
 %   The quantities the models use: the server's parameters and what
-%   follows from them, and the domain's own constants.
+%   follows from them, and the domain's own constants. They are computed
+%   once from the parameters in force (derived_param/2) and looked up by
+%   name: the models ask for them some hundred thousand times a decision.
 
-soccer_param(ball_decay, V) :- server_param(ball_decay, V).
-soccer_param(player_decay, V) :- server_param(player_decay, V).
-soccer_param(ball_speed_max, V) :- server_param(ball_speed_max, V).
-soccer_param(ball_accel_max, V) :- server_param(ball_accel_max, V).
-soccer_param(player_speed_max, V) :- server_param(player_speed_max, V).
-soccer_param(player_accel, V) :-           % a full-power dash
+:- dynamic param_in_force/2.
+
+soccer_param(Name, V) :- param_in_force(Name, V).
+
+refresh_params :-
+    retractall(param_in_force(_, _)),
+    forall(derived_param(N, V), assertz(param_in_force(N, V))).
+
+:- initialization(refresh_params).
+
+derived_param(ball_decay, V) :- server_param(ball_decay, V).
+derived_param(player_decay, V) :- server_param(player_decay, V).
+derived_param(ball_speed_max, V) :- server_param(ball_speed_max, V).
+derived_param(ball_accel_max, V) :- server_param(ball_accel_max, V).
+derived_param(player_speed_max, V) :- server_param(player_speed_max, V).
+derived_param(player_accel, V) :-           % a full-power dash
     server_param(max_dash_power, P), server_param(dash_power_rate, R),
     server_param(player_accel_max, M),
     V is min(M, P * R).
-soccer_param(dash_power_rate, V) :- server_param(dash_power_rate, V).
-soccer_param(kickable_distance, V) :-
+derived_param(dash_power_rate, V) :- server_param(dash_power_rate, V).
+derived_param(kickable_distance, V) :-
     server_param(player_size, P), server_param(ball_size, B), server_param(kickable_margin, K),
     V is P + B + K.
-soccer_param(pitch_half_length, V) :- server_param(pitch_length, L), V is L / 2.
-soccer_param(pitch_half_width, V) :- server_param(pitch_width, W), V is W / 2.
-soccer_param(goal_half_width, V) :- server_param(goal_width, W), V is W / 2.
-soccer_param(max_kick_speed, V) :- server_param(ball_speed_max, V).   % the basic agent kicks up to it
-soccer_param(shot_speed, V) :-             % a goal shot: a placing kick, then the shot
+derived_param(pitch_half_length, V) :- server_param(pitch_length, L), V is L / 2.
+derived_param(pitch_half_width, V) :- server_param(pitch_width, W), V is W / 2.
+derived_param(goal_half_width, V) :- server_param(goal_width, W), V is W / 2.
+derived_param(max_kick_speed, V) :- server_param(ball_speed_max, V).   % the basic agent kicks up to it
+derived_param(shot_speed, V) :-             % a goal shot: a placing kick, then the shot
     server_param(ball_speed_max, M), V is 0.85 * M.
-soccer_param(shot_delay, 3).               % cycles from the decision to the shot
-soccer_param(catch_reach, V) :-            % a goalie catches within 0.95 catchable_area_l
+derived_param(shot_delay, 3).               % cycles from the decision to the shot
+derived_param(catch_reach, V) :-            % a goalie catches within 0.95 catchable_area_l
     server_param(catchable_area_l, L), V is 0.95 * L.
-soccer_param(goalie_guard_radius, 2.0).    % the goalie guards 2 m in front of its goal
-soccer_param(kick_delay, 1).               % cycles from the decision to the kick
-soccer_param(return_end_speed, 0.8).       % Figure 5: kickTo(..., freePos, 0.8)
-soccer_param(return_lead, 4.0).            % pass back when Own is this near freePos
-soccer_param(press_distance, 5.0).         % an opponent presses the ball holder at 5 m
-soccer_param(hold_distance, V) :-          % holdBall: midway in the kickable area
+derived_param(goalie_guard_radius, 2.0).    % the goalie guards 2 m in front of its goal
+derived_param(kick_delay, 1).               % cycles from the decision to the kick
+derived_param(return_end_speed, 0.8).       % Figure 5: kickTo(..., freePos, 0.8)
+derived_param(return_lead, 4.0).            % pass back when Own is this near freePos
+derived_param(press_distance, 5.0).         % an opponent presses the ball holder at 5 m
+derived_param(hold_distance, V) :-          % holdBall: midway in the kickable area
     server_param(player_size, P), server_param(ball_size, B),
-    soccer_param(kickable_distance, K),
+    derived_param(kickable_distance, K),
     V is (P + B + K) / 2.
-soccer_param(kick_reliability, 0.92).      % a kick goes as projected (soccer.pl: kick_reliability/3)
-soccer_param(race_bias, 0.0).              % race_win_probability/2: a tie is even
-soccer_param(race_scale, 0.8).             % ... and one cycle of margin is 78 %
+derived_param(kick_reliability, 0.92).      % a kick goes as projected (soccer.pl: kick_reliability/3)
+derived_param(race_bias, 0.0).              % race_win_probability/2: a tie is even
+derived_param(race_scale, 0.8).             % ... and one cycle of margin is 78 %
 
 %!  opp_goal(-Point) is det.
 %
