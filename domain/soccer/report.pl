@@ -423,10 +423,12 @@ hold_until(Ps, T0, End, Until, Cut) :-
     ).
 
 %   The frames from the first at which one of Ps controls the ball, if no
-%   opponent controlled it before.
+%   opponent controlled it before. A frame in which both can kick it is
+%   the player's, as the scenario's end conditions have it (`controlled`
+%   is checked before `intercepted`).
 first_control([F|Fs], Ps, Rest) :-
-    (   opp_controls(F) -> fail
-    ;   member(P, Ps), controls(F, P) -> Rest = [F|Fs]
+    (   member(P, Ps), controls(F, P) -> Rest = [F|Fs]
+    ;   opp_controls(F) -> fail
     ;   first_control(Fs, Ps, Rest)
     ).
 
