@@ -25,6 +25,6 @@ for s in 1 2; do
             halt(0)" -t 'halt(1)' || fail "run $s: no decisions with probabilities in $sum"
 done
 # the same seed gives the same variant
-bash -c "swipl '$root/domain/soccer/perturb_scenario.pl' --seed 1 --perturb 4 --out '$out/again.json'"
+bash -c "swipl '$root/runner/perturb_scenario.pl' --seed 1 --perturb 4 --out '$out/again.json'"
 cmp -s "$out/again.json" "$out/on/variant1.json" || fail "variant 1 is not reproducible"
 echo "PASS: suite smoke ($(grep -c . "$table") table lines)"

@@ -1,6 +1,6 @@
 /*  A seeded variant of the double-pass situation (scripts/run_batch --perturb).
 
-    usage: swipl domain/soccer/perturb_scenario.pl --seed N --perturb METRES
+    usage: swipl runner/perturb_scenario.pl --seed N --perturb METRES
                  --out FILE [--base FILE]
 
     Reads the base scenario (default sim/scenarios/double_pass.json) and
@@ -55,7 +55,7 @@ main(Argv) :-
 
 root_file(Rel, Abs) :-
     source_file(main(_), F), file_directory_name(F, D),
-    atomic_list_concat([D, '/../../', Rel], A0),
+    atomic_list_concat([D, '/../', Rel], A0),
     absolute_file_name(A0, Abs).
 
 %!  variant(+Base:dict, +Seed, +Metres, -Scenario:dict) is det.

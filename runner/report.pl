@@ -1,6 +1,6 @@
 /*  The report of one scenario run (called by scripts/run_scenario).
 
-    usage: swipl domain/soccer/report.pl --dir DIR [--players 2,3]
+    usage: swipl runner/report.pl --dir DIR [--players 2,3]
                  [--scenario NAME] [--quiet true] [--replay false]
                  [--status N]
 
@@ -31,7 +31,7 @@
 :- use_module(library(process)).
 
 :- prolog_load_context(directory, Dir),
-   atomic_list_concat([Dir, '/../..'], R0),
+   atomic_list_concat([Dir, '/..'], R0),
    absolute_file_name(R0, Root),
    assertz(root_dir(Root)),
    atomic_list_concat([Root, '/viewer/prolog/rcg'], Rcg),

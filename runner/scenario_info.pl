@@ -1,6 +1,6 @@
 /*  Prints what the scenario runner needs to know of a scenario file:
 
-        swipl domain/soccer/scenario_info.pl FILE.json
+        swipl runner/scenario_info.pl FILE.json
         team=NAME players=2,3 cycle_limit=300
 
     NAME is the left team's name (ICP when the scenario leaves it open),

@@ -1,7 +1,7 @@
 /*  One ICPGolog soccer agent: the interpreter running the soccer domain's
     top-level procedure on-line against a basic agent's blackboard.
 
-    usage: swipl domain/soccer/run_agent.pl --unum N --blackboard NAME
+    usage: swipl runner/run_agent.pl --unum N --blackboard NAME
                  [--trace FILE] [--json FILE] [--proc NAME]
                  [--quiet]
 
@@ -15,14 +15,14 @@
 :- use_module(library(option)).
 
 :- prolog_load_context(directory, Dir),
-   atomic_list_concat([Dir, '/../..'], Root0),
+   atomic_list_concat([Dir, '/..'], Root0),
    absolute_file_name(Root0, Root),
    assertz(icp_root(Root)),
    atomic_list_concat([Root, '/interpreter/prolog/icpgolog'], Icp),
    use_module(Icp),
    atomic_list_concat([Root, '/agent_cpp/prolog/blackboard_env'], Bb),
    use_module(Bb, []),
-   atomic_list_concat([Dir, '/soccer_env'], Se),
+   atomic_list_concat([Root, '/domain/soccer/soccer_env'], Se),
    use_module(Se, []).
 
 :- initialization(main, main).
