@@ -58,7 +58,8 @@ ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
     option(mode(Mode), Options, online),
     option(sink(Sink), Options, none),
     option(seed(Seed0), Options, 42),
-    Seed is Seed0 mod 2147483647,
+    must_be(integer, Seed0),
+    Seed is Seed0 /\ 0xFFFFFFFFFFFFFFFF,
     option(horizon(H), Options, 1000),
     option(prune(W), Options, 1.0e-6),
     option(max_steps(MS), Options, 100000),
@@ -108,13 +109,23 @@ ctx_cache_reset(icx(_, _, _, run(_, C, _))) :-
 
 %!  ctx_random(+Ctx, -X) is det.
 %
-%   The next number in [0,1) of the run's own generator (Park-Miller).
+%   The next number in [0,1) of the run's own generator: SplitMix64 (a
+%   Weyl sequence started at the seed, each output mixed by two
+%   multiply-xorshift rounds). The mixing is what makes the first draw of
+%   nearby seeds (1, 2, ..., 42) independent; a plain multiplicative
+%   generator started at the seed gives seed * 2.2e-5 first. The state is
+%   the run's own (no global random state), so a seed reproduces a run.
 ctx_random(icx(_, _, _, run(_, _, R)), X) :-
     R = rng(S0),
-    S1 is (S0 * 48271) mod 2147483647,
-    S is max(1, S1),
+    S is (S0 + 0x9E3779B97F4A7C15) /\ 0xFFFFFFFFFFFFFFFF,
     nb_setarg(1, R, S),
-    X is S / 2147483647.
+    splitmix_mix(S, Z),
+    X is (Z >> 11) / 9007199254740992.0.
+
+splitmix_mix(S, Z) :-
+    Z1 is ((S xor (S >> 30)) * 0xBF58476D1CE4E5B9) /\ 0xFFFFFFFFFFFFFFFF,
+    Z2 is ((Z1 xor (Z1 >> 27)) * 0x94D049BB133111EB) /\ 0xFFFFFFFFFFFFFFFF,
+    Z is Z2 xor (Z2 >> 31).
 
 %!  ctx_with_deadline(+Ctx0, +T, -Ctx) is det.
 %

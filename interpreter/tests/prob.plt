@@ -7,6 +7,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(aggregate)).
 
 :- begin_tests(prob).
 
@@ -179,3 +180,43 @@ test(example_pass_race_domain) :-
     assertion(Ex == [directPass(2, 3)]).
 
 :- end_tests(prob).
+
+% On-line prob: the generator is seeded through a mixing step, so the
+% first draw of small seeds (1, 2, ..., 42) is not close to 0.
+:- begin_tests(online_prob_seeding).
+
+branch_domain(D) :-
+    test_domain('branches.pl', "
+prim_action(a). prim_action(b). prim_action(c).
+poss(a, true). poss(b, true). poss(c, true).
+proc(choose, prob(0.3, a, prob(0.5, b, c))).
+", D).
+
+first_action(D, Seed, A) :-
+    icp_run_sim(D, choose, [seed(Seed)], result(done, _, [A])).
+
+test(branch_frequencies_over_10000_seeds) :-
+    branch_domain(D),
+    findall(A, ( between(1, 10000, Seed), first_action(D, Seed, A) ), As),
+    aggregate_all(count, member(a, As), Na),
+    aggregate_all(count, member(b, As), Nb),
+    aggregate_all(count, member(c, As), Nc),
+    assertion(Na + Nb + Nc =:= 10000),
+    assertion(abs(Na / 10000 - 0.30) =< 0.02),
+    assertion(abs(Nb / 10000 - 0.35) =< 0.02),
+    assertion(abs(Nc / 10000 - 0.35) =< 0.02).
+
+test(small_seeds_do_not_all_take_the_first_branch) :-
+    branch_domain(D),
+    findall(A, ( between(1, 1000, Seed), first_action(D, Seed, A) ), As),
+    assertion(memberchk(b, As)), assertion(memberchk(c, As)),
+    first_action(D, 42, A42),
+    assertion(A42 == b).
+
+test(a_seed_reproduces_its_run) :-
+    branch_domain(D),
+    findall(A, ( between(1, 20, Seed), first_action(D, Seed, A) ), As1),
+    findall(A, ( between(1, 20, Seed), first_action(D, Seed, A) ), As2),
+    assertion(As1 == As2).
+
+:- end_tests(online_prob_seeding).
