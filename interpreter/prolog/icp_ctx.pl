@@ -4,6 +4,7 @@
             ctx_mode/2,         % +Ctx, -online|offline
             ctx_with_mode/3,    % +Ctx0, +Mode, -Ctx
             ctx_opt/3,          % +Ctx, +Key, -Value
+            ctx_with_option/4,  % +Ctx0, +Key, +Value, -Ctx
             ctx_sink/2,         % +Ctx, -Sink
             ctx_cache_lookup/3, % +Ctx, +Key, -Value
             ctx_cache_store/3,  % +Ctx, +Key, +Value
@@ -11,7 +12,11 @@
             ctx_random/2,       % +Ctx, -Float
             ctx_with_deadline/3,% +Ctx0, +Time, -Ctx
             ctx_deadline/2,     % +Ctx, -Time
-            ctx_projector/2     % +Ctx, -Closure
+            ctx_projector/2,    % +Ctx, -Closure
+            ctx_silent_step/2,  % +Ctx, +ProcOrNone
+            ctx_silent_reset/1, % +Ctx
+            ctx_memory_check/1, % +Ctx
+            ctx_current_proc/2  % +Ctx, -NameArity
           ]).
 :- use_module(library(option)).
 :- use_module(library(error)).
@@ -21,9 +26,10 @@
 A context is a value `icx(Dom, Mode, Opts, Run)` passed to every predicate
 of the interpreter; nothing is kept in global state. `Opts` is a dict of
 options (see icp_context/3). `Run` is a small mutable record owned by one
-run (the per-decision-step projection cache and the generator used to pick
-`prob` branches on-line); it is changed with nb_setarg/3 and never shared
-between runs.
+run (the per-decision-step projection cache, the generator used to pick
+`prob` branches on-line, and the budget count of silent transitions with
+the last procedure expanded); it is changed with nb_setarg/3 and never
+shared between runs.
 
 The context also carries the closure that evaluates `pproj(C, P)`
 expressions (option `projector`): evaluation (icp_eval) sits below
@@ -50,11 +56,17 @@ fills it in.
 %     - wait_horizon(H): on-line, how far ahead the wake-up time of a blocked
 %       program is predicted (default: the horizon); a real environment that
 %       reports every cycle needs little
+%     - max_silent(N): at most N procedure expansions and tests in a row
+%       without an action or a passage of time (300000); more is an error
+%       naming the procedure being expanded (a program that would hang)
+%     - proj_memory(MB): projection and search stop with an error naming the
+%       procedure being expanded when the Prolog stacks use more than MB
+%       megabytes (512; the default stack limit is 1024)
 %     - projector(Closure): called as `call(Closure, Ctx, State, C, P, Prob)`
 %       to evaluate `pproj(C, P)` (default none: such an expression raises
 %       an existence error)
 
-ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
+ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed), budget(0, none)))) :-
     option(mode(Mode), Options, online),
     option(sink(Sink), Options, none),
     option(seed(Seed0), Options, 42),
@@ -73,11 +85,15 @@ ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed)))) :-
     option(history(Hist), Options, true),
     option(wait_horizon(WH), Options, none),
     option(projector(Pj), Options, none),
+    option(max_silent(MSil), Options, 300000),
+    option(proj_memory(PM), Options, 512),
     must_be(boolean, Hist),
+    must_be(positive_integer, MSil),
+    must_be(positive_integer, PM),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
              max_actions:MA, deadline:none, history:Hist, wait_horizon:WH,
-             projector:Pj}.
+             projector:Pj, max_silent:MSil, proj_memory:PM}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).
@@ -87,24 +103,28 @@ ctx_mode(icx(_, Mode, _, _), Mode).
 ctx_with_mode(icx(D, _, O, R), Mode, icx(D, Mode, O, R)).
 %!  ctx_opt(+Ctx, +Key, -Value) is det.
 ctx_opt(icx(_, _, O, _), K, V) :- get_dict(K, O, V).
+%!  ctx_with_option(+Ctx0, +Key, +Value, -Ctx) is det.
+%
+%   Ctx0 with one option changed (the run record stays shared).
+ctx_with_option(icx(D, M, O0, R), K, V, icx(D, M, O, R)) :- put_dict(K, O0, V, O).
 %!  ctx_sink(+Ctx, -Sink) is det.
-ctx_sink(icx(_, _, _, run(S, _, _)), S).
+ctx_sink(icx(_, _, _, run(S, _, _, _)), S).
 
 %!  ctx_cache_lookup(+Ctx, +Key, -Value) is semidet.
 %
 %   A projection result stored under a variant of Key in this decision step.
-ctx_cache_lookup(icx(_, _, _, run(_, cache(L), _)), Key, V) :-
+ctx_cache_lookup(icx(_, _, _, run(_, cache(L), _, _)), Key, V) :-
     member(K-V0, L), K =@= Key, !, V = V0.
 
 %!  ctx_cache_store(+Ctx, +Key, +Value) is det.
-ctx_cache_store(icx(_, _, _, run(_, C, _)), Key, V) :-
+ctx_cache_store(icx(_, _, _, run(_, C, _, _)), Key, V) :-
     C = cache(L),
     nb_setarg(1, C, [Key-V|L]).
 
 %!  ctx_cache_reset(+Ctx) is det.
 %
 %   Start a new decision step: forget the cached projections.
-ctx_cache_reset(icx(_, _, _, run(_, C, _))) :-
+ctx_cache_reset(icx(_, _, _, run(_, C, _, _))) :-
     nb_setarg(1, C, []).
 
 %!  ctx_random(+Ctx, -X) is det.
@@ -115,7 +135,7 @@ ctx_cache_reset(icx(_, _, _, run(_, C, _))) :-
 %   nearby seeds (1, 2, ..., 42) independent; a plain multiplicative
 %   generator started at the seed gives seed * 2.2e-5 first. The state is
 %   the run's own (no global random state), so a seed reproduces a run.
-ctx_random(icx(_, _, _, run(_, _, R)), X) :-
+ctx_random(icx(_, _, _, run(_, _, R, _)), X) :-
     R = rng(S0),
     S is (S0 + 0x9E3779B97F4A7C15) /\ 0xFFFFFFFFFFFFFFFF,
     nb_setarg(1, R, S),
@@ -146,3 +166,57 @@ ctx_deadline(icx(_, _, O, _), T) :- get_dict(deadline, O, T).
 ctx_projector(icx(_, _, O, _), P) :-
     get_dict(projector, O, P0),
     (   P0 == none -> existence_error(icp_projector, pproj/2) ; P = P0 ).
+
+%!  ctx_silent_step(+Ctx, +Proc) is det.
+%
+%   Count one transition without an action or a passage of time (a
+%   procedure expansion or a test); Proc is the procedure call being
+%   expanded, or `none`. More than the option `max_silent` in a row raise
+%   `icp_budget(silent_steps, Max, N/A)`, N/A the procedure expanded last:
+%   a program that would recurse or loop forever without acting ends with
+%   an error instead of hanging.
+ctx_silent_step(icx(_, _, O, run(_, _, _, B)), Proc) :-
+    B = budget(N0, _),
+    N is N0 + 1,
+    nb_setarg(1, B, N),
+    (   Proc == none -> true
+    ;   functor(Proc, Name, Ar), nb_setarg(2, B, Name/Ar)
+    ),
+    (   N > O.max_silent
+    ->  arg(2, B, Last),
+        nb_setarg(1, B, 0),
+        throw(error(icp_budget(silent_steps, O.max_silent, Last), _))
+    ;   true
+    ).
+
+%!  ctx_silent_reset(+Ctx) is det.
+%
+%   An action was taken or time passed: the silent count starts again.
+ctx_silent_reset(icx(_, _, _, run(_, _, _, B))) :-
+    (   arg(1, B, 0) -> true ; nb_setarg(1, B, 0) ).
+
+%!  ctx_memory_check(+Ctx) is det.
+%
+%   Raise `icp_budget(memory, MB, N/A)` when the Prolog stacks use more
+%   than the option `proj_memory` (megabytes): a projection that forks or
+%   grows without bound ends with an error naming the procedure expanded
+%   last, before the process runs out of memory.
+ctx_memory_check(icx(_, _, O, run(_, _, _, B))) :-
+    statistics(stack, Used),
+    (   Used > O.proj_memory * 1048576
+    ->  arg(2, B, Last),
+        throw(error(icp_budget(memory, O.proj_memory, Last), _))
+    ;   true
+    ).
+
+%!  ctx_current_proc(+Ctx, -PI) is det.
+%
+%   The procedure (Name/Arity) expanded last in this run, or `none`.
+ctx_current_proc(icx(_, _, _, run(_, _, _, budget(_, P))), P).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(icp_budget(silent_steps, Max, Proc), _)) -->
+    [ 'ICPGolog: more than ~D transitions without an action or a passage of time (option max_silent) while expanding procedure ~q: the program would not end'-[Max, Proc] ].
+prolog:message(error(icp_budget(memory, MB, Proc), _)) -->
+    [ 'ICPGolog: projection used more than ~d MB (option proj_memory) while expanding procedure ~q'-[MB, Proc] ].

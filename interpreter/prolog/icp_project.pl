@@ -2,12 +2,14 @@
           [ pproj_value/5,       % +Ctx, +State, +Cond, +Prog, -Prob
             pproj/6,             % +Ctx, +Configs, +Cond, +Prog, -Prob, -Stats
             project_outcomes/5,  % +Ctx, +Configs, +Prog, -Outcomes, -Pruned
+            pproj_traces/6,      % +Ctx, +State, +Cond, +Prog, -Prob, -Report
             initial_configs/3    % +Ctx, +State, -Configs
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(error)).
 :- use_module(library(solution_sequences)).
+:- use_module(library(aggregate)).
 :- use_module(icp_ctx).
 :- use_module(icp_domain).
 :- use_module(icp_state).
@@ -32,7 +34,9 @@ transition semantics (icp_trans) and lets time pass with advance/5.
   point; if none completes, the first one is kept and its traces fail).
 - A trace that blocks for good, runs past the horizon (option `horizon`,
   counted from the start of the projection) or exceeds `max_steps`
-  transitions does not satisfy C.
+  transitions does not satisfy C. A blocked trace that would wake up
+  within one more horizon after the deadline has status `horizon` (cut
+  off by the horizon), otherwise `blocked`.
 - The starting point is a weighted set of initial configurations: the
   current state, or the configurations given by the domain's
   `proj_config(Weight, Updates)` (Updates a list of `Fluent = Expr`,
@@ -94,6 +98,51 @@ pproj(Ctx0, Configs, C, P, Prob, Stats) :-
     ctx_with_mode(Ctx0, offline, Ctx),
     pproj_(Ctx, Configs, C, P, Prob, Stats, _).
 
+%!  pproj_traces(+Ctx, +S, +C, +P, -Prob, -Report) is det.
+%
+%   The projection pproj(C, P) from S with every trace: Report is
+%   `report(stats(Configs, Traces, Pruned), Cut, Traces)` where Cut is the
+%   number of traces cut off by the horizon and every trace is
+%   `trace(Status, Weight, Holds, Actions, Paths)`: Status `final`,
+%   `blocked`, `horizon` or `limit`; Holds whether C holds at its end
+%   (`false` unless final); Actions a list of `Time-Action` (`none` when
+%   the state keeps no history); Paths a list of `Object-Points` of the
+%   domain's path_object/2 declarations.
+pproj_traces(Ctx0, S, C, P, Prob, report(Stats, Cut, Traces)) :-
+    initial_configs(Ctx0, S, Configs),
+    ctx_with_mode(Ctx0, offline, Ctx),
+    state_now(S, Now),
+    ctx_opt(Ctx, horizon, H),
+    Deadline is Now + H,
+    ctx_with_deadline(Ctx, Deadline, CtxD),
+    project_outcomes(CtxD, Configs, P, Outs, Pruned),
+    length(Configs, NC),
+    length(Outs, NT),
+    Stats = stats(NC, NT, Pruned),
+    satisfied(Outs, CtxD, C, Sat),
+    sum_weights(Sat, Prob),
+    aggregate_all(count, member(out(horizon, _, _, _), Outs), Cut),
+    maplist(trace_report(CtxD, C, S), Outs, Traces).
+
+trace_report(Ctx, C, S0, Out, trace(St, W, Holds, Acts, Paths)) :-
+    Out = out(St, W, SF, _),
+    (   St == final, once(holds(Ctx, C, SF)) -> Holds = true ; Holds = false ),
+    trace_actions(S0, SF, Acts),
+    path_summary(Ctx, Out, Paths).
+
+trace_actions(S0, SF, Acts) :-
+    state_history(S0, H0),
+    state_history(SF, HF),
+    state_length(S0, N0),
+    state_length(SF, NF),
+    (   \+ ( HF == [], NF > N0 )
+    ->  length(H0, L0), length(HF, LF), K is LF - L0,
+        length(New, K), append(New, _, HF),
+        reverse(New, Old),
+        findall(T-A, member(do(A, T), Old), Acts)
+    ;   Acts = none
+    ).
+
 pproj_(Ctx0, Configs, C, P, Prob, stats(NC, NT, Pruned), Best) :-
     length(Configs, NC),
     Configs = [_-S0|_],
@@ -140,19 +189,27 @@ proj(Ctx, P, S, W, Min, Path, Outs0-Pr0, Acc) :-
     (   W < Min
     ->  Pr is Pr0 + W, Acc = Outs0-Pr
     ;   ctx_opt(Ctx, max_steps, Max),
+        First = first(none),
         (   limit(64, run_to_fork(Ctx, P, S, 0, Max, Path, R)),
             outcome(R, Ctx, W, Min, []-0.0, Sub),
+            keep_first(First, Sub),
             completes(R, Sub)
         ->  true
-        ;   once(run_to_fork(Ctx, P, S, 0, Max, Path, R))
-        ->  outcome(R, Ctx, W, Min, []-0.0, Sub)
-        ;   Sub = [out(blocked, W, S, Path)]-0.0
+        ;   arg(1, First, Sub0), Sub0 \== none
+        ->  Sub = Sub0
+        ;   stuck_outcome(Ctx, P, S, 0, Max, Path, W, Out),
+            Sub = [Out]-0.0
         ),
         Sub = Outs1-Pr1,
         append(Outs1, Outs0, Outs),
         Pr is Pr0 + Pr1,
         Acc = Outs-Pr
     ).
+
+%   The outcomes of the first alternative, kept for when none completes
+%   (computing them again doubled the work at every level of forks).
+keep_first(First, Sub) :-
+    (   arg(1, First, none) -> nb_setarg(1, First, Sub) ; true ).
 
 %   A choice completes if the run reaches the end of the program, or a
 %   fork below which at least one trace does.
@@ -162,6 +219,7 @@ completes(fork(_, _, _, _, _), Outs-_) :- memberchk(out(final, _, _, _), Outs).
 outcome(final(S, Path), _, W, _, Outs-Pr, [out(final, W, S, Path)|Outs]-Pr).
 outcome(blocked(S, Path), _, W, _, Outs-Pr, [out(blocked, W, S, Path)|Outs]-Pr).
 outcome(limit(S, Path), _, W, _, Outs-Pr, [out(limit, W, S, Path)|Outs]-Pr).
+outcome(horizon(S, Path), _, W, _, Outs-Pr, [out(horizon, W, S, Path)|Outs]-Pr).
 outcome(fork(Pr, Sel, P1, S1, Path), Ctx, W, Min, Acc0, Acc) :-
     copy_term(Sel-P1, left-PL),
     copy_term(Sel-P1, right-PR),
@@ -171,6 +229,7 @@ outcome(fork(Pr, Sel, P1, S1, Path), Ctx, W, Min, Acc0, Acc) :-
     proj(Ctx, PR, S1, WR, Min, Path, Acc1, Acc).
 
 run_to_fork(Ctx, P, S, N, Max, Path, R) :-
+    ctx_memory_check(Ctx),
     (   N >= Max
     ->  R = limit(S, Path)
     ;   final(Ctx, P, S)
@@ -183,6 +242,33 @@ run_to_fork(Ctx, P, S, N, Max, Path, R) :-
             run_to_fork(Ctx, P1, S1, N1, Max, Path1, R)
         )
     ).
+
+%   No alternative of P gets anywhere: follow the first one (program
+%   order) to where it stops, to report that state and why it stopped: a
+%   wake-up after the deadline (within one more horizon) is a trace cut
+%   off by the horizon, no wake-up at all a trace blocked for good.
+stuck_outcome(Ctx, P, S, N, Max, Path, W, Out) :-
+    (   N >= Max
+    ->  Out = out(limit, W, S, Path)
+    ;   once(offline_step(Ctx, P, S, P1, S1, St)), St \= prob(_, _)
+    ->  N1 is N + 1,
+        extend_path(St, S1, Path, Path1),
+        stuck_outcome(Ctx, P1, S1, N1, Max, Path1, W, Out)
+    ;   cut_by_horizon(Ctx, P, S)
+    ->  Out = out(horizon, W, S, Path)
+    ;   Out = out(blocked, W, S, Path)
+    ).
+
+cut_by_horizon(Ctx, P, S) :-
+    ctx_deadline(Ctx, DL),
+    number(DL),
+    ctx_opt(Ctx, horizon, H),
+    state_now(S, Now),
+    Beyond is DL - Now + H,
+    ctx_with_deadline(Ctx, none, Ctx0),
+    ctx_with_option(Ctx0, horizon, Beyond, Ctx1),
+    catch(advance(Ctx1, P, S, _, T), _, fail),
+    T >= DL.
 
 extend_path(act(_), S, Path, [S|Path]) :- !.
 extend_path(time(_), S, Path, [S|Path]) :- !.

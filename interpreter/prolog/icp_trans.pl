@@ -60,8 +60,8 @@ trans(Ctx, [P|Ps], S, P1, S1, St) :- !,
     (   trans(Ctx, P, S, Q, S1, St), seq(Q, Ps, P1)
     ;   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
     ).
-trans(Ctx, ?(C), S, [], S, test(C)) :- !, holds(Ctx, C, S).
-trans(Ctx, waitFor(C), S, [], S, test(C)) :- !, once(holds(Ctx, C, S)).
+trans(Ctx, ?(C), S, [], S, test(C)) :- !, ctx_silent_step(Ctx, none), holds(Ctx, C, S).
+trans(Ctx, waitFor(C), S, [], S, test(C)) :- !, ctx_silent_step(Ctx, none), once(holds(Ctx, C, S)).
 trans(Ctx, if(C, A, B), S, P1, S1, St) :- !,
     (   once(holds(Ctx, C, S)) -> trans(Ctx, A, S, P1, S1, St)
     ;   trans(Ctx, B, S, P1, S1, St)
@@ -135,7 +135,8 @@ trans(Ctx, A, S, P1, S1, St) :-
     (   dom_is_action(Dom, A)
     ->  trans_action(Ctx, A, S, P1, S1, St)
     ;   dom_is_proc(Dom, A)
-    ->  proc_body(Dom, A, Body),
+    ->  ctx_silent_step(Ctx, A),
+        proc_body(Dom, A, Body),
         trans(Ctx, Body, S, P1, S1, St)
     ;   unhandled(trans/6, program, A)
     ).
@@ -170,6 +171,7 @@ trans_action(Ctx, A0, S, P1, S1, act(A)) :-
     eval_action(Ctx, S, A0, A),
     possible(Ctx, A, S),
     progress(Ctx, S, A, S1),
+    ctx_silent_reset(Ctx),
     ctx_dom(Ctx, Dom),
     (   Dom:ends_when(A, C) -> P1 = waitFor(C) ; P1 = [] ).
 
@@ -217,6 +219,7 @@ bind_prob(_, _).
 completes(Ctx, P, S, N) :-
     ctx_opt(Ctx, max_steps, Max),
     N < Max,
+    ctx_memory_check(Ctx),
     (   final(Ctx, P, S)
     ->  true
     ;   offline_step(Ctx, P, S, P1, S1, St),
@@ -275,7 +278,8 @@ final(Ctx, A, S) :-
     (   dom_is_action(Dom, A)
     ->  fail
     ;   dom_is_proc(Dom, A)
-    ->  proc_body(Dom, A, Body),
+    ->  ctx_silent_step(Ctx, A),
+        proc_body(Dom, A, Body),
         final(Ctx, Body, S)
     ;   unhandled(final/3, program, A)
     ).
@@ -379,6 +383,7 @@ advance(Ctx, P, S, S1, T) :-
     earliest_any(Ctx, Conds, S, T, _),
     state_now(S, Now),
     T > Now,
+    ctx_silent_reset(Ctx),
     state_set_now(S, T, S1).
 
 holds_now(Ctx, S, C) :- once(holds(Ctx, C, S)).
