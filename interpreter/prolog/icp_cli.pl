@@ -7,21 +7,26 @@
 :- use_module(library(error)).
 :- use_module(icpgolog).
 :- use_module(icp_simenv, []).
+:- use_module(icp_trace, [term_text/2]).
+:- use_module(library(http/json)).
+:- use_module(library(yall)).
+:- use_module(library(apply)).
 
 /** <module> The command line: icpgolog run | project | check
 
     icpgolog run DOMAIN PROC [--trace-json FILE] [--env sim[:SCRIPT]] [--agent A]
-    icpgolog project DOMAIN 'pproj(C, P)'
+    icpgolog project DOMAIN 'pproj(C, P)' [--trace-json FILE]
     icpgolog check DOMAIN
 
 Exit status 0 on success (`run`: the program ended), 1 otherwise, 2 for
-bad usage.
+bad usage (a bad option value included), 130 / 143 when ended by SIGINT /
+SIGTERM (the trace is flushed and ends with `END(interrupted(Signal))`).
 */
 
 opt_spec([ [opt(help), type(boolean), default(false), shortflags([h]), longflags([help]),
             help('show this help and exit')],
            [opt(trace_json), type(atom), default(''), longflags(['trace-json']),
-            help('write the trace as JSON lines to FILE')],
+            help('write the trace (run) or the projected traces (project) as JSON lines to FILE')],
            [opt(env), type(atom), default(sim), longflags([env]),
             help(['environment: sim, sim:SCRIPT (a file of simulated-world terms),',
                   'or a Prolog file exporting the environment interface'])],
@@ -31,10 +36,14 @@ opt_spec([ [opt(help), type(boolean), default(false), shortflags([h]), longflags
             help('the agent this interpreter acts for (default: all actions are own)')],
            [opt(evaluator), type(atom), default(progression), longflags([evaluator]),
             help('progression (default) or regression')],
-           [opt(horizon), type(float), default(1000.0), longflags([horizon]),
-            help('projection / waitFor horizon in time units')],
+           [opt(horizon), type(number), default(1000), longflags([horizon]),
+            help('projection / waitFor horizon in time units (a positive number)')],
            [opt(max_idle), type(integer), default(30), longflags(['max-idle']),
-            help('stop as blocked after this many empty waits in a row')],
+            help('stop as blocked after this many empty waits in a row (at least 1)')],
+           [opt(max_silent), type(integer), default(300000), longflags(['max-silent']),
+            help('error after this many procedure expansions and tests in a row without an action or a passage of time')],
+           [opt(proj_memory), type(integer), default(512), longflags(['proj-memory']),
+            help('error when projection uses more than this many MB of Prolog stacks')],
            [opt(seed), type(integer), default(42), longflags([seed]),
             help('seed of the generator choosing prob branches on-line')],
            [opt(history), type(boolean), default(true), longflags([history]),
@@ -51,8 +60,25 @@ usage_text :-
     format("  project  evaluate a probabilistic projection from the initial state~n"),
     format("  check    load DOMAIN and run the load-time checks only~n~n").
 
+%   optparse's own number types refuse 500 as a float: `number` takes both.
+:- multifile optparse:parse_type/3.
+optparse:parse_type(number, Cs, V) :- number_codes(V, Cs).
+
+%   Option values the types do not rule out.
+option_check(horizon, H, ( H > 0 ), 'a positive number').
+option_check(max_idle, N, ( N >= 1 ), 'an integer of at least 1').
+option_check(max_silent, N, ( N >= 1 ), 'an integer of at least 1').
+option_check(proj_memory, N, ( N >= 1 ), 'an integer of at least 1 (megabytes)').
+
+bad_option(Opts, Name, V, What) :-
+    option_check(Name, V, Test, What),
+    Opt =.. [Name, V],
+    option(Opt, Opts),
+    \+ call(Test).
+
 %!  icp_main(+Argv) is det.
 icp_main(Argv) :-
+    install_signal_handlers,
     opt_spec(Spec),
     catch(opt_parse(Spec, Argv, Opts, Pos), E,
           ( print_message(error, E), halt(2) )),
@@ -60,8 +86,32 @@ icp_main(Argv) :-
     ->  usage_text, opt_help(Spec, Help), format("~w", [Help]), halt(0)
     ;   true
     ),
+    (   bad_option(Opts, Name, V, What)
+    ->  atomic_list_concat(Parts, '_', Name), atomic_list_concat(Parts, '-', Flag),
+        format(user_error, "icpgolog: --~w must be ~w, got ~q~n", [Flag, What, V]),
+        halt(2)
+    ;   true
+    ),
     catch(command(Pos, Opts, Code), Err,
           ( print_message(error, Err), Code = 1 )),
+    halt(Code).
+
+%   SIGINT and SIGTERM end every command at once, the trace flushed. A
+%   signal handler cannot be given a value, so the trace of the running
+%   command is the one global of the command line (icp_cli_trace).
+install_signal_handlers :-
+    nb_setval(icp_cli_trace, none),
+    on_signal(int, _, icp_cli:interrupted),
+    on_signal(term, _, icp_cli:interrupted).
+
+interrupted(Sig) :-
+    (   nb_current(icp_cli_trace, trace(Sink, J)), Sink \== none
+    ->  catch(( trace_event(Sink, 0, end(interrupted(Sig))), trace_close(Sink),
+                close_json(J) ), _, true)
+    ;   true
+    ),
+    format(user_error, "icpgolog: interrupted (SIG~w)~n", [Sig]),
+    ( Sig == int -> Code = 130 ; Code = 143 ),
     halt(Code).
 
 command([run, DomF, ProcText], Opts, Code) :- !,
@@ -77,9 +127,10 @@ command([run, DomF, ProcText], Opts, Code) :- !,
     open_env(Opts, Agent, Env),
     Env = env(M, Handle),
     setup_call_cleanup(
-        true,
+        nb_setval(icp_cli_trace, trace(Sink, J)),
         icp_run(Ctx, Proc, Env, Status, _),
-        ( M:env_close(Handle), trace_close(Sink), close_json(J) )),
+        ( nb_setval(icp_cli_trace, none),
+          M:env_close(Handle), trace_close(Sink), close_json(J) )),
     ( Status == done -> Code = 0 ; Code = 1 ).
 command([project, DomF, Text], Opts, 0) :- !,
     load(DomF, Dom),
@@ -90,10 +141,22 @@ command([project, DomF, Text], Opts, 0) :- !,
     ctx_options(Opts, CtxOpts),
     icp_context(Dom, CtxOpts, Ctx),
     icp_initial_state(Ctx, S),
-    icp_pproj_stats(Ctx, S, C, P, Prob, stats(NC, NT, Pruned)),
+    icp_pproj_traces(Ctx, S, C, P, Prob, report(stats(NC, NT, Pruned), Cut, Traces)),
     format("Prob. Proj. Test (# of initial configs: ~d, # of traces: ~d, pruned mass: ~g)~n",
            [NC, NT, Pruned]),
-    format("~q = ~10g~n", [T, Prob]).
+    format("traces cut off by the horizon: ~d of ~d~n", [Cut, NT]),
+    (   NT > 0, Cut =:= NT
+    ->  option(horizon(Hz), Opts),
+        format(user_error, "Warning: the horizon (~w) cut off every trace: try a larger --horizon~n", [Hz])
+    ;   true
+    ),
+    format("~q = ~10g~n", [T, Prob]),
+    option(trace_json(JF), Opts),
+    (   JF == '' -> true
+    ;   setup_call_cleanup(open(JF, write, Out),
+                           write_traces(Out, C, P, Prob, NC, NT, Pruned, Cut, Traces),
+                           close(Out))
+    ).
 command([check, DomF], _, 0) :- !,
     load(DomF, _),
     format("~w: ok~n", [DomF]).
@@ -107,12 +170,33 @@ parse_term(Text, T) :-
     catch(term_string(T, Text), E,
           ( print_message(error, E), domain_error(prolog_term, Text) )).
 
-ctx_options(Opts, [horizon(H), evaluator(E), max_idle(MI), seed(Seed), history(Hist)]) :-
+ctx_options(Opts, [horizon(H), evaluator(E), max_idle(MI), seed(Seed), history(Hist),
+                   max_silent(MS), proj_memory(PM)]) :-
     option(horizon(H), Opts),
     option(evaluator(E), Opts),
     option(max_idle(MI), Opts),
     option(seed(Seed), Opts),
-    option(history(Hist), Opts).
+    option(history(Hist), Opts),
+    option(max_silent(MS), Opts),
+    option(proj_memory(PM), Opts).
+
+%   The projected traces as JSON lines: one `projected_trace` per trace,
+%   then one `projection` summary (docs/INTERPRETER.md section 10).
+write_traces(Out, C, P, Prob, NC, NT, Pruned, Cut, Traces) :-
+    forall(nth1(I, Traces, trace(St, W, Holds, Acts, Paths)),
+           ( acts_json(Acts, AJ),
+             maplist([Obj-Pts, _{object:OT, points:Pts}]>>term_text(Obj, OT), Paths, PJ),
+             json_write_dict(Out, _{kind:projected_trace, index:I, status:St, prob:W,
+                                   holds:Holds, actions:AJ, paths:PJ}, [width(0)]),
+             nl(Out) )),
+    term_text(C, CT), term_text(P, PT),
+    json_write_dict(Out, _{kind:projection, cond:CT, program:PT, prob:Prob, configs:NC,
+                          traces:NT, pruned:Pruned, cut_by_horizon:Cut}, [width(0)]),
+    nl(Out).
+
+acts_json(none, null) :- !.
+acts_json(Acts, J) :-
+    maplist([T-A, _{time:T, action:AT}]>>term_text(A, AT), Acts, J).
 
 open_json('', none) :- !.
 open_json(F, S) :- open(F, write, S).

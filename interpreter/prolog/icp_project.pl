@@ -35,8 +35,8 @@ transition semantics (icp_trans) and lets time pass with advance/5.
 - A trace that blocks for good, runs past the horizon (option `horizon`,
   counted from the start of the projection) or exceeds `max_steps`
   transitions does not satisfy C. A blocked trace that would wake up
-  within one more horizon after the deadline has status `horizon` (cut
-  off by the horizon), otherwise `blocked`.
+  after the deadline (looking up to ten horizons from the start) has
+  status `horizon` (cut off by the horizon), otherwise `blocked`.
 - The starting point is a weighted set of initial configurations: the
   current state, or the configurations given by the domain's
   `proj_config(Weight, Updates)` (Updates a list of `Fluent = Expr`,
@@ -245,8 +245,8 @@ run_to_fork(Ctx, P, S, N, Max, Path, R) :-
 
 %   No alternative of P gets anywhere: follow the first one (program
 %   order) to where it stops, to report that state and why it stopped: a
-%   wake-up after the deadline (within one more horizon) is a trace cut
-%   off by the horizon, no wake-up at all a trace blocked for good.
+%   wake-up after the deadline (up to ten horizons from the start) is a
+%   trace cut off by the horizon, no wake-up at all a trace blocked for good.
 stuck_outcome(Ctx, P, S, N, Max, Path, W, Out) :-
     (   N >= Max
     ->  Out = out(limit, W, S, Path)
@@ -264,7 +264,7 @@ cut_by_horizon(Ctx, P, S) :-
     number(DL),
     ctx_opt(Ctx, horizon, H),
     state_now(S, Now),
-    Beyond is DL - Now + H,
+    Beyond is DL - Now + 9 * H,
     ctx_with_deadline(Ctx, none, Ctx0),
     ctx_with_option(Ctx0, horizon, Beyond, Ctx1),
     catch(advance(Ctx1, P, S, _, T), _, fail),

@@ -10,6 +10,7 @@
             icp_set_fluent/5,        % +Ctx, +State0, +Fluent, +Value, -State
             icp_pproj/5,             % +Ctx, +State, +Cond, +Prog, -Prob
             icp_pproj_stats/6,       % +Ctx, +State, +Cond, +Prog, -Prob, -Stats
+            icp_pproj_traces/6,      % +Ctx, +State, +Cond, +Prog, -Prob, -Report
             icp_run/5,               % +Ctx, +Prog, +Env, -Status, -State
             icp_run/6,               % +Ctx, +Prog, +Env, +State0, -Status, -State
             icp_offline/4,           % +Ctx, +Prog, +State, -Run
@@ -95,6 +96,14 @@ icp_pproj(Ctx, S, C, P, Prob) :- pproj_value(Ctx, S, C, P, Prob).
 icp_pproj_stats(Ctx, S, C, P, Prob, Stats) :-
     initial_configs(Ctx, S, Configs),
     pproj(Ctx, Configs, C, P, Prob, Stats).
+
+%!  icp_pproj_traces(+Ctx, +S, +C, +P, -Prob, -Report) is det.
+%
+%   The projection with its traces: Report is `report(Stats, Cut,
+%   Traces)`, Cut the number of traces cut off by the horizon, each trace
+%   `trace(Status, Weight, Holds, Actions, Paths)` (icp_project's
+%   pproj_traces/6).
+icp_pproj_traces(Ctx, S, C, P, Prob, Report) :- pproj_traces(Ctx, S, C, P, Prob, Report).
 
 %!  icp_offline(+Ctx, +P, +S, -Run) is nondet.
 %

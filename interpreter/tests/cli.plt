@@ -1,0 +1,94 @@
+% The command line's options and `project` output (docs/INTERPRETER.md
+% section 10): integer values of number options, refused values, the
+% projected traces as JSON lines, traces cut off by the horizon.
+:- use_module('../prolog/icpgolog').
+:- use_module(library(plunit)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(http/json)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(library(aggregate)).
+
+repo_file(Rel, Abs) :-
+    source_file(icpgolog:icp_initial_state(_, _), Src),
+    file_directory_name(Src, Dir),
+    atomic_list_concat([Dir, '/../../', Rel], Abs).
+
+%   cli(+Args, -Code, -Out, -Err): run interpreter/icpgolog.
+cli(Args, Code, Out, Err) :-
+    repo_file('interpreter/icpgolog', Exe),
+    process_create(path(swipl), [Exe|Args],
+                   [stdout(pipe(O)), stderr(pipe(E)), process(Pid)]),
+    read_string(O, _, Out), close(O),
+    read_string(E, _, Err), close(E),
+    process_wait(Pid, exit(Code)).
+
+json_lines(File, Dicts) :-
+    read_file_to_string(File, Str, []),
+    split_string(Str, "\n", "", Lines0), exclude(==(""), Lines0, Lines),
+    maplist([L, D]>>atom_json_dict(L, D, []), Lines, Dicts).
+
+:- begin_tests(cli).
+
+test(integer_horizon_accepted) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    cli([project, Dom, 'pproj(currentFloor = 0, control)', '--horizon', '500'], Code, Out, _),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "pproj(currentFloor=0,control) = 1")).
+
+test(float_horizon_accepted) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    cli([project, Dom, 'pproj(currentFloor = 0, control)', '--horizon', '500.5'], Code, _, _),
+    assertion(Code =:= 0).
+
+test(negative_max_idle_refused) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    cli([run, Dom, control, '--max-idle', '-5'], Code, Out, Err),
+    assertion(Code =:= 2), assertion(Out == ""),
+    assertion(Err == "icpgolog: --max-idle must be an integer of at least 1, got -5\n").
+
+test(zero_horizon_refused) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    cli([run, Dom, control, '--horizon', '0'], Code, _, Err),
+    assertion(Code =:= 2),
+    assertion(Err == "icpgolog: --horizon must be a positive number, got 0\n").
+
+test(project_writes_traces_json) :-
+    repo_file('domain/examples/pass_race.pl', Dom),
+    tmp_file(traces, J),
+    cli([project, Dom, 'pproj(owner = 3, try_direct_pass(2, 3))', '--trace-json', J],
+        Code, Out, _),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "traces cut off by the horizon: 0 of 4\n")),
+    json_lines(J, Ds), delete_file(J),
+    length(Ds, 5),
+    once(append(Traces, [Sum], Ds)),
+    assertion(Sum.kind == "projection"), assertion(Sum.traces =:= 4),
+    assertion(abs(Sum.prob - 0.295) < 1.0e-9), assertion(Sum.cut_by_horizon =:= 0),
+    forall(member(T, Traces), assertion(get_dict(kind, T, "projected_trace"))),
+    aggregate_all(sum(W), ( member(T, Traces), get_dict(prob, T, W) ), Total),
+    assertion(abs(Total - 1) < 1.0e-9),
+    aggregate_all(sum(W), ( member(T, Traces), get_dict(holds, T, true), get_dict(prob, T, W) ), PGood),
+    assertion(abs(PGood - 0.295) < 1.0e-9),
+    Traces = [T1|_],
+    assertion(T1.status == "final"),
+    T1.actions = [A1|_],
+    assertion(A1.action == "directPass(2,3)"), assertion(A1.time =:= 0),
+    findall(O, ( member(P, T1.paths), get_dict(object, P, O) ), Objs),
+    assertion(Objs == ["ball", "opp(1)"]).
+
+test(horizon_cutting_every_trace_is_a_warning) :-
+    repo_file('domain/examples/pass_race.pl', Dom),
+    tmp_file(traces, J),
+    cli([project, Dom, 'pproj(owner = 3, try_direct_pass(2, 3))', '--horizon', '2',
+         '--trace-json', J], Code, Out, Err),
+    assertion(Code =:= 0),
+    assertion(sub_string(Out, _, _, _, "traces cut off by the horizon: 4 of 4\n")),
+    assertion(sub_string(Err, _, _, _, "Warning: the horizon (2) cut off every trace")),
+    json_lines(J, Ds), delete_file(J),
+    findall(S, ( member(D, Ds), D.kind == "projected_trace", S = D.status ), Ss),
+    assertion(Ss == ["horizon", "horizon", "horizon", "horizon"]).
+
+:- end_tests(cli).
