@@ -68,6 +68,8 @@ domain_error_(Dom, File, E) :-
     ;   check_fluent_head(F, Ctx, E)
     ;   check_effect_value(F, V, Ctx, E)
     ;   check_cond(C, Ctx, E)
+    ;   unbound_value(A-F-C, V, Vs),
+        err(Ctx, unbound_value(Vs), V, E)
     ).
 domain_error_(Dom, File, E) :-
     clause_of(Dom, senses(A, F), File, Line),
@@ -82,12 +84,14 @@ domain_error_(Dom, File, E) :-
     ;   check_expr(V, Ctx, E)
     ).
 domain_error_(Dom, File, E) :-
-    clause_of(Dom, initial_ll(F, _), File, Line),
+    clause_of(Dom, initial_ll(F, M), File, Line),
     Ctx = c(Dom, File, Line, initial_ll(F)),
     (   check_fluent_head(F, Ctx, E)
     ;   nonvar(F), \+ dom_fluent_kind(Dom, F, cont),
         dom_fluent_kind(Dom, F, prim),
         E = load_error(File, Line, initial_ll(F), not_continuous(F), F)
+    ;   compound(M), \+ is_list(M),
+        check_model(M, Ctx, E)
     ).
 domain_error_(Dom, File, E) :-
     clause_of(Dom, ends_when(A, C), File, Line),
@@ -99,6 +103,10 @@ domain_error_(Dom, File, E) :-
     clause_of(Dom, actor(A, _), File, Line),
     Ctx = c(Dom, File, Line, actor(A)),
     check_action_head(A, Ctx, E).
+domain_error_(Dom, File, E) :-
+    def_cycle(Dom, File, E).
+domain_error_(Dom, File, E) :-
+    proc_cycle(Dom, File, E).
 domain_error_(Dom, File, E) :-
     dom_decl(Dom, action(prim), N, Ar),
     functor(T, N, Ar),
@@ -182,7 +190,12 @@ check_construct(?(C), Ctx, E) :- !, check_cond(C, Ctx, E).
 check_construct(if(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
 check_construct(if(C, P, Q), Ctx, E) :- !,
     ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
-check_construct(while(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
+check_construct(while(C, P), Ctx, E) :- !,
+    (   check_cond(C, Ctx, E)
+    ;   check_program(P, Ctx, E)
+    ;   C \== false, silent_step(P, Ctx, []),
+        err(Ctx, silent_loop(while/2), while(C, P), E)
+    ).
 check_construct(ndet(P, Q), Ctx, E) :- !, ( check_program(P, Ctx, E) ; check_program(Q, Ctx, E) ).
 check_construct(pi(V, P), Ctx, E) :- !,
     (   \+ pi_var(V)
@@ -196,7 +209,11 @@ check_construct(pi(V, D, P), Ctx, E) :- !,
     ->  err(Ctx, malformed(pi, domain_not_a_list), pi(V, D, P), E)
     ;   rename_atom_var(V, P, P1), check_program(P1, Ctx, E)
     ).
-check_construct(star(P), Ctx, E) :- !, check_program(P, Ctx, E).
+check_construct(star(P), Ctx, E) :- !,
+    (   check_program(P, Ctx, E)
+    ;   silent_step(P, Ctx, []),
+        err(Ctx, silent_loop(star/1), star(P), E)
+    ).
 check_construct(waitFor(C), Ctx, E) :- !, check_cond(C, Ctx, E).
 check_construct(withCtrl(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
 check_construct(abortIf(C, P), Ctx, E) :- !, ( check_cond(C, Ctx, E) ; check_program(P, Ctx, E) ).
@@ -213,6 +230,8 @@ check_construct(prioritized_interrupts(L), Ctx, E) :- !,
 check_construct(prob(Pr, P, Q), Ctx, E) :- !,
     (   number(Pr), ( Pr < 0 ; Pr > 1 )
     ->  err(Ctx, malformed(prob, probability_out_of_range(Pr)), prob(Pr, P, Q), E)
+    ;   not_numeric(Pr, Ctx)
+    ->  err(Ctx, not_a_probability(Pr), prob(Pr, P, Q), E)
     ;   check_expr(Pr, Ctx, E)
     ;   check_program(P, Ctx, E)
     ;   check_program(Q, Ctx, E)
@@ -358,6 +377,28 @@ check_cond_op(C, Ctx, E) :-
     ).
 check_cond_op(C, _, _) :- unhandled(check_cond_op/3, condition, C).
 
+%   Variables of the value V of an effect that nothing binds: at run time
+%   the fluent would get a fresh variable as its value.
+unbound_value(Bound, V, Vs) :-
+    term_variables(V, VV),
+    term_variables(Bound, BV),
+    free_vars(VV, BV, Vs),
+    Vs \== [].
+
+free_vars([], _, []).
+free_vars([X|Xs], BV, Fs) :-
+    (   member(Y, BV), X == Y -> Fs = Fs1 ; Fs = [X|Fs1] ),
+    free_vars(Xs, BV, Fs1).
+
+%   A probability that cannot evaluate to a number: a string, a list, an
+%   atom that is not a fluent or a definition.
+not_numeric(Pr, Ctx) :-
+    (   string(Pr) -> true
+    ;   is_list(Pr) -> true
+    ;   atom(Pr), Ctx = c(Dom, _, _, _),
+        \+ dom_fluent_kind(Dom, Pr, _), \+ dom_is_def(Dom, Pr)
+    ).
+
 %   An atom where a number is needed must be a fluent, a definition or now.
 numeric_operand_error(X, Ctx, E) :-
     atom(X), X \== now,
@@ -443,6 +484,171 @@ check_expr(E, Ctx, Err) :-
     ;   err(Ctx, undeclared(fluent_or_function, N/A), E, Err)
     ).
 
+% ---------------------------------------------------------------------------
+% Programs that would hang: recursion without a step, loops without one.
+
+%   silent_step(+P, +Ctx, +Seen) is semidet: P can end after one or more
+%   tests or prints and no action, wait (other than waitFor(true)) or prob
+%   choice. A loop over such a body repeats forever without time passing
+%   (`while(true, ?(true))`). Seen: the procedures being expanded.
+silent_step(P, _, _) :- var(P), !, fail.
+silent_step([], _, _) :- !, fail.
+silent_step([H|T], Ctx, Seen) :- !,
+    (   silent_step(H, Ctx, Seen), silent_or_empty(T, Ctx, Seen)
+    ->  true
+    ;   nullable(H, Ctx, Seen), silent_step(T, Ctx, Seen)
+    ).
+silent_step(?(C), _, _) :- !, C \== false.
+silent_step(waitFor(C), _, _) :- !, C == true.
+silent_step(print(_), _, _) :- !.
+silent_step(if(_, A, B), Ctx, Seen) :- !,
+    ( silent_step(A, Ctx, Seen) -> true ; silent_step(B, Ctx, Seen) ).
+silent_step(if(_, A), Ctx, Seen) :- !, silent_step(A, Ctx, Seen).
+silent_step(while(C, P), Ctx, Seen) :- !, C \== false, silent_step(P, Ctx, Seen).
+silent_step(ndet(A, B), Ctx, Seen) :- !,
+    ( silent_step(A, Ctx, Seen) -> true ; silent_step(B, Ctx, Seen) ).
+silent_step(pi(_, P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(pi(_, _, P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(star(P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(withCtrl(_, P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(abortIf(_, P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(search(P), Ctx, Seen) :- !, silent_step(P, Ctx, Seen).
+silent_step(P, Ctx, Seen) :-
+    proc_fact_body(P, Ctx, Seen, Body, Seen1), !,
+    silent_step(Body, Ctx, Seen1).
+silent_step(_, _, _) :- fail.        % actions, prob, conc, interrupts: steps or too complex
+
+silent_or_empty(P, Ctx, Seen) :-
+    ( nullable(P, Ctx, Seen) -> true ; silent_step(P, Ctx, Seen) ).
+
+%   nullable(+P, +Ctx, +Seen): P can be final without any step.
+nullable(P, _, _) :- var(P), !, fail.
+nullable([], _, _) :- !.
+nullable([H|T], Ctx, Seen) :- !, nullable(H, Ctx, Seen), nullable(T, Ctx, Seen).
+nullable(if(_, A, B), Ctx, Seen) :- !, ( nullable(A, Ctx, Seen) -> true ; nullable(B, Ctx, Seen) ).
+nullable(if(_, _), _, _) :- !.
+nullable(while(_, _), _, _) :- !.
+nullable(star(_), _, _) :- !.
+nullable(ndet(A, B), Ctx, Seen) :- !, ( nullable(A, Ctx, Seen) -> true ; nullable(B, Ctx, Seen) ).
+nullable(pi(_, P), Ctx, Seen) :- !, nullable(P, Ctx, Seen).
+nullable(pi(_, _, P), Ctx, Seen) :- !, nullable(P, Ctx, Seen).
+nullable(withCtrl(_, P), Ctx, Seen) :- !, nullable(P, Ctx, Seen).
+nullable(abortIf(_, _), _, _) :- !.
+nullable(search(P), Ctx, Seen) :- !, nullable(P, Ctx, Seen).
+nullable(conc(A, B), Ctx, Seen) :- !, nullable(A, Ctx, Seen), nullable(B, Ctx, Seen).
+nullable(pconc(A, B), Ctx, Seen) :- !, nullable(A, Ctx, Seen), nullable(B, Ctx, Seen).
+nullable(conc(L), Ctx, Seen) :- !, is_list(L), forall(member(P, L), nullable(P, Ctx, Seen)).
+nullable(pconc(L), Ctx, Seen) :- !, is_list(L), forall(member(P, L), nullable(P, Ctx, Seen)).
+nullable(prioritized_interrupts(_), _, _) :- !.
+nullable(P, Ctx, Seen) :-
+    proc_fact_body(P, Ctx, Seen, Body, Seen1), !,
+    nullable(Body, Ctx, Seen1).
+
+%   The body of a procedure call given by a fact clause, not already being
+%   expanded (a clause with a Prolog body is not followed).
+proc_fact_body(P, c(Dom, _, _, _), Seen, Body, [N/A|Seen]) :-
+    callable(P),
+    dom_is_proc(Dom, P),
+    functor(P, N, A),
+    \+ memberchk(N/A, Seen),
+    functor(H, N, A),
+    clause(Dom:proc(H, Body0), true),
+    H = P, !,
+    Body = Body0.
+
+%   start_call(+P, +Dom, -PI): procedure PI can be called by P before P
+%   takes any step.
+start_call(P, _, _) :- var(P), !, fail.
+start_call([], _, _) :- !, fail.
+start_call([H|T], Dom, PI) :- !,
+    (   start_call(H, Dom, PI)
+    ;   nullable(H, c(Dom, x, 0, x), []), start_call(T, Dom, PI)
+    ).
+start_call(P, Dom, PI) :-
+    callable(P), functor(P, N, A),
+    (   construct(N, A)
+    ->  construct_start_call(P, Dom, PI)
+    ;   dom_is_proc(Dom, P)
+    ->  PI = N/A
+    ).
+
+construct_start_call(if(_, A, B), Dom, PI) :- ( start_call(A, Dom, PI) ; start_call(B, Dom, PI) ).
+construct_start_call(if(_, A), Dom, PI) :- start_call(A, Dom, PI).
+construct_start_call(while(_, P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(ndet(A, B), Dom, PI) :- ( start_call(A, Dom, PI) ; start_call(B, Dom, PI) ).
+construct_start_call(conc(A, B), Dom, PI) :- ( start_call(A, Dom, PI) ; start_call(B, Dom, PI) ).
+construct_start_call(pconc(A, B), Dom, PI) :- ( start_call(A, Dom, PI) ; start_call(B, Dom, PI) ).
+construct_start_call(conc(L), Dom, PI) :- is_list(L), member(P, L), start_call(P, Dom, PI).
+construct_start_call(pconc(L), Dom, PI) :- is_list(L), member(P, L), start_call(P, Dom, PI).
+construct_start_call(pi(_, P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(pi(_, _, P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(star(P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(withCtrl(_, P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(abortIf(_, P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(search(P), Dom, PI) :- start_call(P, Dom, PI).
+construct_start_call(prioritized_interrupts(L), Dom, PI) :-
+    is_list(L), member(I, L), nonvar(I),
+    ( I = interrupt(_, P) ; I = interrupt(_, _, P) ),
+    start_call(P, Dom, PI).
+
+%   Edges of the graph "Proc calls Proc2 before any step" from the fact
+%   clauses of proc/2.
+proc_edge(Dom, N/A, PI) :-
+    functor(H, N, A),
+    clause(Dom:proc(H, B), true),
+    start_call(B, Dom, PI).
+
+%   Edges "Def uses Def2": every def term inside the body.
+def_edge(Dom, N/A, PI) :-
+    functor(H, N, A),
+    clause(Dom:def(H, B), true),
+    def_subterm(B, T), callable(T),
+    dom_is_def(Dom, T),
+    functor(T, N2, A2), PI = N2/A2.
+
+%   Subterms outside prolog/1 escapes (whose goals are Prolog, not defs).
+def_subterm(B, _) :- var(B), !, fail.
+def_subterm(prolog(_), _) :- !, fail.
+def_subterm(B, B).
+def_subterm(B, T) :- compound(B), arg(_, B, X), def_subterm(X, T).
+
+proc_cycle(Dom, File, E) :-
+    graph_cycle(Dom, proc, proc_edge, Cycle, Line, File),
+    Cycle = [PI|_],
+    cycle_text(Cycle, Text),
+    E = load_error(File, Line, proc(PI), recursion_before_step(Text), PI).
+
+def_cycle(Dom, File, E) :-
+    graph_cycle(Dom, def, def_edge, Cycle, Line, File),
+    Cycle = [PI|_],
+    cycle_text(Cycle, Text),
+    E = load_error(File, Line, def(PI), cyclic_def(Text), PI).
+
+%   A cycle through a node of kind K, reported once: from its least node.
+graph_cycle(Dom, K, Edge, [N/A|Path], Line, File) :-
+    dom_decl(Dom, K, N, A),
+    once(reach(Dom, Edge, N/A, N/A, [N/A], Path)),
+    \+ ( member(Q, Path), Q @< N/A ),
+    functor(H, N, A),
+    Head =.. [K, H, _],
+    (   clause(Dom:Head, true, Ref), clause_property(Ref, line_count(Line)) -> true
+    ;   Line = 0
+    ),
+    (   nonvar(Ref), clause_property(Ref, file(F)) -> File = F ; true ).
+
+reach(Dom, Edge, Start, From, Seen, Path) :-
+    call(Edge, Dom, From, Next),
+    (   Next == Start
+    ->  Path = [Start]
+    ;   \+ memberchk(Next, Seen),
+        reach(Dom, Edge, Start, Next, [Next|Seen], Rest),
+        Path = [Next|Rest]
+    ).
+
+cycle_text(Cycle, Text) :-
+    maplist([PI, S]>>format(string(S), "~q", [PI]), Cycle, Ss),
+    atomic_list_concat(Ss, ' -> ', Text).
+
 %!  load_errors(+Errors)// is det.
 load_errors([]) --> [].
 load_errors([E|Es]) --> [nl], load_error(E), load_errors(Es).
@@ -469,4 +675,16 @@ problem(not_continuous(F)) --> [ '~q is not a cont_fluent'-[F] ].
 problem(not_a_number(X)) --> [ 'undeclared fluent ~q (an atom used where a number is needed)'-[X] ].
 problem(unknown_model(N/A)) --> [ 'unknown low-level model ~q (no ll_value/3 in the domain)'-[N/A] ].
 problem(syntax_error(Msg)) --> [ 'syntax error: ~w'-[Msg] ].
+problem(directive_not_allowed(D)) -->
+    { findall(N/A, ( dom_directive(T), functor(T, N, A) ), Ok) },
+    [ 'directive ~q refused: a domain may only use ~q'-[D, Ok] ].
+problem(expansion_hook(PI)) --> [ '~q clauses refused in a domain (they run while it is loaded)'-[PI] ].
+problem(clause_for_other_module(PI)) --> [ 'clause for ~q refused: a domain defines predicates of its own module only'-[PI] ].
+problem(unbound_value(Vs)) --> [ 'the value has unbound variables ~q (not bound by the action, the fluent or the condition)'-[Vs] ].
+problem(not_a_probability(Pr)) --> [ 'probability ~q is not a number, a fluent or a definition'-[Pr] ].
+problem(cyclic_def(Cycle)) --> [ 'definitions call themselves: ~w'-[Cycle] ], { true }.
+problem(recursion_before_step(Cycle)) -->
+    [ 'procedure calls itself before any action or test: ~w (it would never step)'-[Cycle] ].
+problem(silent_loop(L)) -->
+    [ 'the body of ~w can end without an action or a wait: the loop would repeat forever without time passing'-[L] ].
 problem(P) --> [ '~q'-[P] ].

@@ -9,7 +9,8 @@
             dom_is_def/2,               % +Dom, +Term
             dom_is_data/2,              % +Dom, +Term
             dom_fluent_templates/2,     % +Dom, -Templates
-            dom_hook/1                  % ?Name/Arity
+            dom_hook/1,                 % ?Name/Arity
+            dom_directive/1             % ?Directive
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -28,7 +29,9 @@ action, procedure and definition, stored as `'$icp_decl'/3` and, indexed by
 name, `'$icp_kind'/3` facts inside the domain's module); the dom_*
 predicates answer from that index. A syntax error anywhere in the file
 rejects it with `error(icp_domain_invalid(File, Errors), _)` before any
-clause is loaded.
+clause is loaded; so does a directive that is not one of dom_directive/1
+(`:- halt.`, `:- shell(...)`, `:- initialization(...)`), a
+term_expansion/goal_expansion clause or a clause for another module.
 
 This module only reads and indexes: the load-time checks (icp_check) and
 the `val/2` escape of the evaluator (icp_eval) are added by icp_load,
@@ -99,10 +102,15 @@ syntax_error_in(In, File, Dom, E) :-
     repeat,
     stream_property(In, position(Pos)),
     stream_position_data(line_count, Pos, Line0),
-    catch(( read_term(In, T, [syntax_errors(error), module(Dom)]), R = term(T) ),
+    catch(( read_term(In, T, [syntax_errors(error), module(Dom), term_position(TP)]),
+            R = term(T) ),
           error(syntax_error(Msg), Ctx), R = error(Msg, Ctx)),
     (   R = term(end_of_file)
     ->  !, fail
+    ;   R = term(T1), refused_term(T1, Why)
+    ->  stream_position_data(line_count, TP, Line),
+        (   ( T1 = (:- _) ; T1 = (?- _) ) -> Where = directive ; Where = clause ),
+        E = load_error(File, Line, Where, Why, T1)
     ;   R = term((:- op(P, Ty, Ns)))
     ->  catch(Dom:op(P, Ty, Ns), _, true), fail
     ;   R = error(Msg, Ctx)
@@ -110,6 +118,42 @@ syntax_error_in(In, File, Dom, E) :-
         E = load_error(File, Line, syntax, syntax_error(Msg), '')
     ;   fail
     ).
+
+%   A domain is data to be checked, possibly written by someone else:
+%   loading it must not run arbitrary goals. Directives are limited to
+%   those that only declare (dom_directive/1); clauses that would run at
+%   load time of later clauses (term and goal expansion) or that add to
+%   other modules are refused too.
+refused_term((:- D), directive_not_allowed(D)) :- \+ allowed_directive(D).
+refused_term((?- D), directive_not_allowed(D)) :- \+ allowed_directive(D).
+refused_term((H :- _), Why) :- refused_head(H, Why).
+refused_term((H --> _), Why) :- refused_head(H, Why).
+refused_term(H, Why) :- H \= (:- _), H \= (?- _), H \= (_ :- _), refused_head(H, Why).
+
+refused_head(H, _) :- var(H), !, fail.
+refused_head(M:H, clause_for_other_module(M:PI)) :- !, head_pi(H, PI).
+refused_head(H, expansion_hook(PI)) :-
+    head_pi(H, PI),
+    memberchk(PI, [term_expansion/2, term_expansion/4, goal_expansion/2, goal_expansion/4]).
+
+head_pi(H, N/A) :- callable(H), !, functor(H, N, A).
+head_pi(H, H).
+
+allowed_directive(D) :- var(D), !, fail.
+allowed_directive((A, B)) :- !, allowed_directive(A), allowed_directive(B).
+allowed_directive(D) :- dom_directive(D).
+
+%!  dom_directive(?Directive) is nondet.
+%
+%   The directives a domain file may contain (docs/LANGUAGE.md section 1):
+%   loading modules and declaring predicates and operators.
+dom_directive(use_module(_)).
+dom_directive(use_module(_, _)).
+dom_directive(ensure_loaded(_)).
+dom_directive(op(_, _, _)).
+dom_directive(discontiguous(_)).
+dom_directive(dynamic(_)).
+dom_directive(table(_)).
 
 error_line(Ctx, Default, Line) :-
     (   sub_term(stream(_, L, _, _), Ctx), integer(L) -> Line = L
