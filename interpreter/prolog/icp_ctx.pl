@@ -202,12 +202,24 @@ ctx_silent_reset(icx(_, _, _, run(_, _, _, B))) :-
 %   grows without bound ends with an error naming the procedure expanded
 %   last, before the process runs out of memory.
 ctx_memory_check(icx(_, _, O, run(_, _, _, B))) :-
-    statistics(stack, Used),
-    (   Used > O.proj_memory * 1048576
+    stacks_used(Used),
+    Max is O.proj_memory * 1048576,
+    (   Used > Max,
+        garbage_collect,            % what is used, not garbage not yet collected
+        stacks_used(Used1),
+        Used1 > Max
     ->  arg(2, B, Last),
         throw(error(icp_budget(memory, O.proj_memory, Last), _))
     ;   true
     ).
+
+%   In use, not allocated: the stacks of an earlier deep recursion stay
+%   allocated.
+stacks_used(U) :-
+    statistics(globalused, G),
+    statistics(localused, L),
+    statistics(trailused, T),
+    U is G + L + T.
 
 %!  ctx_current_proc(+Ctx, -PI) is det.
 %

@@ -79,7 +79,8 @@ loop(Ctx, P, Env, S0, NA, Idle, Waiting, Status, S) :-
     apply_events(Events, Ctx, S0, S1, Stop),
     ctx_cache_reset(Ctx),
     catch(iteration(Ctx, P, Env, S1, Stop, NA, Idle, Waiting, Next), E,
-          ( print_message(error, E), Next = stop(error(E), S1) )),
+          ( run_error(Ctx, P, E, E1),
+            print_message(error, E1), Next = stop(error(E), S1) )),
     (   Next = next(P1, S2, NA1, Idle1, Waiting1)
     ->  loop(Ctx, P1, Env, S2, NA1, Idle1, Waiting1, Status, S)
     ;   Next = stop(Status, S)

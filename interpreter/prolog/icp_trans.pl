@@ -4,7 +4,8 @@
             wait_conditions/4,  % +Ctx, +Prog, +State, -Conds
             advance/5,          % +Ctx, +Prog, +State, -State1, -Time
             offline_step/6,     % +Ctx, +Prog, +State, -Prog1, -State1, -Step
-            possible/3          % +Ctx, +Action, +State
+            possible/3,         % +Ctx, +Action, +State
+            run_error/4         % +Ctx, +Prog, +Error0, -Error
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -387,3 +388,64 @@ advance(Ctx, P, S, S1, T) :-
     state_set_now(S, T, S1).
 
 holds_now(Ctx, S, C) :- once(holds(Ctx, C, S)).
+
+%!  run_error(+Ctx, +P, +E0, -E) is det.
+%
+%   The run-time error E0, raised while P was stepped or projected, as an
+%   error naming the procedure expanded last and the construct, action or
+%   condition at the front of P: `icp_run_error(Proc, Focus, Formal,
+%   Message)`. A Prolog error's context (`=../2`, `atom_length/2`) is
+%   dropped: it names a predicate of the interpreter or of a prolog/1
+%   escape, not where the program is. Errors that already say where they
+%   come from (budgets, rejected programs) are kept.
+run_error(_, _, E, E) :-
+    E = error(Formal, _), nonvar(Formal),
+    ( Formal = icp_budget(_, _, _) ; Formal = icp_program_invalid(_, _)
+    ; Formal = icp_run_error(_, _, _, _) ; Formal = icp_domain_invalid(_, _) ), !.
+run_error(Ctx, P, E0, error(icp_run_error(Proc, Focus, Formal, Msg), _)) :-
+    ctx_current_proc(Ctx, Proc),
+    ctx_dom(Ctx, Dom),
+    catch(front(Dom, P, 0, Focus), _, Focus = P),
+    (   E0 = error(Formal, Context)
+    ->  (   nonvar(Context), Context = context(_, M), nonvar(M) -> Msg = M ; Msg = none )
+    ;   Formal = E0, Msg = none
+    ).
+
+%   The front of a program: the first thing it would step (through
+%   procedure calls), with the programs inside it shortened to `...`.
+front(Dom, P, D, F) :-
+    focus(P, F0),
+    (   D < 20, callable(F0), dom_is_proc(Dom, F0), Dom:proc(F0, Body)
+    ->  D1 is D + 1, front(Dom, Body, D1, F)
+    ;   F = F0
+    ).
+
+focus(P, P) :- var(P), !.
+focus(projection(P), projection(P)) :- !.
+focus([H|_], F) :- !, focus(H, F).
+focus(conc(A, _), F) :- !, focus(A, F).
+focus(pconc(A, _), F) :- !, focus(A, F).
+focus(conc([A|_]), F) :- !, focus(A, F).
+focus(pconc([A|_]), F) :- !, focus(A, F).
+focus('$sel'(_, A, _), F) :- !, focus(A, F).
+focus(search(P), F) :- !, focus(P, F).
+focus('$pi'(_), prioritized_interrupts('...')) :- !.
+focus(if(C, _, _), if(C, '...', '...')) :- !.
+focus(if(C, _), if(C, '...')) :- !.
+focus(while(C, _), while(C, '...')) :- !.
+focus(withCtrl(C, P), withCtrl(C, F)) :- !, focus(P, F).
+focus(abortIf(C, P), abortIf(C, F)) :- !, focus(P, F).
+focus(ndet(_, _), ndet('...', '...')) :- !.
+focus(star(_), star('...')) :- !.
+focus(pi(V, _), pi(V, '...')) :- !.
+focus(pi(V, D, _), pi(V, D, '...')) :- !.
+focus(prob(Pr, _, _), prob(Pr, '...', '...')) :- !.
+focus(prioritized_interrupts(_), prioritized_interrupts('...')) :- !.
+focus(P, P).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(icp_run_error(Proc, Focus, Formal, Msg), _)) -->
+    [ 'ICPGolog run-time error in procedure ~q at ~q: '-[Proc, Focus] ],
+    '$messages':translate_message(error(Formal, _)),
+    (   { Msg == none } -> [] ; [ ' (~w)'-[Msg] ] ).

@@ -14,6 +14,7 @@
             icp_run/5,               % +Ctx, +Prog, +Env, -Status, -State
             icp_run/6,               % +Ctx, +Prog, +Env, +State0, -Status, -State
             icp_offline/4,           % +Ctx, +Prog, +State, -Run
+            icp_run_error/4,         % +Ctx, +Prog, +Error0, -Error
             icp_run_sim/4,           % +Dom, +Prog, +Options, -Result
             trace_sink/2,            % +Options, -Sink
             trace_event/3,           % +Sink, +Time, +Event
@@ -104,6 +105,12 @@ icp_pproj_stats(Ctx, S, C, P, Prob, Stats) :-
 %   `trace(Status, Weight, Holds, Actions, Paths)` (icp_project's
 %   pproj_traces/6).
 icp_pproj_traces(Ctx, S, C, P, Prob, Report) :- pproj_traces(Ctx, S, C, P, Prob, Report).
+
+%!  icp_run_error(+Ctx, +P, +E0, -E) is det.
+%
+%   The run-time error E0 raised while running or projecting P, as an
+%   error naming the procedure and the construct (icp_trans:run_error/4).
+icp_run_error(Ctx, P, E0, E) :- run_error(Ctx, P, E0, E).
 
 %!  icp_offline(+Ctx, +P, +S, -Run) is nondet.
 %
