@@ -91,4 +91,39 @@ test(horizon_cutting_every_trace_is_a_warning) :-
     findall(S, ( member(D, Ds), D.kind == "projected_trace", S = D.status ), Ss),
     assertion(Ss == ["horizon", "horizon", "horizon", "horizon"]).
 
+domain_file(Text, F) :-
+    tmp_file_stream(text, F0, Out), close(Out), delete_file(F0),
+    atom_concat(F0, '.pl', F),
+    setup_call_cleanup(open(F, write, S), write(S, Text), close(S)).
+
+rt_domain("prim_action(a). poss(a, true).
+prim_fluent(n). initial_val(n, 0).
+cont_fluent(pos). initial_ll(pos, constant([0, 0])).
+proc(p, [a, inner]).
+proc(inner, [?(prolog(atom_length(_, _))), a]).
+proc(q, [a, ?(pos > 1)]).
+").
+
+test(runtime_error_names_procedure_and_construct) :-
+    rt_domain(T), domain_file(T, F),
+    cli([run, F, p], Code, Out, Err),
+    cli([run, F, q], Code2, _, Err2),
+    cli([project, F, 'pproj(true, p)'], Code3, _, Err3),
+    delete_file(F),
+    assertion(Code =:= 1), assertion(Out == "send(a)\nEND(error)\n"),
+    assertion(sub_string(Err, 0, _, _, "ERROR: ICPGolog run-time error in procedure inner/0 at ?(prolog(atom_length(_")),
+    assertion(sub_string(Err, _, _, 0, ": Arguments are not sufficiently instantiated\n")),
+    assertion(\+ sub_string(Err, _, _, _, "atom_length/2:")),
+    assertion(Code2 =:= 1),
+    assertion(Err2 == "ERROR: ICPGolog run-time error in procedure q/0 at ?(pos>1): Type error: `number' expected, found `pos>1' (a compound)\n"),
+    assertion(Code3 =:= 1),
+    assertion(Err3 == "ERROR: ICPGolog run-time error in procedure inner/0 at projection(p): Arguments are not sufficiently instantiated\n").
+
+test(max_silent_option) :-
+    domain_file("prim_action(a). poss(a, true). prim_fluent(n). initial_val(n, 0).\nproc(loop, [?(n = 0), loop]).\n", F),
+    cli([run, F, loop, '--max-silent', '1000'], Code, _, Err),
+    delete_file(F),
+    assertion(Code =:= 1),
+    assertion(Err == "ERROR: ICPGolog: more than 1,000 transitions without an action or a passage of time (option max_silent) while expanding procedure loop/0: the program would not end\n").
+
 :- end_tests(cli).
