@@ -110,7 +110,8 @@ interrupted(Sig) :-
                 close_json(J) ), _, true)
     ;   true
     ),
-    format(user_error, "icpgolog: interrupted (SIG~w)~n", [Sig]),
+    upcase_atom(Sig, SIG),
+    format(user_error, "icpgolog: interrupted (SIG~w)~n", [SIG]),
     ( Sig == int -> Code = 130 ; Code = 143 ),
     halt(Code).
 

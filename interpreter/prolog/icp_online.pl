@@ -125,6 +125,7 @@ blocked(Ctx, P, Env, S1, NA, Idle, Waiting, Next) :-
     ;   ctx_opt(Ctx, idle_timeout, Timeout)
     ),
     M:env_wait(H, Timeout, Events),
+    ctx_silent_reset(Ctx),          % the world's time passed while waiting
     (   Events == []
     ->  Idle1 is Idle + 1,
         ctx_opt(Ctx, max_idle, MaxIdle),
@@ -248,9 +249,9 @@ apply_event_(Ctx, set(F, V), S0, S, none) :- !,
     ),
     (   Kind == cont, \+ model_term(V) -> Raw = constant(V) ; Raw = V ),
     state_set(Ctx, S0, F, Raw, S).
-apply_event_(_, time(T), S0, S, none) :- !,
+apply_event_(Ctx, time(T), S0, S, none) :- !,
     state_now(S0, Now),
-    (   T > Now -> state_set_now(S0, T, S) ; S = S0 ).
+    (   T > Now -> ctx_silent_reset(Ctx), state_set_now(S0, T, S) ; S = S0 ).
 apply_event_(Ctx, done(A), S0, S, none) :- !, optional_exog(Ctx, done(A), S0, S).
 apply_event_(Ctx, failed(A, R), S0, S, none) :- !, optional_exog(Ctx, failed(A, R), S0, S).
 apply_event_(_, lost(R), S, S, lost(R)) :- !.

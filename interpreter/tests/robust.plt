@@ -130,6 +130,12 @@ test(actions_reset_the_budget) :-
     icp_run_sim(D, count, [max_silent(10)], result(St, _, Ex)),
     assertion(St == done), length(Ex, 50).
 
+test(waiting_online_resets_the_budget) :-
+    unchecked("exog_action(bump). causes_val(bump, n, 1, true).\nproc(w, [waitFor(n > 0), a]).\n", D),
+    icp_run_sim(D, w, [max_silent(3), script([at(20, exog(bump))])], result(St, S, Ex)),
+    assertion(St == done), assertion(Ex == [a]),
+    icp_context(D, [], C), icp_eval(C, S, now, T), assertion(T =:= 20).
+
 test(projection_memory_budget,
      [throws(error(icp_budget(memory, 30, forks/0), _))]) :-
     unchecked("causes_val(a, n, n + 1, true).\nproc(forks, while(true, [a, prob(0.5, a, a)])).\n", D),
