@@ -17,7 +17,10 @@ with the grammar of icp_syntax: programs (docs/LANGUAGE.md section 3),
 conditions and expressions (section 2). A term is rejected when it names an undeclared
 fluent, action, procedure or definition, when a declared name is used with
 the wrong arity, or when a construct is malformed (`if/1`, `prob/3` with a
-probability outside [0,1], `pconc/1` without a list, ...). Every error is a
+probability outside [0,1], `pconc/1` without a list, ...), and when a
+program would hang: `def`s that use themselves, procedures that call
+themselves before any step (start_call/3), `while`/`star` loops whose body
+can end without an action or a wait (silent_step/3). Every error is a
 term
 
     load_error(File, Line, Where, Problem, Term)
