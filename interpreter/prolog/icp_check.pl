@@ -680,7 +680,8 @@ problem(unknown_model(N/A)) --> [ 'unknown low-level model ~q (no ll_value/3 in 
 problem(syntax_error(Msg)) --> [ 'syntax error: ~w'-[Msg] ].
 problem(directive_not_allowed(D)) -->
     { findall(N/A, ( dom_directive(T), functor(T, N, A) ), Ok) },
-    [ 'directive ~q refused: a domain may only use ~q'-[D, Ok] ].
+    [ 'directive ~q refused: a domain may only use ~q and include/1'-[D, Ok] ].
+problem(include_not_found(F)) --> [ 'included file ~q not found'-[F] ].
 problem(expansion_hook(PI)) --> [ '~q clauses refused in a domain (they run while it is loaded)'-[PI] ].
 problem(clause_for_other_module(PI)) --> [ 'clause for ~q refused: a domain defines predicates of its own module only'-[PI] ].
 problem(unbound_value(Vs)) --> [ 'the value has unbound variables ~q (not bound by the action, the fluent or the condition)'-[Vs] ].

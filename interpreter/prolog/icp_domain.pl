@@ -111,6 +111,8 @@ syntax_error_in(In, File, Dom, E) :-
     ->  stream_position_data(line_count, TP, Line),
         (   ( T1 = (:- _) ; T1 = (?- _) ) -> Where = directive ; Where = clause ),
         E = load_error(File, Line, Where, Why, T1)
+    ;   R = term((:- include(Inc)))
+    ->  included_error(File, Inc, Dom, E)
     ;   R = term((:- op(P, Ty, Ns)))
     ->  catch(Dom:op(P, Ty, Ns), _, true), fail
     ;   R = error(Msg, Ctx)
@@ -124,7 +126,7 @@ syntax_error_in(In, File, Dom, E) :-
 %   those that only declare (dom_directive/1); clauses that would run at
 %   load time of later clauses (term and goal expansion) or that add to
 %   other modules are refused too.
-refused_term((:- D), directive_not_allowed(D)) :- \+ allowed_directive(D).
+refused_term((:- D), directive_not_allowed(D)) :- D \= include(_), \+ allowed_directive(D).
 refused_term((?- D), directive_not_allowed(D)) :- \+ allowed_directive(D).
 refused_term((H :- _), Why) :- refused_head(H, Why).
 refused_term((H --> _), Why) :- refused_head(H, Why).
@@ -146,7 +148,9 @@ allowed_directive(D) :- dom_directive(D).
 %!  dom_directive(?Directive) is nondet.
 %
 %   The directives a domain file may contain (docs/LANGUAGE.md section 1):
-%   loading modules and declaring predicates and operators.
+%   loading modules and declaring predicates and operators. Besides
+%   these, `:- include(File).` (alone) includes a file that is checked
+%   like the domain itself.
 dom_directive(use_module(_)).
 dom_directive(use_module(_, _)).
 dom_directive(ensure_loaded(_)).
@@ -154,6 +158,20 @@ dom_directive(op(_, _, _)).
 dom_directive(discontiguous(_)).
 dom_directive(dynamic(_)).
 dom_directive(table(_)).
+
+%   An included file is part of the domain: its terms are read and
+%   checked the same way (relative to the including file).
+included_error(File, Inc, Dom, E) :-
+    (   atom(File), exists_file(File) -> file_directory_name(File, Dir)
+    ;   working_directory(Dir, Dir)
+    ),
+    (   catch(absolute_file_name(Inc, Path, [relative_to(Dir), access(read),
+                                             extensions(['', pl])]), _, fail)
+    ->  setup_call_cleanup(open(Path, read, In),
+                           syntax_error_in(In, Path, Dom, E),
+                           close(In))
+    ;   E = load_error(File, 0, directive, include_not_found(Inc), include(Inc))
+    ).
 
 error_line(Ctx, Default, Line) :-
     (   sub_term(stream(_, L, _, _), Ctx), integer(L) -> Line = L

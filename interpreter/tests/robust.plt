@@ -67,14 +67,26 @@ test(halt_and_shell_refused_before_loading) :-
     format(string(T), ":- halt(0).\n:- shell('touch ~w').\n:- use_module(library(lists)).\n:- dynamic(seen/1).\n", [M]),
     rejected('d.pl', T, L),
     assertion(\+ exists_file(M)),
-    format(string(Shell), "d.pl:5: in directive: directive shell('touch ~w') refused: a domain may only use [use_module/1,use_module/2,ensure_loaded/1,op/3,(discontiguous)/1,(dynamic)/1,(table)/1] in term :-shell('touch ~w')", [M, M]),
-    assertion(L == ["d.pl:4: in directive: directive halt(0) refused: a domain may only use [use_module/1,use_module/2,ensure_loaded/1,op/3,(discontiguous)/1,(dynamic)/1,(table)/1] in term :-halt(0)",
+    format(string(Shell), "d.pl:5: in directive: directive shell('touch ~w') refused: a domain may only use [use_module/1,use_module/2,ensure_loaded/1,op/3,(discontiguous)/1,(dynamic)/1,(table)/1] and include/1 in term :-shell('touch ~w')", [M, M]),
+    assertion(L == ["d.pl:4: in directive: directive halt(0) refused: a domain may only use [use_module/1,use_module/2,ensure_loaded/1,op/3,(discontiguous)/1,(dynamic)/1,(table)/1] and include/1 in term :-halt(0)",
                     Shell]).
 
 test(expansion_hooks_and_foreign_clauses_refused) :-
     rejected('e.pl', "term_expansion(x, y).\nuser:portray(x).\n", L),
     assertion(L == ["e.pl:4: in clause: term_expansion/2 clauses refused in a domain (they run while it is loaded) in term term_expansion(x,y)",
                     "e.pl:5: in clause: clause for user:portray/1 refused: a domain defines predicates of its own module only in term user:portray(x)"]).
+
+test(included_file_is_checked_too) :-
+    tmp_file_stream(text, Inc, S), format(S, "prim_action(b). poss(b, true).~n:- halt.~n", []), close(S),
+    format(string(T), ":- include('~w').\nproc(p, b).\n", [Inc]),
+    rejected('i.pl', T, L),
+    format(string(Want), "~w:2: in directive: directive halt refused: a domain may only use [use_module/1,use_module/2,ensure_loaded/1,op/3,(discontiguous)/1,(dynamic)/1,(table)/1] and include/1 in term :-halt", [Inc]),
+    assertion(L == [Want]),
+    tmp_file_stream(text, Inc2, S2), format(S2, "prim_action(b). poss(b, true).~n", []), close(S2),
+    format(string(T2), ":- include('~w').\nproc(p, b).\n", [Inc2]),
+    rejected('i2.pl', T2, L2),
+    delete_file(Inc), delete_file(Inc2),
+    assertion(L2 == []).
 
 :- end_tests(directive_whitelist).
 
