@@ -29,6 +29,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
 :- use_module(library(process)).
+:- use_module(plan_outcomes).
 
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/..'], R0),
@@ -317,12 +318,6 @@ game_frames(Dir, Frames) :-
     ;   Frames = []
     ).
 
-frame_ball(F, X, Y) :- F.ball = [X, Y|_].
-frame_player(F, P, X, Y) :-
-    (   P = opp(N) -> Side = "r" ; N = P, Side = "l" ),
-    member([S, N, _, _, X, Y|_], F.players),
-    ( S == Side -> true ; atom_string(SA, S), atom_string(SA, Side) ), !.
-
 %   The first cycle after T0 + 1 at which the ball is within 1 m of P.
 act_meeting(Frames, P, T0, Act) :-
     (   member(F, Frames), F.t > T0 + 1,
@@ -369,78 +364,14 @@ error_text(_, _, "-").
 %!  decisions(+Traces, +Frames, +End, -Decisions) is det.
 %
 %   The plans of the first agent that made any (both agents decide from
-%   the ball holder's view, so one agent's plans are the team's), each as
-%   decision(Kind, Time, Prob, Success): Success 1 when the game log shows
-%   the plan's goal reached before an opponent had the ball and before the
-%   next decision: the partner, then the ball holder, controls the ball
-%   (double pass); the partner controls it (direct pass); the ball crosses
-%   the goal line between the posts (shot); no opponent had the ball for 6
-%   cycles and the ball holder still has it then (hold: the domain projects
-%   a hold over the decision after it, hold_horizon; a pass decided in
-%   between ends the hold's window).
+%   the ball holder's view, so one agent's plans are the team's), each
+%   judged from the game log by plan_outcomes/4.
 decisions(Traces, Frames, End, Ds) :-
     (   member(T, Traces), plans(T, Ps0), Ps0 \== []
-    ->  include([P]>>(arg(3, P, T0), T0 < End), Ps0, Ps)
+    ->  include({End}/[P]>>(arg(3, P, T0), T0 < End), Ps0, Ps)
     ;   Ps = []
     ),
-    decisions_(Ps, Frames, End, Ds).
-
-decisions_([], _, _, []).
-decisions_([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
-    (   K == hold
-    ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
-        window(Frames, T0, Until, W),
-        (   \+ ( member(F, W), opp_controls(F) ),
-            ( Cut == true -> true ; last(W, FL) -> controls(FL, Own) ; true )
-        ->  S = 1 ; S = 0 )
-    ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
-        window(Frames, T0, Until, W),
-        (   plan_reached(K, Own, Partner, W) -> S = 1 ; S = 0 )
-    ),
-    decisions_(Ps, Frames, End, Ds).
-
-window(Frames, T0, Until, W) :-
-    include([F]>>(get_dict(t, F, T), T > T0 + 1, T =< Until), Frames, W).
-
-plan_reached(double_pass, Own, Partner, W) :-
-    first_control(W, [Partner], Rest), Rest = [_|_],
-    first_control(Rest, [Own], _).
-plan_reached(direct_pass, _, Partner, W) :-
-    first_control(W, [Partner], _).
-plan_reached(goal_shot, _, _, W) :-
-    member(F, W),
-    (   opp_controls(F) -> !, fail
-    ;   frame_ball(F, X, Y), X >= 52.5, abs(Y) =< 7.01 -> !
-    ).
-%   A hold is judged over the 6 cycles it was projected over, through the
-%   holds that follow it; a pass or shot decided in between cuts it (Cut =
-%   true: from then on the ball is that plan's).
-hold_until(Ps, T0, End, Until, Cut) :-
-    H is min(End, T0 + 6),
-    (   member(plan(_, K, T1, _, _, _, _), Ps), K \== hold
-    ->  ( T1 < H -> Until = T1, Cut = true ; Until = H, Cut = false )
-    ;   Until = H, Cut = false
-    ).
-
-%   The frames from the first at which one of Ps controls the ball, if no
-%   opponent controlled it before. A frame in which both can kick it is
-%   the player's, as the scenario's end conditions have it (`controlled`
-%   is checked before `intercepted`).
-first_control([F|Fs], Ps, Rest) :-
-    (   member(P, Ps), controls(F, P) -> Rest = [F|Fs]
-    ;   opp_controls(F) -> fail
-    ;   first_control(Fs, Ps, Rest)
-    ).
-
-controls(F, P) :-
-    frame_ball(F, X, Y), frame_player(F, P, PX, PY),
-    sqrt((X-PX)**2 + (Y-PY)**2) =< 1.085.
-
-opp_controls(F) :-
-    frame_ball(F, X, Y),
-    member([S, _, _, _, PX, PY|_], F.players),
-    ( S == "r" ; S == r ),
-    sqrt((X-PX)**2 + (Y-PY)**2) =< 1.2, !.
+    plan_outcomes(Ps, Frames, End, Ds).
 
 decision_json(decision(K, T, P, S), _{plan:K, t:T, prob:P, success:S}).
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project and ends with one line: `N passed, N failed`.
 #   tests/run_all.sh BUILD_DIR [prolog|cpp|scripts]   (default: all)
-# Prolog: every *.plt under interpreter/, domain/, agent_cpp/, viewer/ and tests/, one swipl process each.
+# Prolog: every *.plt under interpreter/, domain/, agent_cpp/, sim/, viewer/, runner/ and tests/, one swipl process each.
 # C++: every ctest test of BUILD_DIR.  Scripts: every tests/**/test_*.sh (one test each).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +19,7 @@ failures=()
 
 run_prolog() {
   local files
-  mapfile -t files < <(find interpreter domain agent_cpp sim viewer tests -name '*.plt' 2>/dev/null | sort)
+  mapfile -t files < <(find interpreter domain agent_cpp sim viewer runner tests -name '*.plt' 2>/dev/null | sort)
   for f in "${files[@]}"; do
     local log="$logdir/$(echo "$f" | tr '/' '_').log"
     timeout 600 swipl "$root/tests/run_plunit.pl" "$f" >"$log" 2>&1

@@ -1,0 +1,78 @@
+/*  The runner's judge of decisions (runner/plan_outcomes.pl) on game-log
+    frames made by hand.
+*/
+:- use_module('../plan_outcomes').
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+
+%   A frame: the ball and the players as `Side-Unum-[X, Y]`.
+frame(T, Ball, Ps, frame{t: T, ball: Ball, players: Rows}) :-
+    findall([S, U, 0, 1, X, Y, 0, 0, 0, 0], member(S-U-[X, Y], Ps), Rows).
+
+%   A double pass from 2 to 3 and back: the first pass at 3 from cycle 4,
+%   back at 2 at cycle 9; an opponent within reach of the ball at cycle 9
+%   too when Contested, alone at cycle 7 (before the pass back) when Lost.
+double_pass_frames(Case, Fs) :-
+    findall(F, ( between(0, 9, T), dp_frame(Case, T, F) ), Fs).
+dp_frame(Case, T, F) :-
+    (   T < 4 -> Ball = [float(T), 0.0]
+    ;   T < 7 -> Ball = [10.0, 0.0]
+    ;   Ball = [12.0, 5.0]
+    ),
+    Base = ["l"-2-[12.5, 5.0], "l"-3-[10.5, 0.0]],
+    (   Case == contested, T =:= 9 -> Ps = ["r"-5-[11.3, 5.4]|Base]
+    ;   Case == lost, T =:= 7 -> Ps = ["r"-5-[12.2, 5.5]|Base0],
+        Base0 = ["l"-2-[20.0, 5.0], "l"-3-[10.5, 0.0]]
+    ;   T < 9 -> Ps = ["r"-5-[30.0, 0.0], "l"-2-[20.0, 5.0], "l"-3-[10.5, 0.0]]
+    ;   Ps = ["r"-5-[30.0, 0.0]|Base]
+    ),
+    Ball = [BX, BY],
+    frame(T, [BX, BY, 0, 0], Ps, F).
+
+plan(K, T0, P, plan(2, K, T0, P, 2, 3, [])).
+
+:- begin_tests(plan_outcomes).
+
+test(double_pass_reached) :-
+    double_pass_frames(clear, Fs), plan(double_pass, 0, 0.8, P),
+    plan_outcomes([P], Fs, 9, Ds),
+    assertion(Ds == [decision(double_pass, 0, 0.8, 1)]).
+
+%   Both the ball holder and an opponent can kick the ball as it comes
+%   back: the holder's, as the scenario's `controlled` end has it.
+test(contested_frame_is_the_players) :-
+    double_pass_frames(contested, Fs), plan(double_pass, 0, 0.8, P),
+    plan_outcomes([P], Fs, 9, Ds),
+    assertion(Ds == [decision(double_pass, 0, 0.8, 1)]).
+
+test(opponent_alone_at_the_ball_fails_the_plan) :-
+    double_pass_frames(lost, Fs), plan(double_pass, 0, 0.8, P),
+    plan_outcomes([P], Fs, 9, Ds),
+    assertion(Ds == [decision(double_pass, 0, 0.8, 0)]).
+
+%   The next decision ends the window: the pass back after it is not this
+%   plan's.
+test(next_decision_ends_the_window) :-
+    double_pass_frames(clear, Fs),
+    plan(double_pass, 0, 0.8, P1), plan(direct_pass, 6, 0.9, P2),
+    plan_outcomes([P1, P2], Fs, 9, Ds),
+    assertion(Ds = [decision(double_pass, 0, 0.8, 0), decision(direct_pass, 6, 0.9, _)]).
+
+%   A hold is judged over 6 cycles: the holder keeps the ball.
+test(hold_kept) :-
+    findall(F, ( between(0, 8, T),
+                 frame(T, [0.5, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[5.0, 0.0]], F) ), Fs),
+    plan(hold, 0, 0.6, P),
+    plan_outcomes([P], Fs, 8, Ds),
+    assertion(Ds == [decision(hold, 0, 0.6, 1)]).
+
+test(hold_lost) :-
+    findall(F, ( between(0, 8, T),
+                 (   T < 4 -> frame(T, [0.5, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[5.0, 0.0]], F)
+                 ;   frame(T, [3.0, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[3.2, 0.0]], F)
+                 ) ), Fs),
+    plan(hold, 0, 0.6, P),
+    plan_outcomes([P], Fs, 8, Ds),
+    assertion(Ds == [decision(hold, 0, 0.6, 0)]).
+
+:- end_tests(plan_outcomes).
