@@ -26,6 +26,7 @@ add_library(icp_agent_core STATIC
   src/abilities/medium.cpp
   src/abilities/ball_sender.cpp
   src/abilities/coarse.cpp
+  src/ability_table.cpp
   src/ability_factory.cpp
   src/log.cpp
   src/basic_agent.cpp
@@ -55,7 +56,7 @@ endif()
 # A blackboard peer for tests and the round-trip benchmark: answers every
 # command with started/done events and publishes a synthetic world.
 add_executable(icp_bb_echo app/bb_echo.cpp)
-target_link_libraries(icp_bb_echo PRIVATE icp_blackboard_core CLI11::CLI11)
+target_link_libraries(icp_bb_echo PRIVATE icp_agent_core CLI11::CLI11)
 
 add_executable(icp_blackboard_tests
   tests/blackboard_test.cpp

@@ -8,15 +8,20 @@
 // ball_kicked by opponent 5), and
 // publishes a synthetic world every --period-ms (cycle k: ball at (k, 0)
 // rolling with (1, 0.5), self = teammate --unum at (-k, 1), opponent
-// goalie 5 at (10, -3)).
+// goalie 5 at (10, -3)). It publishes the basic agent's ability table (less
+// the abilities named by --without-ability), so that controllers check
+// themselves against the real declarations.
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
+#include "icp/agent/ability_table.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/blackboard/error.hpp"
 
@@ -71,12 +76,18 @@ int main(int argc, char** argv) {
   int fake_version = 0;
   app.add_option("--fake-layout-version", fake_version,
                  "write this layout version into the header (to test refusal)");
+  std::vector<std::string> without;
+  app.add_option("--without-ability", without, "leave this ability out of the published table");
   CLI11_PARSE(app, argc, argv);
+  std::vector<icp::agent::bb::AbilityDecl> abilities = icp::agent::ability_decls();
+  std::erase_if(abilities, [&](const icp::agent::bb::AbilityDecl& d) {
+    return std::find(without.begin(), without.end(), std::string(d.name)) != without.end();
+  });
 
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   try {
-    icp::agent::bb::BodyBlackboard bb(name);
+    icp::agent::bb::BodyBlackboard bb(name, abilities);
     if (fake_version != 0)
       bb.segment().header.layout_version = static_cast<std::uint32_t>(fake_version);
     std::printf("icp_bb_echo ready %s\n", name.c_str());

@@ -8,6 +8,7 @@
             bb_ready/1,         % +BB
             bb_alive/1,         % +BB
             bb_status/2,        % +BB, -Status:dict
+            bb_abilities/2,     % +BB, -Abilities
             icp_blackboard_library/1 % -Path
           ]).
 
@@ -122,6 +123,14 @@ load_icp_blackboard :-
 %!  bb_alive(+BB) is semidet.
 %
 %   True if the body holds the blackboard (noticed at once after it dies).
+
+%!  bb_abilities(+BB, -Abilities:list) is det.
+%
+%   The body's ability table, one `ability(Name, Types, Ends)` per
+%   signature in the body's order: Types a list of `number`, `point`,
+%   `atom`; Ends a word saying how the ability ends (`sent`, `ball_away`,
+%   ...; docs/AGENT.md). An ability with optional parameters has a row
+%   per signature.
 
 %!  bb_status(+BB, -Status:dict) is det.
 %

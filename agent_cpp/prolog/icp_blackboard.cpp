@@ -503,6 +503,46 @@ foreign_t pl_bb_alive(term_t bb_t) {
   return h->bb->body().state == PeerState::kAttached ? TRUE : FALSE;
 }
 
+const char* type_name(icp::agent::bb::ParamType t) {
+  switch (t) {
+    case icp::agent::bb::ParamType::kNumber:
+      return "number";
+    case icp::agent::bb::ParamType::kPoint:
+      return "point";
+    case icp::agent::bb::ParamType::kAtom:
+      return "atom";
+    default:
+      return "none";
+  }
+}
+
+// bb_abilities(+BB, -List): the body's table as ability(Name, Types, Ends).
+foreign_t pl_bb_abilities(term_t bb_t, term_t list_t) {
+  Handle* h = nullptr;
+  if (!get_handle(bb_t, h, "bb_abilities/2")) return FALSE;
+  const auto rows = h->bb->abilities();
+  term_t list = PL_new_term_ref();
+  PL_put_nil(list);
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+    term_t types = PL_new_term_ref();
+    PL_put_nil(types);
+    const std::uint32_t n = std::min(it->num_params, icp::agent::bb::kMaxParams);
+    for (std::uint32_t i = n; i-- > 0;) {
+      term_t ty = PL_new_term_ref();
+      if (!PL_put_atom_chars(ty, type_name(it->types[i])) || !PL_cons_list(types, ty, types))
+        return FALSE;
+    }
+    term_t row = PL_new_term_ref();
+    const std::string name(it->name, strnlen(it->name, sizeof it->name));
+    const std::string ends(it->ends, strnlen(it->ends, sizeof it->ends));
+    if (!PL_unify_term(row, PL_FUNCTOR_CHARS, "ability", 3, PL_UTF8_CHARS, name.c_str(), PL_TERM,
+                       types, PL_UTF8_CHARS, ends.c_str()) ||
+        !PL_cons_list(list, row, list))
+      return FALSE;
+  }
+  return PL_unify(list_t, list);
+}
+
 foreign_t pl_bb_status(term_t bb_t, term_t dict_t) {
   Handle* h = nullptr;
   if (!get_handle(bb_t, h, "bb_status/2")) return FALSE;
@@ -530,4 +570,5 @@ extern "C" install_t install_icp_blackboard() {
   PL_register_foreign_in_module(m, "bb_ready", 1, reinterpret_cast<pl_function_t>(pl_bb_ready), 0);
   PL_register_foreign_in_module(m, "bb_alive", 1, reinterpret_cast<pl_function_t>(pl_bb_alive), 0);
   PL_register_foreign_in_module(m, "bb_status", 2, reinterpret_cast<pl_function_t>(pl_bb_status), 0);
+  PL_register_foreign_in_module(m, "bb_abilities", 2, reinterpret_cast<pl_function_t>(pl_bb_abilities), 0);
 }

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "icp/agent/ability_factory.hpp"
+#include "icp/agent/ability_table.hpp"
 #include "icp/protocol/command_printer.hpp"
 #include "icp/protocol/overloaded.hpp"
 #include "icp/protocol/param_table.hpp"
@@ -22,7 +23,8 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
     : config_(std::move(config)),
       log_(log),
       bb_(config_.blackboard.empty() ? default_blackboard_name(config_.team, config_.unum)
-                                     : config_.blackboard),
+                                     : config_.blackboard,
+          ability_decls()),
       socket_(config_.host, static_cast<std::uint16_t>(config_.port)),
       sync_(config_.sync) {
   wm_.set_ball_filter(config_.ball_filter);

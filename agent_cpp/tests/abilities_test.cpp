@@ -13,6 +13,7 @@
 #include "icp/agent/abilities/fine.hpp"
 #include "icp/agent/abilities/medium.hpp"
 #include "icp/agent/ability_factory.hpp"
+#include "icp/agent/ability_table.hpp"
 #include "icp/agent/motion.hpp"
 
 using namespace icp::agent;
@@ -90,6 +91,46 @@ TEST(Factory, BuildsAndRefuses) {
   EXPECT_EQ(reason, "bad_params");
   EXPECT_EQ(make_ability(command("directPass", {num(9), atom("warp")}), reason), nullptr);
   EXPECT_EQ(make_ability(command("dash", {}), reason), nullptr);
+  EXPECT_EQ(reason, "bad_params");
+}
+
+// The table is the one declaration: every row builds from parameters of its
+// declared types, under its own name, and is published unchanged.
+TEST(Factory, EveryTableRowBuildsFromItsDeclaredTypes) {
+  const auto decls = ability_decls();
+  ASSERT_EQ(decls.size(), ability_table().size());
+  std::size_t i = 0;
+  for (const AbilityEntry& e : ability_table()) {
+    bb::Command c;
+    std::snprintf(c.ability, sizeof c.ability, "%.*s", static_cast<int>(e.name.size()),
+                  e.name.data());
+    for (bb::ParamType t : e.params)
+      c.params[c.num_params++] = t == bb::ParamType::kPoint  ? pt(3, 4)
+                                 : t == bb::ParamType::kAtom ? atom("fast")
+                                                             : num(2);
+    std::string reason;
+    const auto a = make_ability(c, reason);
+    ASSERT_NE(a, nullptr) << e.name << " with " << e.params.size() << " parameters: " << reason;
+    EXPECT_EQ(std::string_view(a->name()), e.name);
+    EXPECT_EQ(std::string_view(decls[i].name), e.name);
+    EXPECT_EQ(decls[i].num_params, e.params.size());
+    EXPECT_EQ(std::string_view(decls[i].ends), e.ends);
+    EXPECT_FALSE(e.ends.empty()) << e.name;
+    ++i;
+  }
+}
+
+TEST(Factory, WrongTypeOrCountIsBadParams) {
+  std::string reason;
+  EXPECT_EQ(make_ability(command("moveToPos", {num(1)}), reason), nullptr);
+  EXPECT_EQ(reason, "bad_params");
+  EXPECT_EQ(make_ability(command("moveToPos", {pt(1, 2), num(1), num(2)}), reason), nullptr);
+  EXPECT_EQ(reason, "bad_params");
+  EXPECT_EQ(make_ability(command("moveToPos", {pt(1, 2), num(-1)}), reason), nullptr);
+  EXPECT_EQ(reason, "bad_params");
+  EXPECT_NE(make_ability(command("directPass", {num(9), num(1.2)}), reason), nullptr);
+  EXPECT_NE(make_ability(command("holdBall", {num(3), pt(1, 2)}), reason), nullptr);
+  EXPECT_EQ(make_ability(command("holdBall", {num(0)}), reason), nullptr);
   EXPECT_EQ(reason, "bad_params");
 }
 

@@ -72,6 +72,37 @@ TEST(BlackboardHeader, FreshSegmentIsOwnerOnly) {
   EXPECT_EQ(body.generation(), 1u);
 }
 
+TEST(BlackboardAbilities, ControllerReadsTheBodysTable) {
+  const auto name = unique_name("abil");
+  AbilityDecl d;
+  std::snprintf(d.name, sizeof d.name, "%s", "kickTo");
+  d.num_params = 2;
+  d.types[0] = ParamType::kPoint;
+  d.types[1] = ParamType::kNumber;
+  std::snprintf(d.ends, sizeof d.ends, "%s", "ball_away");
+  const AbilityDecl rows[] = {d};
+  BodyBlackboard body(name, rows);
+  ControllerBlackboard ctl(name);
+  const auto got = ctl.abilities();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_STREQ(got[0].name, "kickTo");
+  EXPECT_EQ(got[0].num_params, 2u);
+  EXPECT_EQ(got[0].types[0], ParamType::kPoint);
+  EXPECT_EQ(got[0].types[1], ParamType::kNumber);
+  EXPECT_STREQ(got[0].ends, "ball_away");
+}
+
+TEST(BlackboardAbilities, NoTableIsEmptyAndTooLargeIsRefused) {
+  const auto name = unique_name("abil0");
+  {
+    BodyBlackboard body(name);
+    ControllerBlackboard ctl(name);
+    EXPECT_TRUE(ctl.abilities().empty());
+  }
+  std::vector<AbilityDecl> many(kMaxAbilities + 1);
+  EXPECT_THROW(BodyBlackboard b(unique_name("abil1"), many), BlackboardError);
+}
+
 TEST(BlackboardHeader, ControllerRefusesOtherLayoutVersion) {
   const auto name = unique_name("ver");
   BodyBlackboard body(name);

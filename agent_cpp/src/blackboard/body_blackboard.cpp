@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <new>
+#include <string>
 
 #include "icp/agent/blackboard/controller_blackboard.hpp"
 #include "icp/agent/blackboard/error.hpp"
@@ -15,9 +17,19 @@ namespace {
 
 std::uint64_t load_magic(const Header& h) { return __atomic_load_n(&h.magic, __ATOMIC_ACQUIRE); }
 
+void write_abilities(AbilityTable& table, std::span<const AbilityDecl> abilities) {
+  if (abilities.size() > kMaxAbilities)
+    throw BlackboardError(ErrorKind::kSystem,
+                          "ability table has " + std::to_string(abilities.size()) +
+                              " rows, the blackboard holds " + std::to_string(kMaxAbilities));
+  table.count.store(0, std::memory_order_relaxed);
+  std::copy(abilities.begin(), abilities.end(), table.rows);
+  table.count.store(static_cast<std::uint32_t>(abilities.size()), std::memory_order_release);
+}
+
 }  // namespace
 
-BodyBlackboard::BodyBlackboard(const std::string& name) {
+BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityDecl> abilities) {
   bool existed = false;
   shm_ = ShmSegment::create(name, sizeof(Segment), existed);
   if (!existed) {
@@ -36,6 +48,12 @@ BodyBlackboard::BodyBlackboard(const std::string& name) {
     seg_->live.controller_pid.store(0);
     seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
     seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
+    try {
+      write_abilities(seg_->abilities, abilities);
+    } catch (...) {
+      shm_.unlink();
+      throw;
+    }
     Header h = expected_header();
     h.magic = 0;
     seg_->header = h;
@@ -67,6 +85,7 @@ BodyBlackboard::BodyBlackboard(const std::string& name) {
   seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
   seg_->commands.clear();
   seg_->world.repair();
+  write_abilities(seg_->abilities, abilities);
   seg_->live.body_generation.fetch_add(1);
   seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
 }

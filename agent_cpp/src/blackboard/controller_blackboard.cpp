@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <new>
 
 #include "icp/agent/blackboard/error.hpp"
@@ -47,6 +48,12 @@ ControllerBlackboard::~ControllerBlackboard() {
   if (seg_->live.controller_generation.load() != generation_) return;
   seg_->live.controller_pid.store(0);
   pthread_mutex_unlock(&seg_->live.controller_mutex);
+}
+
+std::vector<AbilityDecl> ControllerBlackboard::abilities() const {
+  const std::uint32_t n =
+      std::min(seg_->abilities.count.load(std::memory_order_acquire), kMaxAbilities);
+  return {seg_->abilities.rows, seg_->abilities.rows + n};
 }
 
 WorldSnapshot ControllerBlackboard::world() const {

@@ -9,7 +9,7 @@
 namespace icp::agent {
 
 /// Builds the ability a blackboard command names, checking its parameters
-/// (see docs/AGENT.md for the table). On bad input returns nullptr and sets
+/// against the ability table (ability_table.hpp). On bad input returns nullptr and sets
 /// `reason` to `unknown_ability` or `bad_params`.
 std::unique_ptr<Ability> make_ability(const bb::Command& command, std::string& reason);
 

@@ -18,7 +18,9 @@ class BodyBlackboard {
   /// by a body that died (its generation is then incremented, pending
   /// commands dropped). Throws BlackboardError: kVersionMismatch if the
   /// existing segment has another layout, kBusy if a live body holds it.
-  explicit BodyBlackboard(const std::string& name);
+  /// `abilities` is the table the controller reads at attach time (at most
+  /// kMaxAbilities rows); it is written before the segment is marked ready.
+  explicit BodyBlackboard(const std::string& name, std::span<const AbilityDecl> abilities = {});
   ~BodyBlackboard();  ///< marks the body exited, releases it, unlinks the name
   BodyBlackboard(const BodyBlackboard&) = delete;
   BodyBlackboard& operator=(const BodyBlackboard&) = delete;

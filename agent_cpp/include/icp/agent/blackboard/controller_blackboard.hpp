@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "icp/agent/blackboard/layout.hpp"
 #include "icp/agent/blackboard/peer_status.hpp"
@@ -28,6 +29,8 @@ class ControllerBlackboard {
   /// The latest snapshot, never torn; if the body died in the middle of a
   /// write, the last one read before.
   WorldSnapshot world() const;
+  /// The body's ability table (empty if the body declared none).
+  std::vector<AbilityDecl> abilities() const;
   /// Stamps the controller generation; false when the command queue is full.
   bool send(Command command);
   std::optional<Event> pop_event();

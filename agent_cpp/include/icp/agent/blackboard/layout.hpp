@@ -28,6 +28,7 @@ inline constexpr std::size_t kNameLen = 32;            ///< ability / play mode 
 inline constexpr std::size_t kReasonLen = 64;          ///< failure reasons
 inline constexpr std::size_t kAtomLen = 24;            ///< atom parameters
 inline constexpr std::uint32_t kMaxParams = 6;
+inline constexpr std::uint32_t kMaxAbilities = 48;  ///< rows of the ability table
 
 /// One player in the world snapshot. Positions in metres and velocities in
 /// metres per cycle, in the own team's frame (own goal at x = -52.5);
@@ -117,6 +118,26 @@ struct Param {
   char atom[kAtomLen] = {};
 };
 
+/// The type of a declared ability parameter: what the controller must send.
+enum class ParamType : std::int32_t { kNone = 0, kNumber = 1, kPoint = 2, kAtom = 3 };
+
+/// One row of the body's ability table: an ability name with one parameter
+/// signature (an ability with optional parameters has a row per signature)
+/// and how it ends, a word such as "sent" or "ball_away".
+struct AbilityDecl {
+  char name[kNameLen] = {};
+  std::uint32_t num_params = 0;
+  ParamType types[kMaxParams] = {};
+  char ends[kNameLen] = {};
+};
+
+/// The abilities the body executes, written by the body before the segment
+/// is marked ready, so that a controller can check its own at attach time.
+struct AbilityTable {
+  std::atomic<std::uint32_t> count;  ///< rows valid; stored after the rows
+  AbilityDecl rows[kMaxAbilities];
+};
+
 /// Prolog -> body: start an ability. A new command preempts the running one.
 struct Command {
   std::uint64_t id = 0;
@@ -185,6 +206,7 @@ struct alignas(64) Segment {
   alignas(64) Seqlock<WorldSnapshot> world;
   alignas(64) SpscQueue<Command, kCommandCapacity> commands;
   alignas(64) SpscQueue<Event, kEventCapacity> events;
+  alignas(64) AbilityTable abilities;
 };
 
 /// The header a body of this build writes.
