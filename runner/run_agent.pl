@@ -74,7 +74,7 @@ run(U, BB, Opts, Status) :-
     human_stream(Quiet, HumanFile, Human),
     trace_sink([human(Human), json(Json), agent(U)], Sink),
     icp_context(Dom, [agent(U), sink(Sink), max_idle(60)], Ctx),
-    EnvOpts = [name(BB), agent(U), open_timeout(20)],
+    EnvOpts = [name(BB), agent(U), open_timeout(20), domain(Dom)],
     format(user_error, "run_agent ~w: ready, attaching to ~w~n", [U, BB]),
     flush_output(user_error),
     soccer_env:env_open(EnvOpts, H),

@@ -26,6 +26,7 @@
 
 :- use_module(soccer_models).
 :- use_module(opponent_belief).
+:- use_module(soccer_trace).         % the soccer lines of the human trace
 
 % ===========================================================================
 % Who plays

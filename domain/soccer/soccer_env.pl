@@ -9,24 +9,31 @@
 :- use_module(library(lists)).
 :- use_module(opponent_belief).
 :- use_module(soccer_models, [use_server_params/1]).
-
-:- multifile prolog:message//1.
-prolog:message(soccer_env(no_world_yet)) -->
-    [ 'soccer_env: no full world state from the body yet; starting without it' ].
+:- use_module(soccer_world).
+:- use_module(soccer_abilities).
 
 /** <module> The soccer agent's environment: the blackboard, as the domain speaks it
 
-An environment (docs/ENVIRONMENT.md) that wraps another one, by default the
-blackboard environment of agent_cpp/ (`blackboard_env`), and adapts it to
-the soccer domain (`soccer.pl`):
+An environment (the contract of interpreter/prolog/icp_env.pl,
+docs/ENVIRONMENT.md) that wraps another one, by default the blackboard
+environment of agent_cpp/ (`blackboard_env`, transport only), and adapts
+it to the soccer domain (`soccer.pl`), using only the inner environment's
+exported predicates:
 
+  - the world and the body's happenings become the soccer fluents and
+    exogenous actions (soccer_world.pl: `set(world, W)` becomes ballPos,
+    playerPos(P), ...; `exog(ball_kicked(P))` becomes ballKicked(P), ...);
+    the world the body already had when the controller attached comes
+    first (blackboard_env reports it on the first wait);
+  - the server's parameters the body received come with its world; the
+    first full state installs them for the models
+    (soccer_models:use_server_params/1);
+  - with the option `domain(Dom)`, the domain's actions sent to the body
+    are checked against the body's ability table when attaching
+    (soccer_abilities.pl): a mismatch raises an error naming the ability;
   - the paper's pass modes (`pass_NORMAL`, `pass_SLOW`, `pass_FAST`) are
     given to the basic agent's directPass by its own names (`normal`,
     `slow`, `fast`);
-  - the world the body already had when the controller attached (its
-    events of those cycles went to no controller) is reported once, on the
-    first wait: `time(C)`, `exog(changePlaymode(PM))` and the world updates
-    of the latest snapshot;
 
   - a player that keeps the ball kicks it every cycle: `exog(ballKicked(P))`
     is passed on only when P is not the last kicker already reported.
@@ -42,42 +49,28 @@ environment reports the controller ready whenever the interpreter blocks,
 and the body starts the abilities decided in a cycle in the next one.
 
 The handle is `soccer_env(InnerModule, InnerHandle, State)`, State a
-mutable record `st(SnapshotSent, LastKicker, bel(LastObservation,
+mutable record `st(ParamsInstalled, LastKicker, bel(LastObservation,
 Beliefs))` changed with nb_setarg/3.
 */
 
 %!  env_open(+Options, -Handle) is det.
 %
-%   Options: inner(Module) (default `blackboard_env`), world_timeout(Seconds)
-%   (how long to wait for the body's first full state, default 10), and the
-%   inner environment's own options (agent(A), ...), passed on.
+%   Options: inner(Module) (default `blackboard_env`), domain(Dom) (check
+%   the domain's body actions against the body's abilities: the inner
+%   environment's `abilities(Required)` option), world_timeout(Seconds)
+%   (how long the inner environment waits for the body's first full
+%   state, default 10: blackboard_env's option), and the inner
+%   environment's own options (agent(A), ...), passed on.
 
-env_open(Options, soccer_env(Inner, IH, st(false, none, bel(none, [])))) :-
-    option(inner(Inner), Options, blackboard_env),
-    Inner:env_open(Options, IH),
-    option(world_timeout(WT), Options, 10),
-    await_world(Inner, IH, WT).
-
-%   The controller starts on the body's world, not before it: the program's
-%   first step then sees the same world (play mode, positions) whichever
-%   process happened to start first.
-await_world(Inner, IH, Timeout) :-
-    get_time(T0),
-    Deadline is T0 + Timeout,
-    await_world_(Inner, IH, Deadline).
-
-await_world_(Inner, IH, Deadline) :-
-    (   \+ snapshot_events(Inner, IH, _)
-    ->  get_time(Now),
-        (   Inner \== blackboard_env
-        ->  true                                   % no body: nothing to wait for
-        ;   Now >= Deadline
-        ->  print_message(warning, soccer_env(no_world_yet))
-        ;   sleep(0.01),
-            await_world_(Inner, IH, Deadline)
-        )
-    ;   true
-    ).
+env_open(Options0, soccer_env(Inner, IH, st(false, none, bel(none, [])))) :-
+    option(inner(Inner), Options0, blackboard_env),
+    option(world_timeout(WT), Options0, 10),
+    (   option(domain(Dom), Options0)
+    ->  required_abilities(Dom, Required),
+        Options = [abilities(Required), world_timeout(WT)|Options0]
+    ;   Options = [world_timeout(WT)|Options0]
+    ),
+    Inner:env_open(Options, IH).
 
 %!  env_close(+Handle) is det.
 env_close(soccer_env(Inner, IH, _)) :-
@@ -107,7 +100,8 @@ pass_mode(pass_FAST, fast).
 env_wait(H, Timeout, Events) :-
     H = soccer_env(Inner, IH, St),
     Inner:env_wait(IH, Timeout, Events0),
-    initial_mode(H, Events0, Events1),
+    install_params(Events0, St),
+    soccer_events(Events0, Events1),
     new_kicks(Events1, St, Events2),
     beliefs(Events2, St, Events).
 
@@ -153,33 +147,14 @@ new_kicks([E|Es], St, Out) :-
     ),
     new_kicks(Es, St, Out1).
 
-%   Until the first world update: the world the body already has, and the
-%   server's parameters the body received (soccer_models:use_server_params/1). The
-%   body's events from before this controller attached (the first cycles,
-%   the first play mode) were meant for no controller; the snapshot gives
-%   the same updates.
-initial_mode(soccer_env(Inner, IH, St), Events0, Events) :-
-    (   arg(1, St, false)
-    ->  (   snapshot_events(Inner, IH, Snap)
-        ->  nb_setarg(1, St, true),
-            append(Snap, Events0, Events)
-        ;   memberchk(time(_), Events0)
-        ->  nb_setarg(1, St, true),
-            Events = Events0
-        ;   Events = Events0
-        )
-    ;   Events = Events0
+%   The first full state (a world with players) carries the server's
+%   parameters the body received: the models take the server's physics.
+install_params(Events, St) :-
+    (   arg(1, St, false),
+        member(set(world, W), Events),
+        is_dict(W),
+        get_dict(players, W, Ps), Ps \== []
+    ->  use_server_params(W.params),
+        nb_setarg(1, St, true)
+    ;   true
     ).
-
-snapshot_events(blackboard_env, bb_env(BB, _), [time(C)|Events]) :- !,
-    catch(blackboard:bb_world(BB, W), _, fail),
-    C = W.cycle,
-    C >= 0,
-    get_dict(players, W, Ps), Ps \== [],      % a full state has arrived
-    use_server_params(W.params),               % the models take the server's physics
-    (   get_dict(playmode, W, PM), PM \== unknown
-    ->  Events = [exog(changePlaymode(PM))|Ups]
-    ;   Events = Ups
-    ),
-    blackboard_env:world_updates(W, Ups, []).
-snapshot_events(_, _, _) :- fail.

@@ -14,6 +14,7 @@
 :- use_module(icp_progress).
 :- use_module(icp_trans).
 :- use_module(icp_trace).
+:- use_module(icp_env, [env_check_module/1]).
 :- use_module(icp_check, [icp_check_program/3, load_errors//1]).
 
 /** <module> On-line execution against an environment (docs/LANGUAGE.md section 7)
@@ -25,8 +26,8 @@ taken in, in arrival order (exogenous actions with their effects, world
 updates `set(F, V)`, the clock `time(T)`).
 
 The environment is a value `env(Module, Handle)`; Module exports the
-predicates of docs/ENVIRONMENT.md (icp_simenv, or the blackboard
-environment).
+predicates of the environment contract (icp_env, docs/ENVIRONMENT.md:
+icp_simenv, the soccer environment over the blackboard, ...).
 
 Several agents: with the option `agent(Me)`, an action whose actor (the
 domain's `actor(A, Agent)`, else the first argument of A when the domain
@@ -61,6 +62,9 @@ icp_run(Ctx, P, Env, Status, S) :-
     icp_run(Ctx, P, Env, S1, Status, S).
 
 icp_run(Ctx, P, Env, S0, Status, S) :-
+    must_be(compound, Env),
+    Env = env(M, _),
+    env_check_module(M),
     ctx_dom(Ctx, Dom),
     icp_check_program(Dom, P, Errors),
     (   Errors == []

@@ -26,8 +26,11 @@ Events (Prolog terms given to trace_event/3):
 | `exog(A)` | `exog(changePlaymode(play_on))` |
 | `sense(A, V)` | `sensed(A, V)` |
 | `print(T)` | `write(T)` |
-| `path(Obj, Points)` | `setBallProj([X,Y],...)` / `setPlayerProj(P,[X,Y],...)` (the end point) |
+| `path(Obj, Points)` | `path(ball,[X,Y],...)` (the end point; the soccer domain prints `setBallProj([X,Y],...)`) |
 | `end(Status)` | `END(Status)` (`END(error)` for a run-time error, whose message is printed apart) |
+
+A domain prints lines of its own through the hook trace_line_hook/2
+(domain/soccer/soccer_trace.pl gives the paper's `setBallProj` lines).
 
 The JSON lines (one object per line, see docs/INTERPRETER.md) carry
 `agent` (string or null), `time` (number) and `kind`, plus per kind:
@@ -35,6 +38,14 @@ send {action, actor, own}, project {cond, prob, cached, configs, traces,
 pruned}, wait {cond}, exog {action}, sense {action, value}, print {text},
 path {object, points: [[t,x,y],...]}, end {status}.
 */
+
+:- multifile trace_line_hook/2.
+
+%!  trace_line_hook(+Event, -Line) is semidet.
+%
+%   Domain hook (multifile): the human-readable line (a string, no
+%   newline) of Event, in place of the generic one. The first solution
+%   counts; a hook that fails or raises leaves the generic line.
 
 %!  trace_sink(+Options, -Sink) is det.
 %
@@ -62,6 +73,10 @@ trace_event(sink(H, J, A), T, E) :-
     ;   catch(json(J, A, T, E), Err2, print_message(warning, Err2))
     ).
 
+human(Out, _, E) :-
+    catch(trace_line_hook(E, Line), _, fail),
+    !,
+    format(Out, "~w~n", [Line]).
 human(Out, _, send(A, Actor, _)) :- !,
     skill_term(A, Actor, Skill),
     (   Actor == none
@@ -85,10 +100,7 @@ human(Out, _, print(T)) :- !,
     text_of(T, S), format(Out, "write(~w)~n", [S]).
 human(Out, _, path(Obj, Points)) :- !,
     last(Points, [_, X, Y]),
-    (   Obj == ball
-    ->  format(Out, "setBallProj([~2f,~2f],...)~n", [X, Y])
-    ;   format(Out, "setPlayerProj(~q,[~2f,~2f],...)~n", [Obj, X, Y])
-    ).
+    format(Out, "path(~q,[~2f,~2f],...)~n", [Obj, X, Y]).
 human(Out, _, end(error(_))) :- !, format(Out, "END(error)~n", []).
 human(Out, _, end(St)) :- !, format(Out, "END(~q)~n", [St]).
 human(Out, _, E) :- format(Out, "~q~n", [E]).

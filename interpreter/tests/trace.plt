@@ -34,13 +34,27 @@ test_lines(Opts, Lines) :-
     with_output_to(string(Out), icp_run_sim(D, main(2), [human(current_output)|Opts], _)),
     split_string(Out, "\n", "", Lines).
 
+:- multifile icp_trace:trace_line_hook/2.
+icp_trace:trace_line_hook(print(hooked(X)), Line) :- format(string(Line), "HOOKED ~w", [X]).
+icp_trace:trace_line_hook(print(broken), _) :- throw(error(hook_broke, _)).
+
 :- begin_tests(trace).
+
+%   A domain's hook gives its own line; a failing or raising hook leaves
+%   the generic one.
+test(domain_hook_lines) :-
+    trace_sink([human(current_output)], Sink),
+    with_output_to(string(S),
+                   ( trace_event(Sink, 0, print(hooked(1))),
+                     trace_event(Sink, 0, print(plain)),
+                     trace_event(Sink, 0, print(broken)) )),
+    assertion(S == "HOOKED 1\nwrite(plain)\nwrite(broken)\n").
 
 test(figure9_human_lines) :-
     test_lines([agent(2)], Lines),
     assertion(Lines == ["send(nextSkill(2), intercept)",
                         "Prob. Proj. Test (# of initial configs: 1, # of traces: 1) = 1.0000",
-                        "setBallProj([10.34,0.00],...)",
+                        "path(ball,[10.34,0.00],...)",
                         "Prob. Proj. Test (cached result) = 1.0000",
                         "write(PLANNED PASS.)",
                         "send(nextSkill(2), [directPass,[3,pass_NORMAL]])",

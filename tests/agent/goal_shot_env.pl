@@ -1,12 +1,14 @@
-/*  End-to-end check used by test_env_goal_shot.sh: the interpreter's
-    environment interface (agent_cpp/prolog/blackboard_env.pl) on a real
-    basic agent in the project's soccer server.
+/*  End-to-end check used by test_env_goal_shot.sh: the soccer agent's
+    environment (domain/soccer/soccer_env.pl over the transport
+    agent_cpp/prolog/blackboard_env.pl) on a real basic agent in the
+    project's soccer server.
 
     usage: swipl goal_shot_env.pl BLACKBOARD AGENT_PID
 */
 :- use_module(library(process)).
 :- use_module(library(lists)).
-:- use_module('../../agent_cpp/prolog/blackboard_env').
+:- use_module('../../agent_cpp/prolog/blackboard_env', []).
+:- use_module('../../domain/soccer/soccer_env').
 
 :- initialization(main, main).
 

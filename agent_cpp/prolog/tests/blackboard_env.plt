@@ -58,34 +58,86 @@ test(unknown_and_bad_actions) :-
     with_env(bad, [], [H, _]>>(
         env_execute(H, fly(me, 3), R1),
         assertion(R1 == failed(unknown_ability(fly/2))),
+        env_execute(H, dash(me), R0),
+        assertion(R0 == failed(unknown_ability(dash/1))),
+        env_execute(H, kickTo(me, 3, 0.5), R4),
+        assertion(R4 == failed(bad_arguments(kickTo(me, 3, 0.5)))),
+        env_accepts(H, directPass(me, 3, fast), A1),
+        assertion(A1 == ok),
+        env_accepts(H, directPass(me, 3, [1, 2]), A2),
+        assertion(A2 == failed(bad_arguments(directPass(me, 3, [1, 2])))),
         env_execute(H, kickTo(me, foo(1), 0.5), R2),
         assertion(R2 == failed(bad_arguments(kickTo(me, foo(1), 0.5)))),
         env_execute(H, moveToPos(me, [1, foo]), R3),
         assertion(R3 = failed(bad_arguments(_))))).
 
+%   The body's happenings under the body's own names (no domain's words).
 test(exogenous_events) :-
     with_env(exog, [], [H, _]>>(
         bb_send_events(H),
-        collect(H, [E]>>(E = exog(ballKicked(_))), Es),
+        collect(H, [E]>>(E = exog(ball_kicked(_))), Es),
         exclude([E]>>(E = time(_) ; E = done(_)), Es, Es1),
-        assertion(Es1 == [exog(changePlaymode(kick_off_own)), exog(passReceived(9)),
-                          exog(ballKicked(opp(5)))]))).
+        assertion(Es1 == [exog(playmode(kick_off_own)), exog(pass_received(9)),
+                          exog(ball_kicked(opp(5)))]))).
 
-test(world_updates_each_cycle) :-
+%   Once a cycle the world as one update: set(world, Dict) after time(C).
+test(world_each_cycle) :-
     with_env(world, ['--period-ms', '5', '--unum', '4'], [H, _]>>(
-        collect(H, is_time, Es),
+        collect(H, [E]>>(E = set(world, _)), Es),
         last_time_block(Es, C, Sets),
-        Cf is float(C), NCf is -Cf,
-        assertion(memberchk(set(ballPos, decay([Cf, 0.0], [1.0, 0.5], C, 0.94)), Sets)),
-        assertion(memberchk(set(playerPos(4), decay([NCf, 1.0], [0.0, 0.0], C, 0.4)), Sets)),
-        assertion(memberchk(set(playerDir(4), 90.0), Sets)),
-        assertion(memberchk(set(kickable(4), true), Sets)),
-        assertion(memberchk(set(ballOwner(4), true), Sets)),
-        assertion(memberchk(set(playerPos(opp(5)), decay([10.0, -3.0], [0.2, 0.0], C, 0.4)), Sets)),
-        assertion(memberchk(set(kickable(opp(5)), false), Sets)),
-        assertion(memberchk(set(score, [1, 0]), Sets)),
+        assertion(last(Sets, set(world, _))),
+        last(Sets, set(world, W)),
+        get_dict(cycle, W, WC),
+        assertion(WC == C),
+        get_dict(ball, W, Ball), get_dict(vel, Ball, Vel),
+        assertion(Vel == [1.0, 0.5]),
+        get_dict(params, W, Ps), get_dict(ball_decay, Ps, BD),
+        assertion(BD =:= 0.94),
         env_time(H, Now),
         assertion(Now >= C))).
+
+%   The first wait after attaching reports the world the body already had.
+test(first_wait_reports_the_world_at_attach) :-
+    unique_bb_name(snap, Name),
+    start_echo(Name, ['--period-ms', '5'], Pid),
+    sleep(0.1),
+    setup_call_cleanup(
+        env_open([name(Name)], H),
+        ( env_wait(H, 0.5, Es),
+          assertion(Es = [time(_), exog(playmode(play_on)), set(world, _)|_]) ),
+        ( env_close(H), kill_echo(Pid, term) )).
+
+test(the_bodys_ability_table) :-
+    with_env(table, [], [H, _]>>(
+        env_abilities(H, T),
+        assertion(memberchk(ability(directPass, [number, atom], ball_away), T)),
+        assertion(memberchk(ability(directPass, [number], ball_away), T)),
+        assertion(memberchk(ability(kick, [number, number], sent), T)),
+        assertion(memberchk(ability(intercept, [], ball_kickable), T)))).
+
+test(attach_checks_the_controllers_abilities) :-
+    unique_bb_name(check, Name),
+    start_echo(Name, [], Pid),
+    setup_call_cleanup(
+        true,
+        ( env_open([name(Name), abilities([ability(kickTo, [point, number]),
+                                           ability(directPass, [number, any]),
+                                           ability(intercept, [])])], H),
+          env_close(H),
+          catch(env_open([name(Name), abilities([ability(fly, [number])])], _), E1, true),
+          assertion(E1 = error(ability_mismatch(fly, not_in_body([number])), _)),
+          message_text(E1, T1),
+          assertion(sub_string(T1, _, _, _, "ability fly")),
+          catch(env_open([name(Name), abilities([ability(goalShot, [number])])], _), E2, true),
+          assertion(E2 = error(ability_mismatch(goalShot, arity([number], [[]])), _)),
+          catch(env_open([name(Name), abilities([ability(kickTo, [number, number])])], _), E3, true),
+          assertion(E3 = error(ability_mismatch(kickTo, types([number, number], _)), _)),
+          message_text(E3, T3),
+          assertion(sub_string(T3, _, _, _, "kickTo(number, number)")),
+          % a refused controller has let the blackboard go
+          env_open([name(Name)], H2),
+          env_close(H2) ),
+        kill_echo(Pid, term)).
 
 test(timeout_without_events) :-
     with_env(quiet, [], [H, _]>>(env_wait(H, 0.05, Es), assertion(Es == []))).
@@ -96,7 +148,7 @@ test(body_lost_fails_running_actions) :-
     env_open([name(Name)], H),
     env_execute(H, hold_for_test(me), R0),
     assertion(R0 = failed(unknown_ability(_))),
-    H = bb_env(BB, _),
+    handle_blackboard(H, BB),
     blackboard:bb_send(BB, hold, [], holding(me), _),
     sleep(0.1),
     kill_echo(Pid, kill),
@@ -110,8 +162,19 @@ test(body_lost_fails_running_actions) :-
 
 :- end_tests(blackboard_env).
 
-bb_send_events(bb_env(BB, _)) :-
+%   White box, for the echo body's test commands that are not abilities.
+handle_blackboard(H, BB) :- arg(1, H, BB).
+
+bb_send_events(H) :-
+    handle_blackboard(H, BB),
     blackboard:bb_send(BB, events, [], _).
+
+message_text(E, Text) :-
+    message_to_codes(E, Text).
+
+message_to_codes(E, Text) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
 
 %  The world updates after the last time(C) of Es.
 last_time_block(Es, C, Sets) :-
