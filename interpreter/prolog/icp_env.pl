@@ -1,5 +1,6 @@
 :- module(icp_env,
           [ env_predicate/1,     % ?Name/Arity
+            env_optional_predicate/1, % ?Name/Arity
             env_event/1,         % +Event
             env_result/1,        % +Result
             env_check_module/1   % +Module
@@ -24,6 +25,12 @@ value `env(Module, Handle)` (icp_online). Module exports these predicates
     >= 0 or `inf`) until at least one event is available and return every
     pending event in arrival order; `[]` when nothing happened.
 
+Optional, for environments that can answer them (env_optional_predicate/1):
+
+  - env_accepts(+Handle, +Action, -Result): what env_execute/3 would make
+    of Action, without starting it (`ok` or `failed(Reason)`);
+  - env_abilities(+Handle, -Abilities): the abilities the body executes.
+
 The events (env_event/1) are `exog(A)`, `set(F, V)`, `time(T)`,
 `done(A)`, `failed(A, Reason)` and `lost(Reason)`. What the names inside
 them mean is the business of the environment and the domain, not of the
@@ -44,6 +51,13 @@ env_predicate(env_close/1).
 env_predicate(env_time/2).
 env_predicate(env_execute/3).
 env_predicate(env_wait/3).
+
+%!  env_optional_predicate(?PI) is nondet.
+%
+%   The predicates an environment module may export; a caller checks with
+%   predicate_property/2 before calling one.
+env_optional_predicate(env_accepts/3).
+env_optional_predicate(env_abilities/2).
 
 %!  env_event(+Event) is semidet.
 %

@@ -130,4 +130,8 @@ test(close_is_idempotent, [forall(environment(Env))]) :-
     M:env_close(H),
     call(Cleanup).
 
+test(a_module_without_the_contract_is_named,
+     error(existence_error(environment_predicate, lists:env_open/2))) :-
+    env_check_module(lists).
+
 :- end_tests(env_contract).
