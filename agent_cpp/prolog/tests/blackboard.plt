@@ -34,7 +34,7 @@ test(version_refused, [true(Kind-Msg == version_mismatch-true)]) :-
     catch(bb_open(Name, _), error(blackboard_error(Kind, Name), context(_, Text)), true),
     kill_echo(Pid, term),
     (   sub_atom(Text, _, _, _, 'layout version 42 (written by the body'),
-        sub_atom(Text, _, _, _, 'controller (foreign library) speaks layout version 4')
+        sub_atom(Text, _, _, _, 'controller (foreign library) speaks layout version 5')
     ->  Msg = true
     ;   Msg = Text
     ).

@@ -19,7 +19,7 @@ namespace icp::agent::bb {
 /// "ICPBBRD1" read as a little-endian 64-bit integer.
 inline constexpr std::uint64_t kMagic = 0x3144524242504349ULL;
 /// Bumped whenever any struct of this file changes.
-inline constexpr std::uint32_t kLayoutVersion = 4;
+inline constexpr std::uint32_t kLayoutVersion = 5;
 
 inline constexpr std::uint32_t kMaxPlayers = 22;
 inline constexpr std::uint32_t kCommandCapacity = 64;  ///< power of two
