@@ -110,7 +110,8 @@ pproj(Ctx0, Configs, C, P, Prob, Stats) :-
 %   domain's path_object/2 declarations.
 pproj_traces(Ctx0, S, C, P, Prob, report(Stats, Cut, Traces)) :-
     initial_configs(Ctx0, S, Configs),
-    ctx_with_mode(Ctx0, offline, Ctx),
+    ctx_with_mode(Ctx0, offline, Ctx1),
+    ctx_with_option(Ctx1, classify_stuck, true, Ctx),
     state_now(S, Now),
     ctx_opt(Ctx, horizon, H),
     Deadline is Now + H,
@@ -247,6 +248,9 @@ run_to_fork(Ctx, P, S, N, Max, Path, R) :-
 %   order) to where it stops, to report that state and why it stopped: a
 %   wake-up after the deadline (up to ten horizons from the start) is a
 %   trace cut off by the horizon, no wake-up at all a trace blocked for good.
+%   Only a report of the traces (pproj_traces/6) tells the two apart: the
+%   search for the wake-up was a quarter of a soccer decision's time, and
+%   the probability counts both alike.
 stuck_outcome(Ctx, P, S, N, Max, Path, W, Out) :-
     (   N >= Max
     ->  Out = out(limit, W, S, Path)
@@ -254,7 +258,8 @@ stuck_outcome(Ctx, P, S, N, Max, Path, W, Out) :-
     ->  N1 is N + 1,
         extend_path(St, S1, Path, Path1),
         stuck_outcome(Ctx, P1, S1, N1, Max, Path1, W, Out)
-    ;   cut_by_horizon(Ctx, P, S)
+    ;   ctx_opt(Ctx, classify_stuck, true),      % only when reporting traces
+        cut_by_horizon(Ctx, P, S)
     ->  Out = out(horizon, W, S, Path)
     ;   Out = out(blocked, W, S, Path)
     ).
