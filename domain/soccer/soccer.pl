@@ -1365,12 +1365,15 @@ opp_move(O, Variant, TOpp, TRec, Model) :-
     ->  intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model)
     ;   intercepting(B)
     ->  val(ballPos, BP),
-        (   B == press, ours_at_ball(BP)
-        ->  press_point(BP, Target)
-        ;   Target = BP
-        ),
-        ( B == intercept_late -> Delay = 3 ; Delay = 1 ),
-        dash_model(O, Target, Delay, Now, Model)
+        (   B \== press, held_ball(BP)
+        ->  Model = run(P0, P0, 1, Now)        % stalled by the ball kicked about
+        ;   (   B == press, ours_at_ball(BP)
+            ->  press_point(BP, Target)
+            ;   Target = BP
+            ),
+            ( B == intercept_late -> Delay = 3 ; Delay = 1 ),
+            dash_model(O, Target, Delay, Now, Model)
+        )
     ;   projected_obs(Now, O, Obs),
         behaviour_target(B, Obs, O, Target),
         dash_model(O, Target, 1, Now, Model)
@@ -1390,6 +1393,13 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         decay_at(Ball, TArr, Target, _),
         Model = run_by(P0, Target, Start, TArr)
     ).
+
+%   One of ours holds the ball: holdBall, whose ball the body kicks about
+%   every cycle; an interceptor re-aiming at it turns after it instead of
+%   running (opponent_belief.pl, `intercept`).
+held_ball(BP) :-
+    catch(ll(ballPos, constant(_)), _, fail),
+    ours_at_ball(BP).
 
 %   One of ours is at the ball.
 ours_at_ball(BP) :-

@@ -162,11 +162,25 @@ test(double_pass_against_presser) :-
 test(double_pass_against_interceptor, [true(P =:= 0.0)]) :-
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
 
-%   The prior: six behaviours in play, two of which (the interceptors) win.
+%   The prior: six behaviours in play, one of which (the interceptor that
+%   goes at once, and wins the first pass) wins: the late one loses that
+%   race, and neither closes in on the partner's hold (the ball kicked
+%   about stalls an interceptor that re-aims at it).
 test(double_pass_under_prior) :-
     proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), P, _),
     reliability(R),
-    assertion(abs(P - R*R*4/6) < 1.0e-6).
+    assertion(abs(P - R*R*5/6) < 1.0e-6).
+
+%   The interceptor stands off a hold: it turns after the ball the body
+%   kicks about (the belief's intercept target is where it stands then).
+test(interceptor_stalled_by_a_hold) :-
+    proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P, _),
+    assertion(P =:= 1.0),
+    start_obs(obs(C, ball(B, _), Ps)),
+    behaviour_target(intercept, obs(C, ball(B, [0.1, 0.05]), Ps), opp(1), T1),
+    assertion(T1 == [-22.5, -2.0]),
+    behaviour_target(intercept, obs(C, ball(B, [0.0, 0.0]), Ps), opp(1), T2),
+    assertion(T2 == B).
 
 %   The belief weights the behaviours: 70 % presser, 30 % interceptor.
 test(double_pass_weighted_by_belief) :-
@@ -256,12 +270,12 @@ test(hold_when_every_pass_fails) :-
     assertion(Executed = [holdBall(2, 3)|_]),
     assertion(has_line(Lines, "PLANNED HOLD.")).
 
-%   The opponent turns out to be an interceptor while the partner holds the
-%   ball: the monitor's next projection of the rest falls below 0.3 and
-%   the double pass is abandoned before the pass back.
+%   The opponent turns out to mark the partner while it holds the ball: the
+%   monitor's next projection of the rest falls below 0.3 and the double
+%   pass is abandoned before the pass back.
 test(monitor_abandons_plan) :-
     online(3, figure8, [ at(0, set(oppBelief(opp(1)), [press-1.0])),
-                         at(8, set(oppBelief(opp(1)), [intercept-1.0])) ],
+                         at(8, set(oppBelief(opp(1)), [mark(3)-1.0])) ],
            play_soccer, Status, Executed, Lines),
     assertion(Status == done),
     assertion(has_line(Lines, "PLANNED DOUBLE PASS.")),
