@@ -29,8 +29,11 @@ the scenario's end conditions have it (`controlled` is checked before
 
 %!  plan_outcomes(+Plans, +Frames, +End, -Decisions) is det.
 %
-%   Decisions are `decision(Kind, Time, Prob, Success)`, Success 0 or 1,
-%   one per plan, each judged up to the next plan or End.
+%   Decisions are `decision(Kind, Time, Prob, Success)`, one per plan, each
+%   judged up to the next plan or End: Success 1 or 0, or `cut` when the
+%   run ended (End) before the plan could reach its goal and no opponent
+%   had had the ball (the scenario's own goal reached half-way through a
+%   plan, the cycle limit): such a plan is neither a success nor a failure.
 
 plan_outcomes([], _, _, []).
 plan_outcomes([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
@@ -42,7 +45,10 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K
         ->  S = 1 ; S = 0 )
     ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
         window(Frames, T0, Until, W),
-        (   plan_reached(K, Own, Partner, W) -> S = 1 ; S = 0 )
+        (   plan_reached(K, Own, Partner, W) -> S = 1
+        ;   Ps == [], \+ ( member(F, W), opp_controls(F) ) -> S = cut
+        ;   S = 0
+        )
     ),
     plan_outcomes(Ps, Frames, End, Ds).
 

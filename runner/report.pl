@@ -429,7 +429,7 @@ print_decisions([]) :- !.
 print_decisions(Ds) :-
     format("~nDECISIONS (projected probability of the chosen plan, reached?):~n", []),
     forall(member(decision(K, T, P, S), Ds),
-           ( ( S =:= 1 -> R = yes ; R = no ),
+           ( ( S == 1 -> R = yes ; S == cut -> R = 'cut off by the end' ; R = no ),
              format("  cycle ~w~t~12|~w~t~26|~3f  ~w~n", [T, K, P, R]) )).
 
 write_summary(Dir, Name, Cycle, Success, Agree, Plans, Arrivals, Decisions, Stale) :-

@@ -4,6 +4,8 @@
 :- use_module('../plan_outcomes').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
 
 %   A frame: the ball and the players as `Side-Unum-[X, Y]`.
 frame(T, Ball, Ps, frame{t: T, ball: Ball, players: Rows}) :-
@@ -74,5 +76,14 @@ test(hold_lost) :-
     plan(hold, 0, 0.6, P),
     plan_outcomes([P], Fs, 8, Ds),
     assertion(Ds == [decision(hold, 0, 0.6, 0)]).
+
+%   The run ends (its own goal reached, or the cycle limit) with the plan
+%   half done and the ball still ours: neither reached nor failed.
+test(plan_cut_off_by_the_end_of_the_run) :-
+    double_pass_frames(clear, Fs0),
+    include([F]>>(get_dict(t, F, T), T =< 5), Fs0, Fs),
+    plan(double_pass, 0, 0.8, P),
+    plan_outcomes([P], Fs, 5, Ds),
+    assertion(Ds == [decision(double_pass, 0, 0.8, cut)]).
 
 :- end_tests(plan_outcomes).
