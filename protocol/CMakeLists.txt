@@ -10,6 +10,7 @@ add_library(icp_protocol STATIC
   src/command_printer.cpp
   src/server_message_parser.cpp
   src/server_message_printer.cpp
+  src/observation_parser.cpp
   src/udp_socket.cpp
   src/udp_client.cpp
 )

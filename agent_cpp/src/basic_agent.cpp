@@ -272,6 +272,11 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                    [](const protocol::SenseBody&) {},
                    [](const protocol::HearPlayer&) {},
                    [](const protocol::ScoreMessage&) {},
+                   [](const protocol::SeeMessage&) {},  // the body reads (fullstate)
+                   // The trainer's replies: never sent to a player.
+                   [](const protocol::OkReply&) {},
+                   [](const protocol::OkSwitchReply&) {},
+                   [](const protocol::LookReply&) {},
                    [](const protocol::OtherMessage&) {},
                },
                *m);

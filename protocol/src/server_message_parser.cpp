@@ -2,6 +2,8 @@
 
 #include <cstddef>
 
+#include "observation_parser.hpp"
+
 namespace icp::protocol {
 namespace {
 
@@ -192,6 +194,8 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
     h.message = s->items[message].text;
     return h;
   }
+  if (head == "see") return detail::parse_see(*s, error);
+  if (head == "ok") return detail::parse_ok(*s, error);
   if (head == "error") return ErrorMessage{s->at(1) ? s->items[1].text : std::string()};
   return OtherMessage{head};
 }

@@ -62,6 +62,52 @@ struct ServerMessagePrinter {
     return fmt::format("(score {} {} {})", m.time, m.own, m.opp);
   }
   std::string operator()(const ErrorMessage& m) const { return "(error " + m.word + ")"; }
+  std::string operator()(const SeeMessage& m) const {
+    std::string s = fmt::format("(see {}", m.time);
+    for (const SeenObject& o : m.objects) {
+      s += " ((" + o.name;
+      if (o.team) s += " \"" + *o.team + "\"";
+      if (o.unum) s += fmt::format(" {}", *o.unum);
+      if (o.goalie) s += " goalie";
+      s += fmt::format(") {} {}", num(o.dist), o.dir);
+      // Changes only in pairs, body and head only after them: rcssserver's order.
+      if (o.dist_chg && o.dir_chg) {
+        s += fmt::format(" {} {}", num(*o.dist_chg), num(*o.dir_chg));
+        if (o.body_dir && o.head_dir) s += fmt::format(" {} {}", *o.body_dir, *o.head_dir);
+      }
+      s += ")";
+    }
+    return s + ")";
+  }
+  std::string operator()(const OkReply& m) const {
+    switch (m.command) {
+      case OkReply::Command::Move:
+        return "(ok move)";
+      case OkReply::Command::ChangeMode:
+        return "(ok change_mode)";
+      case OkReply::Command::Start:
+        return "(ok start)";
+      case OkReply::Command::Recover:
+        return "(ok recover)";
+    }
+    return "(ok)";
+  }
+  std::string operator()(const OkSwitchReply& m) const {
+    return fmt::format("(ok {} {})", m.sense == OkSwitchReply::Sense::Ear ? "ear" : "eye",
+                       m.on ? "on" : "off");
+  }
+  std::string operator()(const LookReply& m) const {
+    std::string s = fmt::format("(ok look {} ((g l) {} {}) ((g r) {} {}) ((b) {} {} {} {})", m.time,
+                                num(m.goal_l.x()), num(m.goal_l.y()), num(m.goal_r.x()),
+                                num(m.goal_r.y()), num(m.ball_pos.x()), num(m.ball_pos.y()),
+                                num(m.ball_vel.x()), num(m.ball_vel.y()));
+    for (const LookPlayer& p : m.players) {
+      s += fmt::format(" ((p \"{}\" {}{}) {} {} {} {} {} {})", p.team, p.unum,
+                       p.goalie ? " goalie" : "", num(p.pos.x()), num(p.pos.y()), num(p.vel.x()),
+                       num(p.vel.y()), num(p.body), num(p.neck));
+    }
+    return s + ")";
+  }
   std::string operator()(const OtherMessage& m) const { return "(" + m.head + ")"; }
 };
 

@@ -121,7 +121,52 @@ TEST(ServerMessages, EveryKindIsRecognised) {
             (HearPlayer{3, 10, false, 0, "go"}));
   EXPECT_EQ(std::get<ScoreMessage>(parse_ok("(score 30 1 0)")), (ScoreMessage{30, 1, 0}));
   EXPECT_EQ(std::get<OtherMessage>(parse_ok("(player_type (id 0))")).head, "player_type");
-  EXPECT_EQ(std::variant_size_v<ServerMessage>, 11u);
+  EXPECT_EQ(std::get<OkReply>(parse_ok("(ok change_mode)")),
+            (OkReply{OkReply::Command::ChangeMode}));
+  EXPECT_EQ(std::get<OkSwitchReply>(parse_ok("(ok eye on)")),
+            (OkSwitchReply{OkSwitchReply::Sense::Eye, true}));
+  EXPECT_EQ(std::get<OtherMessage>(parse_ok("(ok check_ball 3 in_field)")).head, "ok");
+  EXPECT_EQ(std::variant_size_v<ServerMessage>, 15u);
+}
+
+TEST(ServerMessages, SeeObjectsByNameTeamAndNumber) {
+  const auto see = std::get<SeeMessage>(parse_ok(
+      "(see 7 ((f t l 10) 40.4 -76) ((b) 2 0 0.48 -0.1) "
+      "((p \"R\" 1 goalie) 12.2 -20 -0.24 0.1 90 45 30 k) ((p \"L\") 44.7 -3) ((P) 2 180))"));
+  EXPECT_EQ(see.time, 7);
+  ASSERT_EQ(see.objects.size(), 5u);
+  EXPECT_EQ(see.objects[0].name, "f t l 10");
+  EXPECT_FALSE(see.objects[0].team);
+  EXPECT_DOUBLE_EQ(see.objects[0].dist, 40.4);
+  EXPECT_EQ(see.objects[0].dir, -76);
+  EXPECT_DOUBLE_EQ(see.objects[1].dist_chg.value_or(0), 0.48);
+  EXPECT_DOUBLE_EQ(see.objects[1].dir_chg.value_or(0), -0.1);
+  EXPECT_FALSE(see.objects[1].body_dir);
+  // rcssserver's pointing direction and kick flag after the head are not kept.
+  const SeenObject& goalie = see.objects[2];
+  EXPECT_EQ(goalie.name, "p");
+  EXPECT_EQ(goalie.team, "R");
+  EXPECT_EQ(goalie.unum, 1);
+  EXPECT_TRUE(goalie.goalie);
+  EXPECT_EQ(goalie.body_dir, 90);
+  EXPECT_EQ(goalie.head_dir, 45);
+  EXPECT_EQ(see.objects[3].team, "L");
+  EXPECT_FALSE(see.objects[3].unum);
+  EXPECT_EQ(see.objects[4].name, "P");
+}
+
+TEST(ServerMessages, LookReplyIsTheTrainersGlobalView) {
+  const auto look = std::get<LookReply>(
+      parse_ok("(ok look 30 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 1 2 0.5 -0.5) "
+               "((p \"L\" 2) -30 -3 0.1 0 90 -20) ((p \"R\" 1 goalie) 50 0 0 0 180 0))"));
+  EXPECT_EQ(look.time, 30);
+  EXPECT_EQ(look.goal_r, Eigen::Vector2d(52.5, 0));
+  EXPECT_EQ(look.ball_pos, Eigen::Vector2d(1, 2));
+  EXPECT_EQ(look.ball_vel, Eigen::Vector2d(0.5, -0.5));
+  ASSERT_EQ(look.players.size(), 2u);
+  EXPECT_EQ(look.players[0], (LookPlayer{"L", 2, false, {-30, -3}, {0.1, 0}, 90, -20}));
+  EXPECT_TRUE(look.players[1].goalie);
+  EXPECT_EQ(look.players[1].team, "R");
 }
 
 TEST(ServerMessages, MalformedInputIsAClearError) {
@@ -135,6 +180,17 @@ TEST(ServerMessages, MalformedInputIsAClearError) {
       {"(think", "missing ')' at offset 6"},
       {"think", "message is not a (head ...) list"},
       {"(hear 3 -30 our 2)", "hear from a player without a message"},
+      {"(see x)", "see without a time"},
+      {"(see 1 (f c) 10 0)", "see object is not ((NAME ...) DIST DIR ...)"},
+      {"(see 1 ((\"R\") 10 0))", "see object is not ((NAME ...) DIST DIR ...)"},
+      {"(see 1 ((b) 10))", "see object needs a distance and a direction"},
+      {"(ok look x)", "look without a time"},
+      {"(ok look 1 ((b) 1 2))", "look ball needs x y vx vy"},
+      {"(ok look 1 ((g l) 1))", "look goal needs x y"},
+      {"(ok look 1 ((p L 2) 1 2 3 4 5 6))", "look player id is not (p \"TEAM\" UNUM [goalie])"},
+      {"(ok look 1 ((p \"L\" 2) 1 2 3 4 5))", "look player needs x y vx vy body neck"},
+      {"(ok look 1 ((f c) 0 0))", "look object is not a goal, the ball or a player"},
+      {"(ok look 1 (b) 0 0)", "look object is not ((NAME ...) X Y ...)"},
   };
   for (const auto& [text, message] : cases) {
     std::string error;

@@ -2,14 +2,11 @@
 
 #include <cmath>
 
-#include "icp/protocol/number_format.hpp"
 #include "icp/protocol/server_message_printer.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
 namespace {
-
-std::string num(double v) { return protocol::format_number(v); }
 
 const char* view_width_name(int w) { return w == 0 ? "narrow" : w == 2 ? "wide" : "normal"; }
 
@@ -107,19 +104,19 @@ std::string format_score(const Game& game, char side) {
 std::string format_look(const Game& game) {
   const World& w = game.world();
   const double hl = game.params().half_length();
-  std::string s = "(ok look " + std::to_string(game.time());
-  s += " ((g l) " + num(-hl) + " 0) ((g r) " + num(hl) + " 0)";
-  const BallState& b = w.ball();
-  s += " ((b) " + num(b.pos.x()) + " " + num(b.pos.y()) + " " + num(b.vel.x()) + " " +
-       num(b.vel.y()) + ")";
+  protocol::LookReply look;
+  look.time = game.time();
+  look.goal_l = {-hl, 0.0};
+  look.goal_r = {hl, 0.0};
+  look.ball_pos = w.ball().pos;
+  look.ball_vel = w.ball().vel;
   for (const PlayerState& p : w.players()) {
     if (!p.enabled) continue;
     const std::string& team = game.team_name(p.side);
-    s += " ((p \"" + (team.empty() ? std::string("null") : team) + "\" " + std::to_string(p.unum) +
-         (p.goalie ? " goalie" : "") + ") " + num(p.pos.x()) + " " + num(p.pos.y()) + " " +
-         num(p.vel.x()) + " " + num(p.vel.y()) + " " + num(p.body) + " " + num(p.neck) + ")";
+    look.players.push_back({team.empty() ? std::string("null") : team, p.unum, p.goalie, p.pos,
+                            p.vel, p.body, p.neck});
   }
-  return s + ")";
+  return protocol::format_server_message(look);
 }
 
 }  // namespace icp::sim

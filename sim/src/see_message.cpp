@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
-#include "icp/protocol/number_format.hpp"
+#include "icp/protocol/server_message_printer.hpp"
 #include "icp/sim/player_actions.hpp"
 
 namespace icp::sim {
@@ -13,8 +14,16 @@ constexpr double kEps = 1.0e-10;
 
 double quantize(double v, double q) { return std::rint(v / q) * q; }
 double angle_of(const Eigen::Vector2d& v) { return protocol::rad2deg(std::atan2(v.y(), v.x())); }
-std::string deg(double d) { return std::to_string(static_cast<long>(std::lround(d))); }
-std::string num(double v) { return protocol::format_number(v); }
+int deg(double d) { return static_cast<int>(std::lround(d)); }
+
+/// An object seen by name, distance and direction only.
+protocol::SeenObject seen(std::string name, double dist, double dir) {
+  protocol::SeenObject o;
+  o.name = std::move(name);
+  o.dist = dist;
+  o.dir = deg(dir);
+  return o;
+}
 
 std::vector<Landmark> build_landmarks() {
   std::vector<Landmark> f;
@@ -86,7 +95,9 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
                              : me.view_width == 2 ? 2.0
                                                   : 1.0) /
                             2.0;
-  std::string s = "(see " + std::to_string(game.time());
+  protocol::SeeMessage see;
+  see.time = game.time();
+  std::vector<protocol::SeenObject>& s = see.objects;
 
   // Relative direction (degrees, from the head) and distance of a point.
   auto rel = [&](const Eigen::Vector2d& p, double& dist, double& dir) {
@@ -111,11 +122,9 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
     double dist = 0.0, dir = 0.0;
     rel(f.pos, dist, dir);
     if (std::fabs(dir) < half_angle) {
-      s += " ((" + f.name + ") " + num(quantize_distance(dist, vp.quantize_step_l)) + " " +
-           deg(dir) + ")";
+      s.push_back(seen(f.name, quantize_distance(dist, vp.quantize_step_l), dir));
     } else if (dist <= vp.visible_distance) {
-      s += std::string(f.goal ? " ((G) " : " ((F) ") +
-           num(quantize_distance(dist, vp.quantize_step_l)) + " " + deg(dir) + ")";
+      s.push_back(seen(f.goal ? "G" : "F", quantize_distance(dist, vp.quantize_step_l), dir));
     }
   }
 
@@ -126,15 +135,16 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
     const double q = quantize_distance(dist, vp.quantize_step);
     if (std::fabs(dir) < half_angle) {
       const double prob = (q - vp.unum_far_length) / (vp.unum_too_far_length - vp.unum_far_length);
-      if (decide(prob, rng)) {
-        s += " ((b) " + num(q) + " " + deg(dir) + ")";
-      } else {
+      protocol::SeenObject o = seen("b", q, dir);
+      if (!decide(prob, rng)) {
         double dc = 0.0, ac = 0.0;
         changes(b.pos, b.vel, dist, q, dc, ac);
-        s += " ((b) " + num(q) + " " + deg(dir) + " " + num(dc) + " " + num(ac) + ")";
+        o.dist_chg = dc;
+        o.dir_chg = ac;
       }
+      s.push_back(std::move(o));
     } else if (dist <= vp.visible_distance) {
-      s += " ((B) " + num(q) + " " + deg(dir) + ")";
+      s.push_back(seen("B", q, dir));
     }
   }
 
@@ -147,23 +157,28 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
     if (std::fabs(dir) < half_angle) {
       const std::string team = game.team_name(p.side).empty() ? "null" : game.team_name(p.side);
       const double tprob = (q - vp.team_far_length) / (vp.team_too_far_length - vp.team_far_length);
+      protocol::SeenObject o = seen("p", q, dir);
       if (decide(tprob, rng)) {
-        s += " ((p) " + num(q) + " " + deg(dir) + ")";
+        s.push_back(std::move(o));
         continue;
       }
+      o.team = team;
       const double uprob = (q - vp.unum_far_length) / (vp.unum_too_far_length - vp.unum_far_length);
       if (decide(uprob, rng)) {
-        s += " ((p \"" + team + "\") " + num(q) + " " + deg(dir) + ")";
+        s.push_back(std::move(o));
         continue;
       }
       double dc = 0.0, ac = 0.0;
       changes(p.pos, p.vel, dist, q, dc, ac);
-      s += " ((p \"" + team + "\" " + std::to_string(p.unum) + (p.goalie ? " goalie" : "") + ") " +
-           num(q) + " " + deg(dir) + " " + num(dc) + " " + num(ac) + " " +
-           deg(normalize_angle(p.body - head)) + " " +
-           deg(normalize_angle(p.body + p.neck - head)) + ")";
+      o.unum = p.unum;
+      o.goalie = p.goalie;
+      o.dist_chg = dc;
+      o.dir_chg = ac;
+      o.body_dir = deg(normalize_angle(p.body - head));
+      o.head_dir = deg(normalize_angle(p.body + p.neck - head));
+      s.push_back(std::move(o));
     } else if (dist <= vp.visible_distance) {
-      s += " ((P) " + num(q) + " " + deg(dir) + ")";
+      s.push_back(seen("P", q, dir));
     }
   }
 
@@ -194,10 +209,9 @@ std::string format_see(const Game& game, std::size_t self, const VisualParams& v
   }
   if (best != nullptr) {
     const double dir = best_ang > 0.0 ? best_ang - 90.0 : best_ang + 90.0;
-    s += std::string(" ((") + best->name + ") " +
-         num(quantize_distance(std::fabs(best_dist), vp.quantize_step_l)) + " " + deg(dir) + ")";
+    s.push_back(seen(best->name, quantize_distance(std::fabs(best_dist), vp.quantize_step_l), dir));
   }
-  return s + ")";
+  return protocol::format_server_message(see);
 }
 
 }  // namespace icp::sim

@@ -30,6 +30,15 @@ std::string referee_text(int time, std::string message) {
   return protocol::format_server_message(protocol::HearReferee{time, std::move(message)});
 }
 
+/// The trainer's replies: `(ok move)` ... and `(ok ear on)` ...
+std::string ok(protocol::OkReply::Command command) {
+  return protocol::format_server_message(protocol::OkReply{command});
+}
+
+std::string switched(protocol::OkSwitchReply::Sense sense, bool on) {
+  return protocol::format_server_message(protocol::OkSwitchReply{sense, on});
+}
+
 int ms_until(Clock::time_point t) {
   const auto d = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
   return d < 0 ? 0 : static_cast<int>(d);
@@ -212,7 +221,7 @@ void Server::on_trainer(const protocol::Datagram& d) {
             },
             [&](const protocol::TrainerMoveBallCmd& mb) -> std::string {
               game_.trainer_move_ball({mb.x, mb.y}, {mb.vx.value_or(0.0), mb.vy.value_or(0.0)});
-              return "(ok move)";
+              return ok(protocol::OkReply::Command::Move);
             },
             [&](const protocol::TrainerMovePlayerCmd& mp) -> std::string {
               char side = 0;
@@ -225,23 +234,23 @@ void Server::on_trainer(const protocol::Datagram& d) {
               if (mp.vx && mp.vy) vel = Eigen::Vector2d(*mp.vx, *mp.vy);
               if (side != 0 &&
                   game_.trainer_move_player(side, mp.unum, {mp.x, mp.y}, mp.body, vel)) {
-                return "(ok move)";
+                return ok(protocol::OkReply::Command::Move);
               }
               ++errors_;
               return error_text("illegal_object_form");
             },
             [&](const protocol::TrainerChangeModeCmd& cm) -> std::string {
               game_.trainer_change_mode(cm.mode);
-              return "(ok change_mode)";
+              return ok(protocol::OkReply::Command::ChangeMode);
             },
             [&](const protocol::TrainerStartCmd&) -> std::string {
               game_.trainer_start();
-              return "(ok start)";
+              return ok(protocol::OkReply::Command::Start);
             },
             [&](const protocol::TrainerLookCmd&) -> std::string { return format_look(game_); },
             [&](const protocol::TrainerRecoverCmd&) -> std::string {
               game_.trainer_recover();
-              return "(ok recover)";
+              return ok(protocol::OkReply::Command::Recover);
             },
             [&](const protocol::TrainerDoneCmd&) -> std::string {
               t.done = true;
@@ -253,10 +262,10 @@ void Server::on_trainer(const protocol::Datagram& d) {
             },
             [&](const protocol::TrainerEarCmd& ear) -> std::string {
               t.ear = ear.on;
-              return std::string("(ok ear ") + (ear.on ? "on" : "off") + ")";
+              return switched(protocol::OkSwitchReply::Sense::Ear, ear.on);
             },
             [&](const protocol::TrainerEyeCmd& eye) -> std::string {
-              return std::string("(ok eye ") + (eye.on ? "on" : "off") + ")";
+              return switched(protocol::OkSwitchReply::Sense::Eye, eye.on);
             },
         },
         command);

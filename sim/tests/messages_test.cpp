@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "icp/protocol/number_format.hpp"
+#include "icp/protocol/server_message_parser.hpp"
+#include "icp/protocol/server_message_printer.hpp"
 #include "icp/protocol/sexp.hpp"
 
 namespace icp::sim {
@@ -108,6 +110,19 @@ TEST(ServerMessages, TrainerLook) {
   EXPECT_EQ(to_string(items[5]), "((b) 1.5 -2.25 0.5 0)");
   EXPECT_EQ(to_string(items[6].items[0]), "(p \"ICP\" 2)");
   EXPECT_EQ(to_string(items[7].items[0]), "(p \"Opp\" 1 goalie)");
+}
+
+TEST(ServerMessages, TrainerLookIsATypedProtocolMessage) {
+  auto gp = small_game();
+  const std::string text = format_look(*gp);
+  const auto m = protocol::parse_server_message(text);
+  ASSERT_TRUE(m) << text;
+  const auto* look = std::get_if<protocol::LookReply>(&*m);
+  ASSERT_NE(look, nullptr) << text;
+  EXPECT_EQ(look->ball_pos, gp->world().ball().pos);
+  ASSERT_GE(look->players.size(), 2u);
+  EXPECT_EQ(look->players[0].team, "ICP");
+  EXPECT_EQ(protocol::format_server_message(*m), text);
 }
 
 }  // namespace

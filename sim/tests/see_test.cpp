@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include "icp/protocol/server_message_parser.hpp"
+#include "icp/protocol/server_message_printer.hpp"
 #include "icp/protocol/sexp.hpp"
 #include "icp/sim/see_message.hpp"
 
@@ -80,6 +82,24 @@ TEST(See, FarPlayersLoseTheirNumberAndTeam) {
   // 65 m away: beyond team_too_far_length 60, always "(p)".
   const auto e = entries(format_see(*g, 0, VisualParams{}, rng));
   EXPECT_TRUE(has(e, "((p) ")) << ::testing::PrintToString(e);
+}
+
+// The message is a protocol::SeeMessage printed by the library: it parses
+// to one and prints back to the same bytes.
+TEST(See, IsATypedProtocolMessage) {
+  auto g = game_with(R"({"unum": 5, "control": "bot", "pos": [-5, 1], "body": 180},
+                        {"unum": 6, "control": "bot", "pos": [-12, 0], "body": 90})",
+                     {-8.0, 0.0});
+  Rng rng(1);
+  const std::string text = format_see(*g, 0, VisualParams{}, rng);
+  std::string error;
+  const auto m = protocol::parse_server_message(text, &error);
+  ASSERT_TRUE(m) << error;
+  const auto* see = std::get_if<protocol::SeeMessage>(&*m);
+  ASSERT_NE(see, nullptr) << text;
+  EXPECT_EQ(see->time, 0);
+  EXPECT_EQ(see->objects.size(), entries(text).size());
+  EXPECT_EQ(protocol::format_server_message(*m), text);
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ test(every_golden_message_parses_to_its_tokens, [forall(golden(Line))]) :-
 test(golden_file_has_every_message_kind) :-
     findall(K, ( golden(L), sexp_parse_line(L, [K|_]) ), Ks0),
     sort(Ks0, Ks),
-    assertion(subset([init, reconnect, think, hear, error, server_param, fullstate, sense_body, score], Ks)).
+    assertion(subset([init, reconnect, think, hear, error, server_param, fullstate,
+                      sense_body, score, see, ok], Ks)).
 
 :- end_tests(golden_server_messages).

@@ -4,6 +4,8 @@
 #include <variant>
 
 #include "icp/protocol/full_state.hpp"
+#include "icp/protocol/look_reply.hpp"
+#include "icp/protocol/see_message.hpp"
 #include "icp/protocol/sense_body.hpp"
 #include "icp/protocol/sexp.hpp"
 
@@ -60,8 +62,21 @@ struct ErrorMessage {
   std::string word;
   bool operator==(const ErrorMessage&) const = default;
 };
-/// A well-formed message of another kind (see, player_param, player_type,
-/// ...): only its head is kept.
+/// `(ok move)`, `(ok change_mode)`, `(ok start)`, `(ok recover)`: the
+/// trainer's command was done.
+struct OkReply {
+  enum class Command { Move, ChangeMode, Start, Recover };
+  Command command = Command::Move;
+  bool operator==(const OkReply&) const = default;
+};
+/// `(ok ear on|off)`, `(ok eye on|off)`: the trainer's sense was switched.
+struct OkSwitchReply {
+  enum class Sense { Ear, Eye };
+  Sense sense = Sense::Ear;
+  bool on = false;
+  bool operator==(const OkSwitchReply&) const = default;
+};
+/// A well-formed message of another kind (player_param, player_type, ...): only its head is kept.
 struct OtherMessage {
   std::string head;
   bool operator==(const OtherMessage&) const = default;
@@ -69,6 +84,7 @@ struct OtherMessage {
 
 using ServerMessage =
     std::variant<InitReply, ReconnectReply, FullState, SenseBody, Think, ServerParamMessage,
-                 HearReferee, HearPlayer, ScoreMessage, ErrorMessage, OtherMessage>;
+                 HearReferee, HearPlayer, ScoreMessage, ErrorMessage, SeeMessage, OkReply,
+                 OkSwitchReply, LookReply, OtherMessage>;
 
 }  // namespace icp::protocol

@@ -5,10 +5,9 @@
 #include "icp/sim/game.hpp"
 
 /// The server's messages to players and trainers that are built from the
-/// game, in rcssserver's formats for protocol version 15 and up; the rest
-/// (init, reconnect, error, think, referee) are protocol::ServerMessage
-/// values. Coordinates are global (the left team's goal at x = -52.5), as
-/// rcssserver sends them.
+/// game, as protocol::ServerMessage values printed in rcssserver's formats
+/// for protocol version 15 and up. Coordinates are global (the left team's
+/// goal at x = -52.5), as rcssserver sends them.
 namespace icp::sim {
 
 /// `(hear TIME DIR our UNUM "MSG")` or `(hear TIME DIR opp "MSG")`.
