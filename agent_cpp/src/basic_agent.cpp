@@ -166,7 +166,7 @@ void BasicAgent::act() {
   }
   if (!current_) return;
   const AbilityStep step = current_->step(wm_);
-  const std::string text = step.command.to_protocol();
+  const std::string text = to_protocol(step.command);
   if (!text.empty()) socket_.send(text);
   if (step.status == AbilityStep::kDone) end_current(true, {});
   if (step.status == AbilityStep::kFailed) end_current(false, step.reason);

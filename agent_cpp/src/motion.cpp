@@ -7,14 +7,14 @@ namespace icp::agent {
 
 void simulate(BodySim& s, const BodyCommand& c, const protocol::ServerParams& sp) {
   Vec2 accel = Vec2::Zero();
-  if (c.kind == BodyCommand::kDash) {
-    const double power = std::clamp(c.a, sp.min_power, sp.max_power);
+  if (const auto* dash = std::get_if<protocol::DashCmd>(&c)) {
+    const double power = std::clamp(dash->power, sp.min_power, sp.max_power);
     const double dir_rate = power >= 0 ? 1.0 : 0.7;  // backward dashes are weaker
     accel = polar(std::abs(power) * s.effort * sp.dash_power_rate * dir_rate,
                   power >= 0 ? s.body : s.body + 180.0);
     if (accel.norm() > sp.player_accel_max) accel *= sp.player_accel_max / accel.norm();
-  } else if (c.kind == BodyCommand::kTurn) {
-    const double moment = std::clamp(c.a, sp.min_moment, sp.max_moment);
+  } else if (const auto* turn = std::get_if<protocol::TurnCmd>(&c)) {
+    const double moment = std::clamp(turn->moment, sp.min_moment, sp.max_moment);
     s.body = normalize_angle(s.body + moment / (1.0 + sp.inertia_moment * s.vel.norm()));
   }
   s.vel += accel;
@@ -43,7 +43,7 @@ KickPlan kick_for_accel(const BodySim& p, const Vec2& ball, const Vec2& accel,
   double power = rate > 0 ? wanted / rate : sp.max_power;
   plan.exact = rate > 0 && power <= sp.max_power + 1e-9 && accel.norm() <= sp.ball_accel_max + 1e-9;
   power = std::min(power, sp.max_power);
-  plan.command = BodyCommand::kick(power, normalize_angle(direction_of(accel) - p.body));
+  plan.command = protocol::KickCmd{power, normalize_angle(direction_of(accel) - p.body)};
   return plan;
 }
 
@@ -55,18 +55,18 @@ BodyCommand go_to_step(const BodySim& s, const Vec2& target, double stop_radius,
                        const protocol::ServerParams& sp) {
   const Vec2 to = target - s.pos;
   const double dist = to.norm();
-  if (dist <= stop_radius) return BodyCommand::none();
+  if (dist <= stop_radius) return BodyCommand{};
   const double angle = normalize_angle(direction_of(to) - s.body);
   // Accept the heading if the straight line passes within half the stop radius.
   const double tolerance =
       std::max(3.0, rad2deg(std::asin(std::min(1.0, 0.5 * stop_radius / dist))));
   if (std::abs(angle) > tolerance)
-    return BodyCommand::turn(turn_moment_for(angle, s.vel.norm(), sp));
+    return protocol::TurnCmd{turn_moment_for(angle, s.vel.norm(), sp)};
   const Vec2 heading = polar(1.0, s.body);
   const double along = to.dot(heading);
   const double vel_along = s.vel.dot(heading);
   const double needed = (along - vel_along) / (s.effort * sp.dash_power_rate);
-  return BodyCommand::dash(std::clamp(needed, 0.0, sp.max_power));
+  return protocol::DashCmd{std::clamp(needed, 0.0, sp.max_power), 0.0};
 }
 
 std::optional<Interception> predict_interception(const WorldModel& wm, const PlayerState& p,

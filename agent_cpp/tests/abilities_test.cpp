@@ -51,7 +51,7 @@ AbilityRun run(Ability& a, FieldSim& f, WorldModel& wm, int max = 300) {
 }
 
 void idle(FieldSim& f, int cycles) {
-  for (int i = 0; i < cycles; ++i) f.step(BodyCommand::none());
+  for (int i = 0; i < cycles; ++i) f.step(BodyCommand{});
 }
 
 /// Steps `a` on `f` until it ends (at most `max` steps), then updates `wm`.
@@ -140,7 +140,7 @@ TEST(Fine, OneCommandThenDone) {
   Dash dash(80);
   const auto d = dash.step(s.wm);
   EXPECT_EQ(d.status, AbilityStep::kDone);
-  EXPECT_EQ(d.command.to_protocol(), "(dash 80 0)");
+  EXPECT_EQ(to_protocol(d.command), "(dash 80 0)");
   Kick kick(50, 0);
   const auto k = kick.step(s.wm);
   EXPECT_EQ(k.status, AbilityStep::kFailed);
@@ -210,7 +210,7 @@ TEST(Coarse, MultiKickFromBehindThePlayer) {
       best = d;
       speed = s.f.fs.ball_vel.norm() / s.f.sp.ball_decay;
     }
-    s.f.step(BodyCommand::none());
+    s.f.step(BodyCommand{});
   }
   EXPECT_LT(best, 2.0);
   EXPECT_NEAR(speed, 1.2, 0.3);
@@ -225,7 +225,7 @@ TEST(Coarse, DirectPassReachesAStandingTeammate) {
   bool reached = false;
   for (int i = 0; i < 60 && !reached; ++i) {
     reached = (s.f.fs.ball_pos - s.f.fs.players[1].pos).norm() <= s.f.sp.kickable_distance();
-    s.f.step(BodyCommand::none());
+    s.f.step(BodyCommand{});
   }
   EXPECT_TRUE(reached);
 }
@@ -237,7 +237,7 @@ TEST(Coarse, GoalShotScoresOnAnEmptyGoalFrom20m) {
   ASSERT_EQ(r.status, AbilityStep::kDone);
   bool scored = false;
   for (int i = 0; i < 40 && !scored; ++i) {
-    s.f.step(BodyCommand::none());
+    s.f.step(BodyCommand{});
     scored = s.f.fs.ball_pos.x() > 52.5 && std::abs(s.f.fs.ball_pos.y()) < 7.01;
   }
   EXPECT_TRUE(scored);

@@ -33,24 +33,25 @@ struct FieldSim {
   void step(const BodyCommand& c) {
     auto& me = fs.players[self];
     for (auto& p : fs.players) p.kicked = false;
-    if (c.kind == BodyCommand::kKick) {
+    if (const auto* kick = std::get_if<protocol::KickCmd>(&c)) {
       BodySim s{me.pos, me.vel, me.body, me.effort};
       if ((fs.ball_pos - me.pos).norm() <= sp.kickable_distance()) {
-        const double power = std::clamp(c.a, 0.0, sp.max_power);
-        Vec2 accel = polar(power * kick_rate(s, fs.ball_pos, sp), me.body + c.b);
+        const double power = std::clamp(kick->power, 0.0, sp.max_power);
+        Vec2 accel = polar(power * kick_rate(s, fs.ball_pos, sp), me.body + kick->dir);
         if (accel.norm() > sp.ball_accel_max) accel *= sp.ball_accel_max / accel.norm();
         fs.ball_vel += accel;
         me.kicked = true;
       }
     }
-    if (c.kind == BodyCommand::kMove) me.pos = {c.a, c.b};
+    if (const auto* move = std::get_if<protocol::MoveCmd>(&c)) me.pos = {move->x, move->y};
     for (std::size_t i = 0; i < fs.players.size(); ++i) {
       auto& p = fs.players[i];
       BodySim s{p.pos, p.vel, p.body, p.effort};
       simulate(s,
-               i == self && (c.kind == BodyCommand::kDash || c.kind == BodyCommand::kTurn)
+               i == self && (std::holds_alternative<protocol::DashCmd>(c) ||
+                             std::holds_alternative<protocol::TurnCmd>(c))
                    ? c
-                   : BodyCommand::none(),
+                   : BodyCommand{},
                sp);
       p.pos = s.pos;
       p.vel = s.vel;

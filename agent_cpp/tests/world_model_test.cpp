@@ -75,10 +75,10 @@ TEST(WorldModel, PlaymodeChangeIsAnEvent) {
   auto e0 = wm.update(f.fs);
   ASSERT_EQ(e0.size(), 1u);
   EXPECT_EQ(e0[0].playmode, "before_kick_off");
-  f.step(BodyCommand::none());
+  f.step(BodyCommand{});
   EXPECT_TRUE(wm.update(f.fs).empty());
   f.fs.play_mode = "kick_off_l";
-  f.step(BodyCommand::none());
+  f.step(BodyCommand{});
   auto e2 = wm.update(f.fs);
   ASSERT_EQ(e2.size(), 1u);
   EXPECT_EQ(e2[0].kind, WorldEvent::kPlaymode);
@@ -93,7 +93,7 @@ TEST(WorldModel, KickThenPassReceivedByTeammate) {
   WorldModel wm;
   wm.set_identity('l', 7);
   wm.update(f.fs);
-  f.step(BodyCommand::kick(100, 0));
+  f.step(icp::protocol::KickCmd{100, 0});
   auto ev = wm.update(f.fs);
   ASSERT_FALSE(ev.empty());
   EXPECT_EQ(ev.back().kind, WorldEvent::kBallKicked);
@@ -101,7 +101,7 @@ TEST(WorldModel, KickThenPassReceivedByTeammate) {
   EXPECT_EQ(wm.last_kicker(), 7);
   bool received = false;
   for (int i = 0; i < 20 && !received; ++i) {
-    f.step(BodyCommand::none());
+    f.step(BodyCommand{});
     for (const auto& e : wm.update(f.fs))
       if (e.kind == WorldEvent::kPassReceived) {
         EXPECT_EQ(e.player, 9);
@@ -121,14 +121,14 @@ TEST(WorldModel, KickWithoutFlagIsInferredFromTheVelocity) {
   WorldModel wm;
   wm.set_identity('l', 1);
   wm.update(f.fs);
-  f.step(BodyCommand::kick(80, 20));
+  f.step(icp::protocol::KickCmd{80, 20});
   for (auto& p : f.fs.players) p.kicked = false;  // an older server: no `k` flag
   const auto ev = wm.update(f.fs);
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].kind, WorldEvent::kBallKicked);
   EXPECT_EQ(ev[0].player, -4);
   // An undisturbed roll is not a kick.
-  f.step(BodyCommand::none());
+  f.step(BodyCommand{});
   EXPECT_TRUE(wm.update(f.fs).empty());
 }
 
@@ -142,7 +142,7 @@ TEST(WorldModel, PredictionMatchesTheMotionModel) {
   wm.update(f.fs);
   const Vec2 ball10 = wm.ball_pos_in(10);
   const Vec2 me10 = wm.player_pos_in(*wm.self(), 10);
-  for (int i = 0; i < 10; ++i) f.step(BodyCommand::none());
+  for (int i = 0; i < 10; ++i) f.step(BodyCommand{});
   EXPECT_NEAR((f.fs.ball_pos - ball10).norm(), 0.0, 1e-9);
   EXPECT_NEAR((f.fs.players[0].pos - me10).norm(), 0.0, 1e-9);
   EXPECT_NEAR((wm.ball_vel_in(10) - f.fs.ball_vel).norm(), 0.0, 1e-9);
@@ -157,7 +157,7 @@ TEST(WorldModel, BallFilterBlendsObservationAndPrediction) {
   wm.set_identity('l', 1);
   wm.set_ball_filter(0.5);
   wm.update(f.fs);
-  f.step(BodyCommand::none());
+  f.step(BodyCommand{});
   f.fs.ball_pos += Vec2(0.2, 0);  // noise
   wm.update(f.fs);
   EXPECT_NEAR(wm.ball().pos.x(), 1.1, 1e-9);

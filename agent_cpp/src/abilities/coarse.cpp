@@ -106,7 +106,7 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
     // the player).
     const Vec2 ball_vel = wm.ball().vel;
     const Vec2 me_vel = s.vel;
-    if ((ball_vel - me_vel).norm() < 0.05) return AbilityStep::running(BodyCommand::none());
+    if ((ball_vel - me_vel).norm() < 0.05) return AbilityStep::running(BodyCommand{});
     return AbilityStep::running(kick_for_accel(s, wm.ball().pos, me_vel - ball_vel, sp).command);
   }
   const Vec2 me_next = s.pos + s.vel;
@@ -131,7 +131,7 @@ AbilityStep HoldBall::step(const WorldModel& wm) {
     const bool steady = (wm.ball().vel - s.vel).norm() < 0.05 && s.vel.norm() < 0.05 &&
                         (ball_next - me_next).norm() < sp.kickable_distance() - 0.15;
     if (steady && std::fabs(face) > 10.0)
-      return AbilityStep::running(BodyCommand::turn(turn_moment_for(face, s.vel.norm(), sp)));
+      return AbilityStep::running(protocol::TurnCmd{turn_moment_for(face, s.vel.norm(), sp)});
   }
   if (toward_ && (*toward_ - me->pos).norm() > 0.5) {
     // The next kick goes to `toward_`: a ball on that side leaves cleanly

@@ -9,7 +9,7 @@ AbilityStep TurnToPoint::step(const WorldModel& wm) {
   if (me == nullptr) return AbilityStep::failed("self_not_seen");
   const Vec2 from = wm.player_pos_in(*me, 1);
   const double angle = normalize_angle(direction_of(p_ - from) - me->body);
-  return AbilityStep::done(BodyCommand::turn(turn_moment_for(angle, me->vel.norm(), wm.params())));
+  return AbilityStep::done(protocol::TurnCmd{turn_moment_for(angle, me->vel.norm(), wm.params())});
 }
 
 AbilityStep DashToPoint::step(const WorldModel& wm) {

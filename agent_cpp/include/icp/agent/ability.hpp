@@ -16,10 +16,8 @@ struct AbilityStep {
   std::string reason;  ///< for kFailed: an atom-like word, e.g. "not_kickable"
 
   static AbilityStep running(BodyCommand c) { return {kRunning, c, {}}; }
-  static AbilityStep done(BodyCommand c = BodyCommand::none()) { return {kDone, c, {}}; }
-  static AbilityStep failed(std::string why) {
-    return {kFailed, BodyCommand::none(), std::move(why)};
-  }
+  static AbilityStep done(BodyCommand c = BodyCommand{}) { return {kDone, c, {}}; }
+  static AbilityStep failed(std::string why) { return {kFailed, BodyCommand{}, std::move(why)}; }
 };
 
 /// A skill of the basic agent. step() is called once per server cycle, with

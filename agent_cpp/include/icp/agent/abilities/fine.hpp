@@ -22,7 +22,7 @@ class Dash : public Ability {
   explicit Dash(double power) : power_(power) {}
   const char* name() const override { return "dash"; }
   AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(BodyCommand::dash(power_));
+    return AbilityStep::done(protocol::DashCmd{power_, 0.0});
   }
 
  private:
@@ -35,7 +35,7 @@ class Turn : public Ability {
   explicit Turn(double moment) : moment_(moment) {}
   const char* name() const override { return "turn"; }
   AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(BodyCommand::turn(moment_));
+    return AbilityStep::done(protocol::TurnCmd{moment_});
   }
 
  private:
@@ -48,7 +48,7 @@ class Move : public Ability {
   Move(double x, double y) : x_(x), y_(y) {}
   const char* name() const override { return "move"; }
   AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(BodyCommand::move(x_, y_));
+    return AbilityStep::done(protocol::MoveCmd{x_, y_});
   }
 
  private:
