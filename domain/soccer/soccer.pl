@@ -179,6 +179,14 @@ poss(holdBall(P), isBallKickable(P)).
 prim_action(holdBall(_P, _Cycles)).
 poss(holdBall(P, _), isBallKickable(P)).
 causes_val(holdBall(_, _), ballPos, constant(ballPos), true).
+%  The body keeps that ball away from the nearest opponent, placing it
+%  anew every cycle: an interceptor that re-aims at it stands off
+%  (opp_move/5). Held towards a point (holdBall/3) it comes to rest there
+%  and the player turns to face it: the interceptor closes in.
+prim_fluent(ballKickedAbout).
+initial_val(ballKickedAbout, false).
+causes_val(holdBall(_, _), ballKickedAbout, true, true).
+causes_val(holdBall(_, _, _), ballKickedAbout, false, true).
 %  holdBall(P, Cycles, Toward): keep it on the side of the next kick, to
 %  Toward (the basic agent's holdBall with a point), where one kick sends
 %  it there.
@@ -1394,11 +1402,12 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         Model = run_by(P0, Target, Start, TArr)
     ).
 
-%   One of ours holds the ball: holdBall, whose ball the body kicks about
-%   every cycle; an interceptor re-aiming at it turns after it instead of
-%   running (opponent_belief.pl, `intercept`).
+%   One of ours holds the ball with holdBall/2, whose ball the body kicks
+%   about every cycle; an interceptor re-aiming at it turns after it
+%   instead of running (opponent_belief.pl, `intercept`).
 held_ball(BP) :-
     catch(ll(ballPos, constant(_)), _, fail),
+    catch(val(ballKickedAbout, true), _, fail),
     ours_at_ball(BP).
 
 %   One of ours is at the ball.

@@ -162,14 +162,14 @@ test(double_pass_against_presser) :-
 test(double_pass_against_interceptor, [true(P =:= 0.0)]) :-
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_double_pass(2, 3), P, _).
 
-%   The prior: six behaviours in play, one of which (the interceptor that
-%   goes at once, and wins the first pass) wins: the late one loses that
-%   race, and neither closes in on the partner's hold (the ball kicked
-%   about stalls an interceptor that re-aims at it).
+%   The prior: six behaviours in play, two of which (the interceptors) win:
+%   the partner holds the ball towards the free position, where it rests,
+%   and they close in (a ball kept away and kicked about, holdBall/2,
+%   would stall them).
 test(double_pass_under_prior) :-
     proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), P, _),
     reliability(R),
-    assertion(abs(P - R*R*5/6) < 1.0e-6).
+    assertion(abs(P - R*R*4/6) < 1.0e-6).
 
 %   The interceptor stands off a hold: it turns after the ball the body
 %   kicks about (the belief's intercept target is where it stands then).
