@@ -2,7 +2,8 @@
 # The randomized double-pass suite in small (make experiments runs 100
 # seeds): two seeded variants end to end, the table with its calibration
 # section and Brier score is written, and every decision the report read
-# from the traces carries a projected probability. No success rate is
+# from the traces carries a projected probability and a judgement (0, 1,
+# or "cut": cut off by the end of the run). No success rate is
 # asserted: that is the experiment's.
 source "$(dirname "$0")/lib.sh"
 out="$build/test-logs/suite"
@@ -21,7 +22,7 @@ for s in 1 2; do
   swipl -g "use_module(library(http/json)), open('$sum', read, In), json_read_dict(In, D), close(In),
             get_dict(decisions, D, Ds), Ds = [_|_],
             forall(member(X, Ds), ( get_dict(prob, X, P), number(P), P >= -1.0e-9, P =< 1 + 1.0e-9,
-                                    get_dict(success, X, S), memberchk(S, [0, 1]) )),
+                                    get_dict(success, X, S), ( memberchk(S, [0, 1]) -> true ; atom_string(cut, S) ) )),
             halt(0)" -t 'halt(1)' || fail "run $s: no decisions with probabilities in $sum"
 done
 # the same seed gives the same variant
