@@ -276,6 +276,7 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
                    // The trainer's replies: never sent to a player.
                    [](const protocol::OkReply&) {},
                    [](const protocol::OkSwitchReply&) {},
+                   [](const protocol::TrainerInitReply&) {},
                    [](const protocol::LookReply&) {},
                    [](const protocol::OtherMessage&) {},
                },

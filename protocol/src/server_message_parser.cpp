@@ -164,6 +164,8 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
   if (head == "score" && s->items.size() == 4) {
     return ScoreMessage{integer_at(*s, 1), integer_at(*s, 2), integer_at(*s, 3)};
   }
+  if (head == "init" && s->items.size() == 2 && s->items[1].is_atom() && s->items[1].text == "ok")
+    return TrainerInitReply{};
   if (head == "init") {
     if (!is_side(s->at(1)) || !s->at(2) || !s->at(2)->number()) {
       if (error) *error = "init reply is not (init l|r UNUM PLAYMODE)";

@@ -14,6 +14,7 @@ struct ServerMessagePrinter {
   std::string operator()(const InitReply& m) const {
     return fmt::format("(init {} {} {})", m.side, m.unum, m.play_mode);
   }
+  std::string operator()(const TrainerInitReply&) const { return "(init ok)"; }
   std::string operator()(const ReconnectReply& m) const {
     return fmt::format("(reconnect {} {})", m.side, m.play_mode);
   }

@@ -95,6 +95,8 @@ TEST(ServerMessages, TheGoldenMessagesPrintBackToTheSameText) {
 TEST(ServerMessages, EveryKindIsRecognised) {
   const auto init = std::get<InitReply>(parse_ok("(init r 4 before_kick_off)"));
   EXPECT_EQ(init, (InitReply{'r', 4, "before_kick_off"}));
+  EXPECT_TRUE(std::holds_alternative<TrainerInitReply>(parse_ok("(init ok)")));
+  EXPECT_EQ(format_server_message(TrainerInitReply{}), "(init ok)");
   EXPECT_EQ(std::get<ReconnectReply>(parse_ok("(reconnect l play_on)")),
             (ReconnectReply{'l', "play_on"}));
   EXPECT_TRUE(std::holds_alternative<Think>(parse_ok("(think)")));
@@ -126,7 +128,7 @@ TEST(ServerMessages, EveryKindIsRecognised) {
   EXPECT_EQ(std::get<OkSwitchReply>(parse_ok("(ok eye on)")),
             (OkSwitchReply{OkSwitchReply::Sense::Eye, true}));
   EXPECT_EQ(std::get<OtherMessage>(parse_ok("(ok check_ball 3 in_field)")).head, "ok");
-  EXPECT_EQ(std::variant_size_v<ServerMessage>, 15u);
+  EXPECT_EQ(std::variant_size_v<ServerMessage>, 16u);
 }
 
 TEST(ServerMessages, SeeObjectsByNameTeamAndNumber) {

@@ -217,7 +217,7 @@ void Server::on_trainer(const protocol::Datagram& d) {
             [&](const protocol::TrainerInitCmd&) -> std::string {
               if (!t.sync) t.done = true;  // waited for from the next cycle on
               t.sync = true;
-              return "(init ok)";
+              return protocol::format_server_message(protocol::TrainerInitReply{});
             },
             [&](const protocol::TrainerMoveBallCmd& mb) -> std::string {
               game_.trainer_move_ball({mb.x, mb.y}, {mb.vx.value_or(0.0), mb.vy.value_or(0.0)});

@@ -20,6 +20,10 @@ struct InitReply {
   std::string play_mode;
   bool operator==(const InitReply&) const = default;
 };
+/// `(init ok)`: the answer to a trainer's (init ...).
+struct TrainerInitReply {
+  bool operator==(const TrainerInitReply&) const = default;
+};
 /// `(reconnect SIDE PLAYMODE)`: the answer to (reconnect ...).
 struct ReconnectReply {
   char side = 'l';
@@ -85,6 +89,6 @@ struct OtherMessage {
 using ServerMessage =
     std::variant<InitReply, ReconnectReply, FullState, SenseBody, Think, ServerParamMessage,
                  HearReferee, HearPlayer, ScoreMessage, ErrorMessage, SeeMessage, OkReply,
-                 OkSwitchReply, LookReply, OtherMessage>;
+                 OkSwitchReply, LookReply, TrainerInitReply, OtherMessage>;
 
 }  // namespace icp::protocol
