@@ -112,10 +112,7 @@ pproj_traces(Ctx0, S, C, P, Prob, report(Stats, Cut, Traces)) :-
     initial_configs(Ctx0, S, Configs),
     ctx_with_mode(Ctx0, offline, Ctx1),
     ctx_with_option(Ctx1, classify_stuck, true, Ctx),
-    state_now(S, Now),
-    ctx_opt(Ctx, horizon, H),
-    Deadline is Now + H,
-    ctx_with_deadline(Ctx, Deadline, CtxD),
+    with_horizon(Ctx, S, CtxD),
     project_outcomes(CtxD, Configs, P, Outs, Pruned),
     length(Configs, NC),
     length(Outs, NT),
@@ -147,15 +144,19 @@ trace_actions(S0, SF, Acts) :-
 pproj_(Ctx0, Configs, C, P, Prob, stats(NC, NT, Pruned), Best) :-
     length(Configs, NC),
     Configs = [_-S0|_],
-    state_now(S0, Now),
-    ctx_opt(Ctx0, horizon, H),
-    Deadline is Now + H,
-    ctx_with_deadline(Ctx0, Deadline, Ctx),
+    with_horizon(Ctx0, S0, Ctx),
     project_outcomes(Ctx, Configs, P, Outs, Pruned),
     length(Outs, NT),
     satisfied(Outs, Ctx, C, Sat),
     sum_weights(Sat, Prob),
     best_trace(Sat, Best).
+
+%   The projection's deadline: the horizon from the state's time on.
+with_horizon(Ctx0, S, Ctx) :-
+    state_now(S, Now),
+    ctx_opt(Ctx0, horizon, H),
+    Deadline is Now + H,
+    ctx_with_deadline(Ctx0, Deadline, Ctx).
 
 satisfied([], _, _, []).
 satisfied([O|Os], Ctx, C, Sat) :-
