@@ -590,9 +590,9 @@ kick_to(P, Pos, End, V, Delay) :-
     rolling_extra(D1, Delay).
 
 facing(P, Toward, Dir) :-
-    known_pos(P, [X0, Y0]),
-    Toward = [X, Y],
-    Dir is atan2(Y - Y0, X - X0) * 180 / pi.
+    known_pos(P, From),
+    vec_sub(Toward, From, D),
+    vec_dir(D, Dir).
 
 %   Where holdBall(P, _, Toward) keeps the ball: half-way out of the
 %   kickable area towards Toward.
@@ -728,11 +728,10 @@ goalie_guard_run(Pos) :-
 %   the cycle after it is sent, and turns first when Pos is not ahead.
 run_delay(P, Pos, D) :-
     (   known_pos(P, From), catch(val(playerDir(P), Dir), _, fail), number(Dir)
-    ->  vec_sub(Pos, From, [DX, DY]),
-        A is atan2(DY, DX)*180/pi,
-        Diff is abs(A - Dir),
-        Diff1 is min(Diff, 360 - Diff),
-        ( Diff1 > 10 -> D = 2 ; D = 1 )
+    ->  vec_sub(Pos, From, V),
+        vec_dir(V, A),
+        angle_off(A, Dir, Off),
+        ( Off > 10 -> D = 2 ; D = 1 )
     ;   D = 1
     ).
 

@@ -8,6 +8,8 @@
             vec_norm/2,                 % +A, -Norm
             vec_dist/3,                 % +A, +B, -Dist
             vec_unit/2,                 % +A, -Unit
+            vec_dir/2,                  % +A, -Degrees
+            angle_off/3,                % +Degrees1, +Degrees2, -Off
             decay_at/4,                 % +DecayModel, +T, -Pos, -Vel
             dash_distance/2,            % +Cycles, -Metres
             run_at/3,                   % +RunModel, +T, -Pos
@@ -205,6 +207,21 @@ segment_dist(A, B, P, D) :-
         vec_add(A, Off, Q),
         vec_dist(P, Q, D)
     ).
+
+%!  vec_dir(+A, -Degrees) is det.
+%
+%   The direction of A in degrees, (-180, 180], as the server measures a
+%   body direction.
+
+vec_dir([X, Y], D) :- D is atan2(Y, X) * 180 / pi.
+
+%!  angle_off(+A, +B, -Off) is det.
+%
+%   How far the directions A and B (degrees) lie apart, in [0, 180].
+
+angle_off(A, B, Off) :-
+    D is A - B,
+    Off is abs(D - 360 * round(D / 360)).
 
 %!  vec_unit(+A, -Unit) is det.
 %
@@ -513,9 +530,8 @@ kick_reach(Kicker, Dir, Ball, Speed) :-
     vec_norm(Rel, Dist),
     (   Dir == none
     ->  Off = 90.0
-    ;   Rel = [RX, RY],
-        A is atan2(RY, RX) * 180 / pi - Dir,
-        Off is abs(A - 360 * round(A / 360))
+    ;   vec_dir(Rel, A),
+        angle_off(A, Dir, Off)
     ),
     kick_speed(Dist, Off, Speed).
 

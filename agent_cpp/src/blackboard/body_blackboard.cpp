@@ -142,18 +142,8 @@ PeerStatus BodyBlackboard::controller() const {
   PeerStatus s;
   s.generation = seg_->live.controller_generation.load();
   s.pid = seg_->live.controller_pid.load();
-  switch (detail::probe(seg_->live.controller_mutex)) {
-    case detail::ProbeResult::kHeld:
-      s.state = PeerState::kAttached;
-      break;
-    case detail::ProbeResult::kOwnerDied:
-      s.state = PeerState::kDied;
-      break;
-    case detail::ProbeResult::kFree:
-      // A controller that detaches cleanly clears its pid first.
-      s.state = s.pid != 0 ? PeerState::kDied : PeerState::kAbsent;
-      break;
-  }
+  // A controller that detaches cleanly clears its pid first.
+  s.state = detail::peer_state(seg_->live.controller_mutex, s.pid == 0);
   return s;
 }
 

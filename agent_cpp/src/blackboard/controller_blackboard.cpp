@@ -92,19 +92,8 @@ PeerStatus ControllerBlackboard::body() const {
   PeerStatus s;
   s.generation = seg_->live.body_generation.load();
   s.pid = seg_->live.body_pid.load();
-  switch (detail::probe(seg_->live.body_mutex)) {
-    case detail::ProbeResult::kHeld:
-      s.state = PeerState::kAttached;
-      break;
-    case detail::ProbeResult::kOwnerDied:
-      s.state = PeerState::kDied;
-      break;
-    case detail::ProbeResult::kFree:
-      s.state = seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited)
-                    ? PeerState::kAbsent
-                    : PeerState::kDied;
-      break;
-  }
+  const bool exited = seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited);
+  s.state = detail::peer_state(seg_->live.body_mutex, exited);
   return s;
 }
 

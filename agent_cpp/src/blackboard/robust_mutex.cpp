@@ -58,4 +58,16 @@ ProbeResult probe(pthread_mutex_t& m) {
   return ProbeResult::kOwnerDied;
 }
 
+PeerState peer_state(pthread_mutex_t& m, bool left_cleanly) {
+  switch (probe(m)) {
+    case ProbeResult::kHeld:
+      return PeerState::kAttached;
+    case ProbeResult::kOwnerDied:
+      return PeerState::kDied;
+    case ProbeResult::kFree:
+      break;
+  }
+  return left_cleanly ? PeerState::kAbsent : PeerState::kDied;
+}
+
 }  // namespace icp::agent::bb::detail
