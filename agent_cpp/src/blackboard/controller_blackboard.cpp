@@ -92,7 +92,8 @@ PeerStatus ControllerBlackboard::body() const {
   PeerStatus s;
   s.generation = seg_->live.body_generation.load();
   s.pid = seg_->live.body_pid.load();
-  const bool exited = seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited);
+  const bool exited =
+      seg_->live.body_state.load() == static_cast<std::uint32_t>(BodyState::kExited);
   s.state = detail::peer_state(seg_->live.body_mutex, exited);
   return s;
 }
