@@ -353,10 +353,10 @@ wait_cond(prioritized_interrupts(L), Ctx, S, D, W) :- !,
     wait_cond('$pi'(Cs), Ctx, S, D, W).
 wait_cond('$pi'(Cs), Ctx, S, D, W) :- !,
     member(C, Cs),
-    (   C = idle(I) -> interrupt_cond(I, W)
+    (   C = idle(I) -> idle_wait_cond(I, Ctx, S, D, W)
     ;   C = run(B, I),
         (   wait_cond(B, Ctx, S, D, W)
-        ;   final(Ctx, B, S), interrupt_cond(I, W)
+        ;   final(Ctx, B, S), idle_wait_cond(I, Ctx, S, D, W)
         )
     ).
 wait_cond(A, Ctx, S, D, W) :-
@@ -370,6 +370,25 @@ wait_cond(A, Ctx, S, D, W) :-
         D1 is D + 1,
         wait_cond(Body, Ctx, S, D1, W)
     ;   unhandled(wait_conditions/4, program, A)
+    ).
+
+%   An idle interrupt waits for its condition; when the condition holds
+%   but the body cannot step yet, for the body's own wake-ups under each
+%   binding that makes the condition true, conjoined with it (the
+%   interrupt fires only while its condition holds), and for the
+%   condition to end (the interrupts may then be final). Without them
+%   such an interrupt had no wake-up at all: blocked for good in
+%   projection, polled on-line.
+idle_wait_cond(I, Ctx, S, D, W) :-
+    interrupt_cond(I, C0),
+    (   \+ holds(Ctx, C0, S)
+    ->  W = C0
+    ;   (   W = neg(C0)
+        ;   interrupt_parts(I, C, P),
+            holds(Ctx, C, S),
+            wait_cond(P, Ctx, S, D, W0),
+            W = and(C, W0)
+        )
     ).
 
 %!  advance(+Ctx, +P, +S, -S1, -T) is semidet.
