@@ -8,6 +8,7 @@ add_library(icp_protocol STATIC
   src/param_messages.cpp
   src/command_parser.cpp
   src/command_printer.cpp
+  src/command_limits.cpp
   src/server_message_parser.cpp
   src/server_message_printer.cpp
   src/observation_parser.cpp
@@ -21,6 +22,7 @@ add_executable(icp_protocol_tests
   tests/sexp_test.cpp
   tests/player_command_test.cpp
   tests/trainer_command_test.cpp
+  tests/command_limits_test.cpp
   tests/server_message_test.cpp
   tests/params_test.cpp
   tests/play_mode_test.cpp

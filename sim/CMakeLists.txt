@@ -4,6 +4,7 @@ add_library(icp_sim
   src/motion_model.cpp
   src/player_actions.cpp
   src/world.cpp
+  src/world_check.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp
@@ -32,6 +33,7 @@ add_executable(icp_sim_tests
   tests/messages_test.cpp
   tests/scenario_test.cpp
   tests/udp_sync_test.cpp
+  tests/command_bounds_test.cpp
   tests/see_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)

@@ -147,6 +147,16 @@ TEST(Fine, OneCommandThenDone) {
   EXPECT_EQ(k.reason, "not_kickable");
 }
 
+TEST(Fine, ArgumentsAreBoundedToTheServersRanges) {
+  // The server refuses a command outside its ranges: the body never sends one.
+  Scene s({0, 0}, 0, {0.5, 0});
+  s.wm.update(s.f.fs);
+  EXPECT_EQ(to_protocol(Dash(150).step(s.wm).command), "(dash 100 0)");
+  EXPECT_EQ(to_protocol(Turn(-400).step(s.wm).command), "(turn -180)");
+  EXPECT_EQ(to_protocol(Move(1e308, -50).step(s.wm).command), "(move 57.5 -39)");
+  EXPECT_EQ(to_protocol(Kick(120, 270).step(s.wm).command), "(kick 100 -90)");
+}
+
 TEST(Medium, TurnToPointFacesThePoint) {
   Scene s({0, 0}, 0, {20, 20});
   s.wm.update(s.f.fs);

@@ -6,6 +6,7 @@
 #include "icp/protocol/overloaded.hpp"
 #include "icp/sim/bot.hpp"
 #include "icp/sim/player_actions.hpp"
+#include "icp/sim/world_check.hpp"
 
 namespace icp::sim {
 namespace {
@@ -318,6 +319,11 @@ void Game::step() {
     update_stamina(params_, p);
   }
   ++time_;
+  if (auto bad = non_finite_state(world_)) {
+    failure_ = std::move(*bad);
+    end("non_finite");
+    return;
+  }
   if (auto_kick_off_ > 0 && time_ >= auto_kick_off_ &&
       referee_.mode() == protocol::PlayMode::BeforeKickOff) {
     referee_.change_mode(world_, protocol::PlayMode::KickOffL, time_);

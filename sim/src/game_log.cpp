@@ -99,6 +99,7 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   j["seed"] = seed;
   j["outcome"] = game.outcome() ? game.outcome()->name : std::string("running");
   j["cycle"] = game.outcome() ? game.outcome()->cycle : game.time();
+  if (!game.failure().empty()) j["failure"] = game.failure();
   j["score"] = {game.referee().score()[0], game.referee().score()[1]};
   j["ball"] = {w.ball().pos.x(), w.ball().pos.y()};
   j["ball_vel"] = {w.ball().vel.x(), w.ball().vel.y()};

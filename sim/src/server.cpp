@@ -10,6 +10,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "icp/protocol/command_limits.hpp"
 #include "icp/protocol/command_parser.hpp"
 #include "icp/protocol/overloaded.hpp"
 #include "icp/protocol/param_messages.hpp"
@@ -167,6 +168,11 @@ void Server::on_client(Client& c, const std::string& text) {
       ++errors_;
       c.socket.send_to(c.peer, error_text("illegal_command_form"));
     };
+    if (const auto why = protocol::out_of_range(command, params_)) {
+      info("refused from " + c.peer.to_string() + ": " + *why);
+      refuse();
+      continue;
+    }
     const auto play = [&](const auto& cmd) { game_.submit(c.player, cmd); };
     std::visit(protocol::Overloaded{
                    [&](const protocol::DoneCmd&) { c.done = true; },
@@ -212,6 +218,12 @@ void Server::on_trainer(const protocol::Datagram& d) {
   }
   for (const protocol::TrainerCommand& command : parsed.commands) {
     bool left = false;
+    if (const auto why = protocol::out_of_range(command, params_)) {
+      info("refused from trainer " + t.peer.to_string() + ": " + *why);
+      ++errors_;
+      trainer_socket_.send_to(t.peer, error_text("illegal_command_form"));
+      continue;
+    }
     const std::string reply = std::visit(
         protocol::Overloaded{
             [&](const protocol::TrainerInitCmd&) -> std::string {
@@ -422,6 +434,12 @@ int Server::run(const std::atomic<bool>& stop) {
     send_cycle_messages();
   }
   finish(game_.outcome()->name);
+  if (!game_.failure().empty()) {
+    // An error, not a result: said even with --quiet, and a distinct exit code.
+    std::cerr << "icp_server: error: the world is no longer finite after cycle " << game_.time()
+              << ": " << game_.failure() << " (outcome non_finite)" << std::endl;
+    return 3;
+  }
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include "icp/protocol/number_format.hpp"
 #include "icp/protocol/sexp.hpp"
 #include "icp/sim/server.hpp"
+#include "udp_test_client.hpp"
 
 namespace icp::sim {
 namespace {
@@ -22,22 +23,7 @@ const char* kScenario = R"({
     {"unum": 7, "control": "external", "pos": [-30, 20], "body": 0}]}}
 })";
 
-struct Client {
-  protocol::UdpSocket socket{"127.0.0.1", 0};
-  protocol::Endpoint server;
-
-  std::optional<std::string> receive(int timeout_ms = 3000) {
-    pollfd fd{socket.fd(), POLLIN, 0};
-    if (::poll(&fd, 1, timeout_ms) <= 0) return std::nullopt;
-    auto d = socket.receive();
-    if (!d) return std::nullopt;
-    server = d->from;  // replies come from the per-client port
-    std::string t = d->text;
-    while (!t.empty() && t.back() == '\0') t.pop_back();
-    return t;
-  }
-  void send(const std::string& text) { socket.send_to(server, text); }
-};
+using test_support::Client;
 
 /// Own position from a fullstate message: the ((p l 7 0) x y ...) entry.
 std::optional<Eigen::Vector2d> own_position(const std::string& fullstate) {

@@ -86,10 +86,15 @@ class Game {
   void trainer_recover();
 
   /// Runs one cycle: bots decide, commands execute, physics, stamina, time
-  /// advances, the referee judges, end conditions are checked.
+  /// advances, the referee judges, end conditions are checked. A world that
+  /// is no longer finite ends the game at once with outcome `non_finite`
+  /// (failure() names the quantity), before the referee or Box2D see it.
   void step();
 
   const std::optional<Outcome>& outcome() const { return outcome_; }
+  /// Why the game ended with outcome `non_finite` ("ball position (nan, 0)");
+  /// empty otherwise.
+  const std::string& failure() const { return failure_; }
   /// Ends the game with `name` unless it has ended already.
   void end(const std::string& name);
 
@@ -127,6 +132,7 @@ class Game {
   std::set<std::pair<char, int>> had_ball_;
   int time_ = 0;
   std::optional<Outcome> outcome_;
+  std::string failure_;
   std::vector<RefereeCall> calls_;
   std::vector<Said> said_;
   std::vector<KickEvent> kick_history_;

@@ -57,7 +57,8 @@ class Server {
   std::uint16_t trainer_port() const { return trainer_socket_.port(); }
 
   /// Runs until the game ends or `stop` becomes true; writes the outcome.
-  /// Returns 0 when the game ended, 2 for missing clients, 130 when stopped.
+  /// Returns 0 when the game ended, 2 for missing clients, 3 when the world
+  /// stopped being finite (outcome non_finite), 130 when stopped.
   int run(const std::atomic<bool>& stop);
 
   const Game& game() const { return game_; }

@@ -2,7 +2,9 @@
 
 #include "icp/agent/ability.hpp"
 
-/// Fine abilities: one server command, done in the cycle they are sent.
+/// Fine abilities: one server command, done in the cycle they are sent. Their
+/// arguments are bounded to the server's ranges first (as rcssserver would
+/// bound them), since our server refuses a command outside them.
 namespace icp::agent {
 
 /// kick(power, dir): dir relative to the body. Fails `not_kickable`.
@@ -21,9 +23,7 @@ class Dash : public Ability {
  public:
   explicit Dash(double power) : power_(power) {}
   const char* name() const override { return "dash"; }
-  AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(protocol::DashCmd{power_, 0.0});
-  }
+  AbilityStep step(const WorldModel& wm) override;
 
  private:
   double power_;
@@ -34,9 +34,7 @@ class Turn : public Ability {
  public:
   explicit Turn(double moment) : moment_(moment) {}
   const char* name() const override { return "turn"; }
-  AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(protocol::TurnCmd{moment_});
-  }
+  AbilityStep step(const WorldModel& wm) override;
 
  private:
   double moment_;
@@ -47,9 +45,7 @@ class Move : public Ability {
  public:
   Move(double x, double y) : x_(x), y_(y) {}
   const char* name() const override { return "move"; }
-  AbilityStep step(const WorldModel&) override {
-    return AbilityStep::done(protocol::MoveCmd{x_, y_});
-  }
+  AbilityStep step(const WorldModel& wm) override;
 
  private:
   double x_, y_;
