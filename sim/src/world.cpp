@@ -32,10 +32,12 @@ void add_disc(b2Body* body, double radius, double mass, float restitution) {
 
 }  // namespace
 
-/// Records which player last touched the ball.
+/// Records which player last touched the ball, and lets a kicked ball pass
+/// its kicker (see World::step).
 class World::ContactListener : public b2ContactListener {
  public:
-  explicit ContactListener(std::optional<std::size_t>& last) : last_(last) {}
+  ContactListener(std::optional<std::size_t>& last, const std::optional<std::size_t>& passes)
+      : last_(last), passes_(passes) {}
   void BeginContact(b2Contact* contact) override {
     const auto a = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
     const auto b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
@@ -47,17 +49,25 @@ class World::ContactListener : public b2ContactListener {
         contact->GetFixtureB()->GetUserData().pointer == kNetTag) {
       contact->SetRestitution(0.0f);
     }
+    if (passes_) {
+      const auto a = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
+      const auto b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
+      const std::uintptr_t kicker = kPlayerTagBase + *passes_;
+      if ((a == kBallTag && b == kicker) || (b == kBallTag && a == kicker))
+        contact->SetEnabled(false);
+    }
   }
 
  private:
   std::optional<std::size_t>& last_;
+  const std::optional<std::size_t>& passes_;
 };
 
 World::World(const protocol::ServerParams& params, std::uint64_t seed)
     : params_(params),
       rng_(seed),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
-      listener_(std::make_unique<ContactListener>(last_toucher_)) {
+      listener_(std::make_unique<ContactListener>(last_toucher_, ball_passes_)) {
   world_->SetAllowSleeping(false);
   world_->SetContactListener(listener_.get());
 
@@ -158,6 +168,7 @@ void World::set_enabled(std::size_t i, bool enabled) {
 void World::push_ball(std::size_t kicker, const Eigen::Vector2d& accel) {
   ball_.accel += accel;
   last_toucher_ = kicker;
+  kicker_ = kicker;
 }
 
 void World::push_player(std::size_t i, const Eigen::Vector2d& accel) {
@@ -199,6 +210,17 @@ void World::step() {
     player_bodies_[i]->SetTransform(to_b2(p.pos), 0.0f);
     player_bodies_[i]->SetLinearVelocity(to_b2(p.vel));
   }
+
+  // rcssserver resolves a collision only where a cycle's move ends in an
+  // overlap, so a ball kicked across its kicker's body passes it; Box2D's
+  // continuous collision would bounce it back off the kicker.
+  ball_passes_.reset();
+  if (kicker_ && players_.at(*kicker_).enabled) {
+    const PlayerState& k = players_[*kicker_];
+    const double end_gap = ((ball_.pos + ball_.vel) - (k.pos + k.vel)).norm();
+    if (end_gap > params_.player_size + params_.ball_size) ball_passes_ = kicker_;
+  }
+  kicker_.reset();
 
   const int steps = params_.physics_steps_per_cycle < 2 ? 2 : params_.physics_steps_per_cycle;
   const float dt = 1.0f / static_cast<float>(steps);

@@ -164,6 +164,37 @@ TEST(Collision, BallBouncesOffAPlayerInsteadOfPassingThrough) {
   EXPECT_EQ(world.last_toucher(), std::optional<std::size_t>(0));
 }
 
+// A ball behind-left of its kicker, kicked forward-right across the body
+// (the double pass's first pass in one perturbed situation): rcssserver
+// moves it to the end of its move, which is clear of the kicker.
+TEST(Collision, ABallKickedAcrossItsKickersBodyPassesIt) {
+  const protocol::ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t kicker = world.add_player(player_at(-16.51, 5.53, 0.0));
+  world.place_ball({-16.84, 6.16});
+  const Eigen::Vector2d accel =
+      kick_acceleration(sp, world.player(kicker), world.ball(), 85.6, -79.1, nullptr);
+  const Eigen::Vector2d start = world.ball().pos;
+  world.push_ball(kicker, accel);
+  world.step();
+  EXPECT_NEAR((world.ball().pos - (start + accel)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((world.ball().vel - accel * sp.ball_decay).norm(), 0.0, 1e-6);
+  world.step();  // and it rolls on, away from the kicker
+  EXPECT_GT((world.ball().pos - world.player(kicker).pos).norm(), 2.0);
+}
+
+// A kick whose move would end inside the kicker still collides.
+TEST(Collision, ABallKickedIntoItsKickerDoesNotEndInsideIt) {
+  const protocol::ServerParams sp = exact();
+  World world(sp, 1);
+  const std::size_t kicker = world.add_player(player_at(0.0, 0.0, 0.0));
+  world.place_ball({0.8, 0.0});
+  world.push_ball(kicker, {-0.8, 0.0});
+  world.step();
+  EXPECT_GE((world.ball().pos - world.player(kicker).pos).norm(),
+            sp.player_size + sp.ball_size - 0.05);
+}
+
 TEST(Collision, ABallShotIntoTheGoalStaysInTheNet) {
   const protocol::ServerParams sp = exact();
   World world(sp, 1);

@@ -19,7 +19,9 @@ class b2Body;
 /// motion model: once a cycle the pending accelerations are clamped and added
 /// (vel += accel, speed clamped, noise added), Box2D moves every object by its
 /// velocity in `physics_steps_per_cycle` sub-steps with zero damping and
-/// resolves collisions, then velocities are multiplied by their decay.
+/// resolves collisions, then velocities are multiplied by their decay. A ball
+/// kicked across its kicker's body passes it unless the move ends in an
+/// overlap (rcssserver checks collisions only where a move ends).
 /// One Box2D time unit is one cycle, so velocities are metres per cycle.
 namespace icp::sim {
 
@@ -77,6 +79,8 @@ class World {
   std::vector<PlayerState> players_;
   BallState ball_;
   std::optional<std::size_t> last_toucher_;
+  std::optional<std::size_t> kicker_;       ///< who kicked the ball this cycle
+  std::optional<std::size_t> ball_passes_;  ///< the kicker the ball passes this step
 };
 
 }  // namespace icp::sim
