@@ -34,6 +34,7 @@ add_executable(icp_sim_tests
   tests/scenario_test.cpp
   tests/udp_sync_test.cpp
   tests/command_bounds_test.cpp
+  tests/datagram_size_test.cpp
   tests/see_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)

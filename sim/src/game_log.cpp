@@ -91,7 +91,7 @@ void GameLog::write_cycle(const Game& game, const std::vector<RefereeCall>& call
 }
 
 std::string format_outcome(const Game& game, std::uint64_t seed, const std::string& log_path,
-                           long errors) {
+                           long errors, long oversized) {
   using json = nlohmann::ordered_json;
   const World& w = game.world();
   json j;
@@ -129,6 +129,7 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   }
   j["referee"] = calls;
   j["protocol_errors"] = errors;
+  j["oversized_datagrams"] = oversized;
   j["log"] = log_path;
   return j.dump(2) + "\n";
 }

@@ -124,6 +124,18 @@ void Server::add_client(const protocol::Endpoint& peer, std::size_t player, doub
   clients_.push_back(std::move(c));
 }
 
+bool Server::refuse_oversized(const protocol::Datagram& d, const protocol::UdpSocket& via,
+                              const protocol::Endpoint& to) {
+  if (d.text.size() <= protocol::kMaxMessageSize) return false;
+  // Not a protocol message: parsing part of it would run half a datagram.
+  ++errors_;
+  ++oversized_;
+  info("refused a datagram of " + std::to_string(d.text.size()) + " bytes from " +
+       d.from.to_string() + " (at most " + std::to_string(protocol::kMaxMessageSize) + ")");
+  via.send_to(to, error_text("illegal_command_form"));
+  return true;
+}
+
 void Server::on_main_port(const protocol::Datagram& d) {
   const auto parsed = protocol::parse_player_message(d.text);
   if (parsed.commands.empty()) {
@@ -297,10 +309,14 @@ void Server::poll_once(int timeout_ms) {
   const int n = ::poll(fds.data(), fds.size(), timeout_ms);
   if (n <= 0) return;
   if (fds[0].revents & POLLIN) {
-    while (auto d = player_socket_.receive()) on_main_port(*d);
+    while (auto d = player_socket_.receive()) {
+      if (!refuse_oversized(*d, player_socket_, d->from)) on_main_port(*d);
+    }
   }
   if (fds[1].revents & POLLIN) {
-    while (auto d = trainer_socket_.receive()) on_trainer(*d);
+    while (auto d = trainer_socket_.receive()) {
+      if (!refuse_oversized(*d, trainer_socket_, d->from)) on_trainer(*d);
+    }
   }
   const std::size_t known = fds.size() - 2;
   for (std::size_t k = 0; k < known && k < clients_.size(); ++k) {
@@ -309,7 +325,7 @@ void Server::poll_once(int timeout_ms) {
     while (auto d = c.socket.receive()) {
       if (c.player == static_cast<std::size_t>(-1)) break;
       c.peer = d->from;
-      on_client(c, d->text);
+      if (!refuse_oversized(*d, c.socket, c.peer)) on_client(c, d->text);
     }
   }
   std::erase_if(clients_, [](const std::unique_ptr<Client>& c) {
@@ -386,7 +402,8 @@ void Server::finish(const std::string& reason) {
   }
   if (!outcome_path_.empty()) {
     std::ofstream out(outcome_path_, std::ios::binary);
-    out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(), errors_);
+    out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(), errors_,
+                          oversized_);
   }
   if (!options_.quiet) {
     std::cout << "icp_server outcome=" << game_.outcome()->name

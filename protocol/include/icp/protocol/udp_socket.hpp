@@ -2,6 +2,7 @@
 
 #include <netinet/in.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +19,11 @@ struct Endpoint {
   }
   std::string to_string() const;
 };
+
+/// rcssserver's largest message (MaxMesg), in either direction: a datagram
+/// longer than this is not a message of the protocol. rcssserver reads only
+/// its first 8,192 bytes; our server refuses it whole (SIM.md).
+inline constexpr std::size_t kMaxMessageSize = 8192;
 
 struct Datagram {
   std::string text;

@@ -48,8 +48,9 @@ class GameLog {
 std::string format_show(const Game& game);
 
 /// The outcome JSON text: {"scenario","seed","outcome","cycle","score":[l,r],
-/// "ball":[x,y],"ball_vel":[vx,vy],"play_mode","players":[...],"log"}.
+/// "ball":[x,y],"ball_vel":[vx,vy],"play_mode","players":[...],
+/// "protocol_errors","oversized_datagrams","log"}.
 std::string format_outcome(const Game& game, std::uint64_t seed, const std::string& log_path,
-                           long errors);
+                           long errors, long oversized = 0);
 
 }  // namespace icp::sim

@@ -63,6 +63,9 @@ class Server {
 
   const Game& game() const { return game_; }
   long protocol_errors() const { return errors_; }
+  /// Datagrams refused for being longer than protocol::kMaxMessageSize
+  /// (also counted in protocol_errors()).
+  long oversized_datagrams() const { return oversized_; }
   std::uint64_t cycles_run() const { return cycles_; }
 
  private:
@@ -84,6 +87,10 @@ class Server {
   void on_main_port(const protocol::Datagram& d);
   void on_client(Client& c, const std::string& text);
   void on_trainer(const protocol::Datagram& d);
+  /// Refuses (answers, counts, logs) a datagram over the protocol's size;
+  /// true when it did, and then nothing of it is parsed.
+  bool refuse_oversized(const protocol::Datagram& d, const protocol::UdpSocket& via,
+                        const protocol::Endpoint& to);
   void add_client(const protocol::Endpoint& peer, std::size_t player, double version,
                   bool reconnect);
   void send_cycle_messages();
@@ -103,6 +110,7 @@ class Server {
   std::string outcome_path_;
   Rng see_rng_;  ///< the visual sensor's own noise, apart from the physics
   long errors_ = 0;
+  long oversized_ = 0;
   std::uint64_t cycles_ = 0;
   bool finished_ = false;
 };
