@@ -13,6 +13,7 @@ run() {
   "$@" || { echo "benchmark failed: $*" >&2; status=1; }
 }
 [ -f interpreter/bench/progression.pl ] && run "progression vs regression" swipl interpreter/bench/progression.pl
+[ -f interpreter/bench/search.pl ] && run "search over loops (first solution)" swipl interpreter/bench/search.pl docs/bench/search.md
 [ -x "$build/sim/icp_sim_bench" ] && run "soccer server cycles per second" "$build/sim/icp_sim_bench" --out docs/bench/sim.md
 [ -f agent_cpp/bench/run.sh ] && run "blackboard round trip" bash agent_cpp/bench/run.sh "$build"
 [ ! -f agent_cpp/bench/run.sh ] && [ -f agent_cpp/bench/run_blackboard_bench.sh ] && run "blackboard round trip" bash agent_cpp/bench/run_blackboard_bench.sh "$build"

@@ -42,7 +42,10 @@ and how a withCtrl branch is cut off at the first time its condition
 fails. On-line, the environment's clock plays that role.
 
 `if` and `while` conditions are not steps of their own (ConGolog); `?(C)`
-is. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
+is. A sequence whose first element is final steps that element first
+on-line (committed execution) and the rest first off-line (projection and
+search find short executions of loops first); `search/1` deepens its
+bound on the number of steps. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
 when both are. Procedure arguments are passed by name (IndiGolog); action
 arguments are evaluated when the action is executed.
 
@@ -58,8 +61,15 @@ domain raises `existence_error(icp_program, Name/Arity)`.
 trans(_, P, _, _, _, _) :- var(P), !, instantiation_error(P).
 trans(_, [], _, _, _, _) :- !, fail.
 trans(Ctx, [P|Ps], S, P1, S1, St) :- !,
-    (   trans(Ctx, P, S, Q, S1, St), seq(Q, Ps, P1)
-    ;   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
+    (   ctx_mode(Ctx, offline)
+    ->  % off-line, a final first element is skipped first: a loop ends as
+        % soon as the rest can go on, instead of running to max_steps first
+        (   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
+        ;   trans(Ctx, P, S, Q, S1, St), seq(Q, Ps, P1)
+        )
+    ;   (   trans(Ctx, P, S, Q, S1, St), seq(Q, Ps, P1)
+        ;   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
+        )
     ).
 trans(Ctx, ?(C), S, [], S, test(C)) :- !, ctx_silent_step(Ctx, none), holds(Ctx, C, S).
 trans(Ctx, waitFor(C), S, [], S, test(C)) :- !, ctx_silent_step(Ctx, none), once(holds(Ctx, C, S)).
@@ -125,11 +135,9 @@ trans(Ctx, '$sel'(Sel, A, B), S, P1, S1, St) :- !,
     ).
 trans(Ctx, search(P), S, search(P1), S1, St) :- !,
     ctx_with_mode(Ctx, offline, Off),
-    trans(Off, P, S, Q, S1, St0),
-    bind_prob(St0, Q),
-    completes(Off, Q, S1, 0),
-    !,
-    St = St0, P1 = Q.
+    ctx_opt(Off, max_steps, Max),
+    B is min(2, Max),
+    search_step(Off, P, S, B, Max, P1, S1, St).
 trans(_, print(T), S, [], S, print(T)) :- !.
 trans(Ctx, A, S, P1, S1, St) :-
     ctx_dom(Ctx, Dom),
@@ -217,16 +225,39 @@ interrupt_cond(I, _) :- type_error(icp_interrupt, I).
 bind_prob(prob(_, Sel), _) :- !, ( Sel = left ; Sel = right ).
 bind_prob(_, _).
 
-completes(Ctx, P, S, N) :-
-    ctx_opt(Ctx, max_steps, Max),
-    N < Max,
-    ctx_memory_check(Ctx),
-    (   final(Ctx, P, S)
-    ->  true
-    ;   offline_step(Ctx, P, S, P1, S1, St),
-        bind_prob(St, P1),
-        N1 is N + 1,
-        completes(Ctx, P1, S1, N1)
+%   The first step of P (in the off-line order) after which an off-line
+%   execution of the rest completes, by iterative deepening on the number
+%   of steps (bounds 2, 4, 8, ..., max_steps), so the step of a short
+%   execution is found first: a depth-first search bounded by max_steps
+%   only dove into the first unbounded loop (two concurrent loops and a
+%   test: exponential in max_steps), and a step that leads nowhere was
+%   explored to that depth before the next one was tried. A bound is
+%   deepened only if some branch was cut off by it (Cut), so a search
+%   without any execution ends once every branch has ended.
+search_step(Ctx, P, S, B, Max, P1, S1, St) :-
+    Cut = cut(false),
+    (   trans(Ctx, P, S, Q, S2, St0),
+        bind_prob(St0, Q),
+        completes_within(Ctx, Q, S2, 1, B, Cut)
+    ->  P1 = Q, S1 = S2, St = St0
+    ;   arg(1, Cut, true),
+        B < Max
+    ->  B1 is min(Max, B * 2),
+        search_step(Ctx, P, S, B1, Max, P1, S1, St)
+    ).
+
+completes_within(Ctx, P, S, N, B, Cut) :-
+    (   N >= B
+    ->  nb_setarg(1, Cut, true),
+        fail
+    ;   ctx_memory_check(Ctx),
+        (   final(Ctx, P, S)
+        ->  true
+        ;   offline_step(Ctx, P, S, P1, S1, St),
+            bind_prob(St, P1),
+            N1 is N + 1,
+            completes_within(Ctx, P1, S1, N1, B, Cut)
+        )
     ).
 
 %!  offline_step(+Ctx, +P, +S, -P1, -S1, -Step) is nondet.

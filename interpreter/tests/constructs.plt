@@ -56,7 +56,12 @@ test(pi_in_loop_fresh_each_iteration) :-
     acts(while(n < 2, pi(x, [?(x = n), set(x), inc])), [set(0), inc, set(1), inc]).
 test(star) :- acts([star(inc), ?(n = 2)], [inc, inc]).
 test(star_zero_or_more) :- all([star(inc), a], L), length(L, 11), assertion(memberchk([a], L)).
-test(star_body_first) :- acts([star(inc), a], A), length(A, 11).
+% off-line a final first element is skipped first (the loop ends as soon
+% as the rest can go on); on-line its own step comes first
+test(star_rest_first_offline) :- acts([star(inc), a], [a]).
+test(star_body_first_online, [St-Ex == done-[inc, inc, inc, inc, inc, inc, inc, inc, inc, inc, a]]) :-
+    ctx(C), icp_ctx:ctx_dom(C, D),
+    icp_run_sim(D, [star(inc), a], [], result(St, _, Ex)).
 test(conc_interleavings, [L == [[a, b], [b, a]]]) :- all(conc(a, b), L).
 test(conc_list) :- all(conc([a, b, c]), L), length(L, 6).
 test(pconc_priority_high_first) :- acts(pconc([a, b], [c]), [a, b, c]).
