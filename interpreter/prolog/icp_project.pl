@@ -28,7 +28,9 @@ transition semantics (icp_trans) and lets time pass with advance/5.
   below the option `prune` (default 1e-6) is dropped; the dropped mass is
   reported as `pruned`.
 - Nondeterminism (`ndet`, `pi`, `conc`, ...) is resolved by backtracking:
-  the first alternative, in program order, that completes is taken, where
+  the first alternative, in program order (waiting alternatives in the
+  order of their wake-ups, icp_trans:offline_step/6), that completes is
+  taken, where
   an alternative that reaches a `prob` fork completes if at least one
   trace below the fork does (at most 64 alternatives are tried per fork
   point; if none completes, the first one is kept and its traces fail).

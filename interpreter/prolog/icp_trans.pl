@@ -39,7 +39,11 @@ earliest time at which one of the conditions that could unblock it
 `withCtrl`, interrupt conditions, preconditions of blocked actions, a
 flipping `if`/`while` condition) holds; this is how concurrent waits race
 and how a withCtrl branch is cut off at the first time its condition
-fails. On-line, the environment's clock plays that role.
+fails. On-line, the environment's clock plays that role. Off-line,
+offline_step/6 adds, on backtracking, the time in choices: an `ndet` or
+`pi/3` alternative that cannot step now may be chosen ahead so that time
+passes to its own wake-up, and a `conc` branch may be held back until the
+other one's wake-up.
 
 `if` and `while` conditions are not steps of their own (ConGolog); `?(C)`
 is. A sequence whose first element is final steps that element first
@@ -61,7 +65,9 @@ domain raises `existence_error(icp_program, Name/Arity)`.
 trans(_, P, _, _, _, _) :- var(P), !, instantiation_error(P).
 trans(_, [], _, _, _, _) :- !, fail.
 trans(Ctx, [P|Ps], S, P1, S1, St) :- !,
-    (   ctx_mode(Ctx, offline)
+    (   ctx_mode(Ctx, offline),
+        ctx_dom(Ctx, Dom),
+        final_with_steps(P, Dom, 0)
     ->  % off-line, a final first element is skipped first: a loop ends as
         % soon as the rest can go on, instead of running to max_steps first
         (   final(Ctx, P, S), trans(Ctx, Ps, S, P1, S1, St)
@@ -148,6 +154,78 @@ trans(Ctx, A, S, P1, S1, St) :-
         proc_body(Dom, A, Body),
         trans(Ctx, Body, S, P1, S1, St)
     ;   unhandled(trans/6, program, A)
+    ).
+
+%   final_with_steps(+P, +Dom, +Depth): P may be final and have a step
+%   at once, judged from its form alone (no condition is evaluated; a
+%   procedure's body is looked at). Only then does the order of a
+%   sequence's two alternatives matter; checking final/3 first at every
+%   step cost the fine-grained projections a third more time.
+final_with_steps(P, _, _) :- var(P), !.
+final_with_steps(_, _, D) :- D > 20, !.
+final_with_steps([], _, _) :- !, fail.
+final_with_steps(?(_), _, _) :- !, fail.
+final_with_steps(waitFor(_), _, _) :- !, fail.
+final_with_steps(print(_), _, _) :- !, fail.
+final_with_steps(prob(_, _, _), _, _) :- !, fail.
+final_with_steps(star(_), _, _) :- !.
+final_with_steps(while(_, P), Dom, D) :- !, may_be_final(P, Dom, D).
+final_with_steps(if(_, A, B), Dom, D) :- !,
+    ( final_with_steps(A, Dom, D) -> true ; final_with_steps(B, Dom, D) ).
+final_with_steps(if(_, A), Dom, D) :- !, final_with_steps(A, Dom, D).
+final_with_steps([P|Ps], Dom, D) :- !,
+    may_be_final(P, Dom, D), may_be_final(Ps, Dom, D),
+    ( final_with_steps(P, Dom, D) -> true ; final_with_steps(Ps, Dom, D) ).
+final_with_steps(ndet(A, B), Dom, D) :- !,
+    ( may_be_final(A, Dom, D) -> true ; may_be_final(B, Dom, D) ).
+final_with_steps(conc(A, B), Dom, D) :- !, final_with_steps([A, B], Dom, D).
+final_with_steps(pconc(A, B), Dom, D) :- !, final_with_steps([A, B], Dom, D).
+final_with_steps(conc(L), Dom, D) :- !, is_list(L), final_with_steps(L, Dom, D).
+final_with_steps(pconc(L), Dom, D) :- !, is_list(L), final_with_steps(L, Dom, D).
+final_with_steps(pi(_, P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps(pi(_, _, P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps(withCtrl(_, P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps(abortIf(_, P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps(search(P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps('$sel'(_, A, B), Dom, D) :- !, final_with_steps(ndet(A, B), Dom, D).
+final_with_steps('$pi'(_), _, _) :- !.
+final_with_steps(P, Dom, D) :- proc_form(P, Dom, D, final_with_steps).
+
+may_be_final(P, _, _) :- var(P), !.
+may_be_final(_, _, D) :- D > 20, !.
+may_be_final([], _, _) :- !.
+may_be_final([P|Ps], Dom, D) :- !, may_be_final(P, Dom, D), may_be_final(Ps, Dom, D).
+may_be_final(?(_), _, _) :- !, fail.
+may_be_final(waitFor(_), _, _) :- !, fail.
+may_be_final(print(_), _, _) :- !, fail.
+may_be_final(prob(_, _, _), _, _) :- !, fail.
+may_be_final(if(_, A, B), Dom, D) :- !,
+    ( may_be_final(A, Dom, D) -> true ; may_be_final(B, Dom, D) ).
+may_be_final(ndet(A, B), Dom, D) :- !, may_be_final(if(true, A, B), Dom, D).
+may_be_final(conc(A, B), Dom, D) :- !, may_be_final([A, B], Dom, D).
+may_be_final(pconc(A, B), Dom, D) :- !, may_be_final([A, B], Dom, D).
+may_be_final(conc(L), Dom, D) :- !, is_list(L), may_be_final(L, Dom, D).
+may_be_final(pconc(L), Dom, D) :- !, is_list(L), may_be_final(L, Dom, D).
+may_be_final(pi(_, P), Dom, D) :- !, may_be_final(P, Dom, D).
+may_be_final(pi(_, _, P), Dom, D) :- !, may_be_final(P, Dom, D).
+may_be_final(withCtrl(_, P), Dom, D) :- !, may_be_final(P, Dom, D).
+may_be_final(search(P), Dom, D) :- !, may_be_final(P, Dom, D).
+may_be_final('$sel'(_, A, B), Dom, D) :- !, may_be_final(ndet(A, B), Dom, D).
+may_be_final(P, _, _) :-
+    (   compound(P) ; atom(P) ), functor(P, N, A),
+    memberchk(N/A, [star/1, while/2, if/2, abortIf/2, prioritized_interrupts/1, '$pi'/1]),
+    !.
+may_be_final(P, Dom, D) :- proc_form(P, Dom, D, may_be_final).
+
+%   An action is never final and has no inner step; a procedure is judged
+%   by its body; anything else (malformed) is left to trans/6 and final/3.
+proc_form(P, Dom, D, Pred) :-
+    (   dom_is_action(Dom, P)
+    ->  fail
+    ;   dom_is_proc(Dom, P), catch(Dom:proc(P, Body), _, fail)
+    ->  D1 is D + 1,
+        call(Pred, Body, Dom, D1)
+    ;   true
     ).
 
 pi_variable(V) :-
@@ -263,12 +341,142 @@ completes_within(Ctx, P, S, N, B, Cut) :-
 %!  offline_step(+Ctx, +P, +S, -P1, -S1, -Step) is nondet.
 %
 %   A transition, or, if there is none, the passage of time to the
-%   earliest moment something can happen (`Step = time(T)`).
+%   earliest moment something can happen (`Step = time(T)`). Then, on
+%   backtracking, time in choices (docs/LANGUAGE.md section 4): an
+%   alternative of an `ndet` or a `pi/3`, blocked now, is chosen ahead of
+%   its first step and time passes to the resolved program's earliest
+%   wake-up; a branch of a `conc` is held back until the wake-up of the
+%   other, blocked one. These delays are tried in the order of their
+%   times, after the earliest wake-up (or now, if there were
+%   transitions): only the earliest wake-up used to be tried, so an
+%   alternative that would succeed after waiting longer never was.
 offline_step(Ctx, P, S, P1, S1, St) :-
     (   trans(Ctx, P, S, P1, S1, St)
     *-> true
-    ;   advance(Ctx, P, S, S1, T),
-        P1 = P, St = time(T)
+    ;   advance(Ctx, P, S, S2, T),
+        (   P1 = P, S1 = S2, St = time(T)
+        ;   choice_delay(Ctx, P, S, T, P1, S1, St)
+        )
+    ).
+offline_step(Ctx, P, S, P1, S1, St) :-
+    ctx_dom(Ctx, Dom),
+    has_choice(P, Dom, 0),          % from its form: most programs have none
+    once(trans(Ctx, P, S, _, _, _)),   % the transitions above were tried
+    state_now(S, Now),
+    choice_delay(Ctx, P, S, Now, P1, S1, St).
+
+choice_delay(Ctx, P, S, Min, P1, S1, time(T)) :-
+    ctx_dom(Ctx, Dom),
+    has_choice(P, Dom, 0),
+    findall(T0-(Q-S0),
+            ( resolve_choice(P, Ctx, S, 0, Q),
+              advance(Ctx, Q, S, S0, T0),
+              T0 > Min ),
+            Ds0),
+    keysort(Ds0, Ds),                    % stable: program order among equal times
+    member(T-(P1-S1), Ds).
+
+%   has_choice(+P, +Dom, +Depth): an ndet, a pi/3 or a conc occurs in P
+%   or in the bodies of the procedures it calls (no condition evaluated).
+has_choice(P, _, _) :- var(P), !, fail.
+has_choice(_, _, D) :- D > 20, !.
+has_choice(ndet(_, _), _, _) :- !.
+has_choice(pi(_, _, _), _, _) :- !.
+has_choice(conc(_, _), _, _) :- !.
+has_choice(conc(_), _, _) :- !.
+has_choice(P, Dom, D) :-
+    (   atom(P) ; compound(P) ),
+    (   dom_is_action(Dom, P)
+    ->  fail
+    ;   dom_is_proc(Dom, P)
+    ->  catch(Dom:proc(P, Body), _, fail),
+        D1 is D + 1,
+        has_choice(Body, Dom, D1)
+    ;   compound(P),
+        \+ P = ?(_), \+ P = waitFor(_), \+ P = print(_),
+        arg(_, P, A),
+        has_choice(A, Dom, D)
+    ),
+    !.
+
+%   resolve_choice(+P, +Ctx, +S, +Depth, -Q): P with one choice at its
+%   front resolved ahead of its first step: an alternative of an ndet or
+%   pi/3 that has no transition now, or a conc branch held back
+%   (withCtrl(now >= T, B)) until T, the wake-up of the other branch that
+%   has no transition now. Prioritized constructs (pconc's order,
+%   interrupts) are left alone, but choices inside pconc's parts count.
+resolve_choice(P, _, _, _, _) :- var(P), !, fail.
+resolve_choice(_, _, _, D, _) :- D > 60, !, fail.
+resolve_choice([], _, _, _, _) :- !, fail.
+resolve_choice([P|Ps], Ctx, S, D, Q) :- !,
+    (   resolve_choice(P, Ctx, S, D, P1), Q = [P1|Ps]
+    ;   final(Ctx, P, S), resolve_choice(Ps, Ctx, S, D, Q)
+    ).
+resolve_choice(ndet(A, B), Ctx, S, _, Q) :- !,
+    ( Q = A ; Q = B ),
+    \+ trans(Ctx, Q, S, _, _, _).
+resolve_choice(pi(V, Dm, P), Ctx, S, _, Q) :- !,
+    pi_variable(V),
+    domain_values(Ctx, S, Dm, Vs),
+    member(X, Vs),
+    icp_subst(V, X, P, Q),
+    \+ trans(Ctx, Q, S, _, _, _).
+resolve_choice(pi(V, P), Ctx, S, D, Q) :- !,
+    pi_variable(V),
+    icp_subst(V, _, P, P0),
+    resolve_choice(P0, Ctx, S, D, Q).
+resolve_choice(conc(L), Ctx, S, D, Q) :- !, nest(conc, L, P), resolve_choice(P, Ctx, S, D, Q).
+resolve_choice(pconc(L), Ctx, S, D, Q) :- !, nest(pconc, L, P), resolve_choice(P, Ctx, S, D, Q).
+resolve_choice(conc(A, B), Ctx, S, D, Q) :- !,
+    (   resolve_choice(A, Ctx, S, D, A1), Q = conc(A1, B)
+    ;   resolve_choice(B, Ctx, S, D, B1), Q = conc(A, B1)
+    ;   hold_back(A, B, Ctx, S, A1), Q = conc(A1, B)
+    ;   hold_back(B, A, Ctx, S, B1), Q = conc(A, B1)
+    ).
+resolve_choice(pconc(A, B), Ctx, S, D, Q) :- !,
+    (   resolve_choice(A, Ctx, S, D, A1), Q = pconc(A1, B)
+    ;   resolve_choice(B, Ctx, S, D, B1), Q = pconc(A, B1)
+    ).
+resolve_choice(withCtrl(C, P), Ctx, S, D, withCtrl(C, Q)) :- !, resolve_choice(P, Ctx, S, D, Q).
+resolve_choice(abortIf(C, P), Ctx, S, D, abortIf(C, Q)) :- !, resolve_choice(P, Ctx, S, D, Q).
+resolve_choice(if(C, A, B), Ctx, S, D, Q) :- !,
+    (   once(holds(Ctx, C, S))
+    ->  resolve_choice(A, Ctx, S, D, A1), Q = if(C, A1, B)
+    ;   resolve_choice(B, Ctx, S, D, B1), Q = if(C, A, B1)
+    ).
+resolve_choice(if(C, A), Ctx, S, D, Q) :- !, resolve_choice(if(C, A, []), Ctx, S, D, Q).
+%   one iteration resolved; its condition is still checked at its first step
+resolve_choice(while(C, P), Ctx, S, D, if(C, [Q, while(C, P)], [])) :- !,
+    once(holds(Ctx, C, S)),
+    resolve_choice(P, Ctx, S, D, Q).
+resolve_choice(star(P), Ctx, S, D, [Q, star(P)]) :- !, resolve_choice(P, Ctx, S, D, Q).
+resolve_choice('$sel'(Sel, A, B), Ctx, S, D, Q) :- !,
+    (   Sel == left -> resolve_choice(A, Ctx, S, D, Q) ; resolve_choice(B, Ctx, S, D, Q) ).
+resolve_choice(?(_), _, _, _, _) :- !, fail.
+resolve_choice(waitFor(_), _, _, _, _) :- !, fail.
+resolve_choice(print(_), _, _, _, _) :- !, fail.
+resolve_choice(prob(_, _, _), _, _, _, _) :- !, fail.
+resolve_choice(search(_), _, _, _, _) :- !, fail.          % its own lookahead
+resolve_choice(prioritized_interrupts(_), _, _, _, _) :- !, fail.
+resolve_choice('$pi'(_), _, _, _, _) :- !, fail.
+resolve_choice(A, Ctx, S, D, Q) :-
+    ctx_dom(Ctx, Dom),
+    (   dom_is_action(Dom, A)
+    ->  fail
+    ;   dom_is_proc(Dom, A)
+    ->  proc_body(Dom, A, Body),
+        D1 is D + 1,
+        resolve_choice(Body, Ctx, S, D1, Q)
+    ;   unhandled(resolve_choice/5, program, A)
+    ).
+
+%   B held back until T, the wake-up of Other, which cannot step now; only
+%   when B could step before T (else holding it back changes nothing).
+hold_back(B, Other, Ctx, S, withCtrl(now >= T, B)) :-
+    \+ trans(Ctx, Other, S, _, _, _),
+    advance(Ctx, Other, S, _, T),
+    (   trans(Ctx, B, S, _, _, _) -> true
+    ;   advance(Ctx, B, S, _, TB), TB < T
     ).
 
 %!  final(+Ctx, +P, +S) is semidet.

@@ -95,6 +95,7 @@ test(every_construct_is_handled_by_trans_final_wait_and_checks) :-
              no_unhandled(final(C, P, S)),
              no_unhandled(wait_conditions(C, P, S, _)),
              no_unhandled(advance(C, P, S, _, _)),
+             no_unhandled(offline_step(C, P, S, _, _, _)),
              icp_check_program(D, P, Es), Es == [] )).
 
 test(every_condition_operator_is_handled_by_holds_earliest_and_checks) :-
