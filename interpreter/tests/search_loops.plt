@@ -17,6 +17,7 @@ poss(a, true). poss(b, true).
 causes_val(a, na, na + 1, true).
 causes_val(b, nb, nb + 1, true).
 initial_val(na, 0). initial_val(nb, 0).
+proc(loop_a, star(a)).
 ").
 
 dom(D) :- text(T), test_domain(search_loops_dom, T, D).
@@ -48,6 +49,10 @@ test(search_two_concurrent_loops_online, [R == done-[a, a, b]]) :-
     two_loops(P), cheap(online(P, R)).
 test(search_loop_after_loop, [A == [a, b, b, b]]) :-
     cheap(offline(search([star(a), star(b), ?(and(na = 1, nb = 3))]), A)).
+% a loop behind a procedure call is seen through its body
+test(projection_loop_in_a_procedure, [Pr == 1.0]) :-
+    dom(D), icp_context(D, [], Ctx), icp_initial_state(Ctx, S),
+    cheap(icp_pproj(Ctx, S, na = 0, [loop_a, ?(na = 0)], Pr)).
 % without any execution the search ends once every branch has ended
 test(search_without_execution_blocks, [R == blocked-[]]) :-
     cheap(online(search([ndet(a, [b, b]), ?(na = 5)]), R)).
