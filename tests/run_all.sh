@@ -9,8 +9,13 @@ root=$(pwd)
 build=${1:-build}
 only=${2:-all}
 export ICP_ROOT="$root"
-export ICP_BUILD_DIR="$root/$build"
-logdir="$root/$build/test-logs"
+# BUILD_DIR relative to the project, or absolute (make test BUILD_DIR=/tmp/b)
+case "$build" in
+  /*) build_abs=$build ;;
+  *) build_abs=$root/$build ;;
+esac
+export ICP_BUILD_DIR="$build_abs"
+logdir="$build_abs/test-logs"
 mkdir -p "$logdir"
 
 passed=0
