@@ -11,6 +11,7 @@ set(ICP_BLACKBOARD_SOURCES
   src/blackboard/layout.cpp
   src/blackboard/header_check.cpp
   src/blackboard/body_blackboard.cpp
+  src/blackboard/body_integrity.cpp
   src/blackboard/controller_blackboard.cpp
 )
 
@@ -68,6 +69,7 @@ add_executable(icp_agent_tests
   tests/world_model_test.cpp
   tests/abilities_test.cpp
   tests/lockstep_test.cpp
+  tests/corrupt_blackboard_test.cpp
 )
 target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
 gtest_discover_tests(icp_agent_tests)

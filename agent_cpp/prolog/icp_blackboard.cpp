@@ -116,6 +116,8 @@ int raise_blackboard_error(const BlackboardError& e, const std::string& name, co
       const char* kind = e.kind() == ErrorKind::kVersionMismatch ? "version_mismatch"
                          : e.kind() == ErrorKind::kNotABlackboard ? "not_a_blackboard"
                          : e.kind() == ErrorKind::kNotReady       ? "not_ready"
+                         : e.kind() == ErrorKind::kUntrusted      ? "untrusted"
+                         : e.kind() == ErrorKind::kCorrupt        ? "corrupt"
                                                                   : "system";
       ok = PL_unify_term(formal, PL_FUNCTOR_CHARS, "blackboard_error", 2, PL_CHARS, kind,
                          PL_UTF8_CHARS, name.c_str());

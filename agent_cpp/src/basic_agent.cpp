@@ -8,6 +8,7 @@
 
 #include "icp/agent/ability_factory.hpp"
 #include "icp/agent/ability_table.hpp"
+#include "icp/agent/blackboard/error.hpp"
 #include "icp/protocol/command_printer.hpp"
 #include "icp/protocol/overloaded.hpp"
 #include "icp/protocol/param_table.hpp"
@@ -203,6 +204,22 @@ void BasicAgent::log_lockstep() const {
 }
 
 int BasicAgent::run(const std::atomic<bool>& stop) {
+  try {
+    return serve(stop);
+  } catch (const bb::BlackboardError& e) {
+    if (current_) {
+      log_.log(Logger::kError, "cycle {}: stopping {}: the blackboard cannot be trusted",
+               wm_.cycle(), current_->name());
+    }
+    current_.reset();
+    next_commands_.clear();
+    socket_.send(protocol::format_command(protocol::ByeCmd{}));
+    log_lockstep();
+    throw;
+  }
+}
+
+int BasicAgent::serve(const std::atomic<bool>& stop) {
   using clock = std::chrono::steady_clock;
   auto last_heard = clock::now();
   while (!stop.load()) {

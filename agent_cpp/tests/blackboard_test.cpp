@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <new>
 #include <string>
@@ -476,4 +477,125 @@ TEST(BlackboardWorld, WriterDeadMidWriteDoesNotHangReaders) {
   w.cycle = 42;
   body.publish(w);
   EXPECT_EQ(ctl.world().cycle, 42);
+}
+
+// Issue 17 item 3: a segment squatted or overwritten by someone else.
+
+TEST(BlackboardTrust, AStaleSegmentOthersMayWriteIsRefusedByBodyAndController) {
+  const auto name = unique_name("squat");
+  Signal ready;
+  const pid_t child = fork();
+  if (child == 0) {
+    BodyBlackboard body(name);
+    ready.post();
+    pause();
+    _exit(0);
+  }
+  ready.await();
+  kill(child, SIGKILL);
+  wait_child(child);
+  // A well-formed blackboard, left behind, that another user could write.
+  const int fd = shm_open(name.c_str(), O_RDWR, 0);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(fchmod(fd, 0666), 0);
+  close(fd);
+  try {
+    BodyBlackboard b(name);
+    FAIL() << "a body took over a segment of mode 0666";
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUntrusted);
+    EXPECT_NE(std::string(e.what()).find("has mode 0666"), std::string::npos) << e.what();
+  }
+  try {
+    ControllerBlackboard c(name);
+    FAIL() << "a controller attached to a segment of mode 0666";
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUntrusted);
+  }
+  shm_unlink(name.c_str());
+}
+
+TEST(BlackboardTrust, ASegmentOfAnotherUserIsRefused) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to give a segment to another user";
+  const auto name = unique_name("foreignuser");
+  const int fd = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(ftruncate(fd, sizeof(Segment)), 0);
+  ASSERT_EQ(fchown(fd, 65534, 65534), 0);
+  close(fd);
+  try {
+    ControllerBlackboard c(name);
+    FAIL() << "a controller attached to another user's segment";
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUntrusted);
+    EXPECT_NE(std::string(e.what()).find("is owned by uid 65534"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(BodyBlackboard b(name), BlackboardError);
+  shm_unlink(name.c_str());
+}
+
+namespace {
+
+/// The queue's indices, as another process could write them: head_ first,
+/// tail_ on the next cache line (spsc_queue.hpp).
+template <class Queue>
+std::atomic<std::uint32_t>& head_of(Queue& q) {
+  return *reinterpret_cast<std::atomic<std::uint32_t>*>(&q);
+}
+template <class Queue>
+std::atomic<std::uint32_t>& tail_of(Queue& q) {
+  return *reinterpret_cast<std::atomic<std::uint32_t>*>(reinterpret_cast<char*>(&q) + 64);
+}
+
+void expect_corrupt(const std::function<void()>& f, const std::string& what) {
+  try {
+    f();
+    ADD_FAILURE() << "no error for: " << what;
+  } catch (const BlackboardError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kCorrupt) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(BlackboardIntegrity, AnOverwrittenSegmentIsAnErrorNotALoop) {
+  const auto name = unique_name("corrupt");
+  BodyBlackboard body(name);
+  ControllerBlackboard ctl(name);
+  Segment& seg = body.segment();
+  WorldSnapshot w;
+  body.publish(w);
+  ASSERT_TRUE(ctl.send(Command{}));
+  EXPECT_TRUE(body.pop_command());  // intact: works
+
+  auto& head = head_of(seg.commands);
+  head.fetch_add(1'000'000);  // a million garbage commands to pop
+  expect_corrupt([&] { body.pop_command(); }, "the command queue holds 1000000 commands");
+  head.fetch_sub(1'000'000);
+
+  auto& tail = tail_of(seg.commands);
+  tail.fetch_add(5);
+  expect_corrupt([&] { body.pop_command(); }, "the command queue's read index is");
+  tail.fetch_sub(5);
+
+  auto& seq = *reinterpret_cast<std::atomic<std::uint32_t>*>(&seg.world);
+  seq.fetch_add(1);  // odd for ever: every reader would spin
+  expect_corrupt([&] { body.publish(w); }, "the world's sequence is");
+  seq.fetch_sub(1);
+
+  head_of(seg.events).fetch_add(3);
+  expect_corrupt([&] { body.push_event(Event{}); }, "the event queue's write index is");
+  head_of(seg.events).fetch_sub(3);
+
+  seg.header.layout_version += 1;
+  expect_corrupt([&] { body.publish(w); }, "its header no longer describes this layout");
+  seg.header.layout_version -= 1;
+
+  __atomic_store_n(&seg.header.magic, 0, __ATOMIC_RELEASE);
+  expect_corrupt([&] { body.push_events({}); }, "its magic number was overwritten");
+  __atomic_store_n(&seg.header.magic, kMagic, __ATOMIC_RELEASE);
+
+  body.publish(w);  // repaired: no error
+  EXPECT_FALSE(body.pop_command().has_value());
 }

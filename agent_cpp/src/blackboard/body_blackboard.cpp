@@ -58,6 +58,7 @@ BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityD
     h.magic = 0;
     seg_->header = h;
     __atomic_store_n(&seg_->header.magic, kMagic, __ATOMIC_RELEASE);
+    remember_own_indices();
     return;
   }
   // Someone left a segment of that name: take it over if it is ours and its body is gone.
@@ -68,6 +69,8 @@ BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityD
   Header found = *static_cast<const Header*>(shm_.data());
   found.magic = load_magic(*static_cast<const Header*>(shm_.data()));
   ControllerBlackboard::check_header(found, name, "an earlier body", "this body");
+  if (shm_.size() < sizeof(Segment))
+    throw BlackboardError(ErrorKind::kNotABlackboard, "blackboard '" + name + "' is truncated");
   seg_ = std::launder(static_cast<Segment*>(shm_.data()));
   switch (detail::lock_for(seg_->live.body_mutex, 500)) {
     case detail::LockResult::kTimeout: {
@@ -88,6 +91,14 @@ BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityD
   write_abilities(seg_->abilities, abilities);
   seg_->live.body_generation.fetch_add(1);
   seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
+  remember_own_indices();
+}
+
+void BodyBlackboard::remember_own_indices() {
+  world_sequence_ = seg_->world.sequence();
+  command_tail_ = seg_->commands.popped();
+  event_head_ = seg_->events.pushed();
+  ability_count_ = seg_->abilities.count.load(std::memory_order_relaxed);
 }
 
 BodyBlackboard::~BodyBlackboard() {
@@ -102,23 +113,42 @@ BodyBlackboard::~BodyBlackboard() {
 
 std::uint32_t BodyBlackboard::generation() const { return seg_->live.body_generation.load(); }
 
-void BodyBlackboard::publish(const WorldSnapshot& world) { seg_->world.write(world); }
+void BodyBlackboard::publish(const WorldSnapshot& world) {
+  check_integrity();
+  seg_->world.write(world);
+  world_sequence_ = seg_->world.sequence();
+}
 
 std::optional<Command> BodyBlackboard::pop_command() {
+  check_integrity();
+  std::optional<Command> found;
   while (auto c = seg_->commands.pop()) {
-    if (c->controller_generation == seg_->live.controller_generation.load()) return c;
+    if (c->controller_generation == seg_->live.controller_generation.load()) {
+      found = c;
+      break;
+    }
   }
-  return std::nullopt;
+  command_tail_ = seg_->commands.popped();
+  return found;
 }
 
 bool BodyBlackboard::wait_command(std::int64_t timeout_ns) {
   return seg_->commands.wait(timeout_ns);
 }
 
-bool BodyBlackboard::push_event(const Event& event) { return seg_->events.push(event); }
+bool BodyBlackboard::push_event(const Event& event) {
+  check_integrity();
+  const bool pushed = seg_->events.push(event);
+  event_head_ = seg_->events.pushed();
+  return pushed;
+}
 
 std::size_t BodyBlackboard::push_events(std::span<const Event> events) {
-  return seg_->events.push_all(events.data(), static_cast<std::uint32_t>(events.size()));
+  check_integrity();
+  const std::size_t n =
+      seg_->events.push_all(events.data(), static_cast<std::uint32_t>(events.size()));
+  event_head_ = seg_->events.pushed();
+  return n;
 }
 
 bool BodyBlackboard::wait_controller_ready(std::int64_t timeout_ns) const {

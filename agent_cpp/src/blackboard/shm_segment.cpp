@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #include "icp/agent/blackboard/error.hpp"
@@ -28,6 +30,22 @@ void* map(int fd, std::size_t size, const std::string& name) {
   }
   close(fd);
   return p;
+}
+
+/// Why a segment is not to be trusted: another owner, or a mode that lets
+/// others in. nullopt when only this user can read and write it.
+std::optional<std::string> untrusted(const struct stat& st) {
+  if (!S_ISREG(st.st_mode)) return "is not a regular shared-memory object";
+  if (st.st_uid != geteuid()) {
+    return "is owned by uid " + std::to_string(st.st_uid) + ", not by this user (uid " +
+           std::to_string(geteuid()) + ")";
+  }
+  if ((st.st_mode & 0077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    return std::string("has mode ") + mode + " (group or others may use it; a blackboard is 0600)";
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -68,6 +86,13 @@ ShmSegment ShmSegment::open(const std::string& name) {
     const int err = errno;
     close(fd);
     fail("fstat", name, err);
+  }
+  if (auto why = untrusted(st)) {
+    close(fd);
+    throw BlackboardError(ErrorKind::kUntrusted,
+                          "blackboard '" + name + "' " + *why +
+                              ": refusing it (whoever can write it can command the body); "
+                              "remove it (scripts/shm_clean) or use another name");
   }
   ShmSegment seg;
   seg.name_ = name;

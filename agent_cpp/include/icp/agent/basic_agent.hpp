@@ -52,6 +52,9 @@ class BasicAgent {
   void connect();
   /// Runs until `stop` is set or the server falls silent; returns an exit
   /// code (0, or 3 when the server went silent before the referee's time_over).
+  /// A corrupt blackboard stops the running ability, says (bye) to the server
+  /// and rethrows its bb::BlackboardError (kCorrupt): the body never goes on
+  /// with a segment someone else wrote into.
   int run(const std::atomic<bool>& stop);
 
   const WorldModel& world() const { return wm_; }
@@ -62,6 +65,7 @@ class BasicAgent {
   static std::string default_blackboard_name(const std::string& team, int unum);
 
  private:
+  int serve(const std::atomic<bool>& stop);
   void on_fullstate(const protocol::FullState& fs);
   void act();
   bool lockstep() const { return sync_ && config_.wait_controller_ms > 0; }

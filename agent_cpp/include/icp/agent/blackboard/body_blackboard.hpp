@@ -49,13 +49,30 @@ class BodyBlackboard {
   /// Probes the controller's liveness mutex (non-blocking, ~100 ns).
   PeerStatus controller() const;
 
+  /// Throws BlackboardError(kCorrupt), naming what, when the segment was
+  /// written by someone other than this body and its controller: a header
+  /// that is no longer the layout's, a world sequence or a queue index of
+  /// this body's that is not what it left, a queue holding more than its
+  /// capacity, an ability table larger than written. publish, pop_command
+  /// and push_event(s) check first, so a corrupt segment never makes the
+  /// body loop over garbage.
+  void check_integrity() const;
+
   /// Test hook: the raw segment.
   Segment& segment() const { return *seg_; }
 
  private:
+  /// Records the indices this body owns, as it leaves them.
+  void remember_own_indices();
+
   ShmSegment shm_;
   Segment* seg_ = nullptr;
   bool locked_ = false;
+  // What only this body writes, as it last left it (check_integrity).
+  std::uint32_t world_sequence_ = 0;
+  std::uint32_t command_tail_ = 0;
+  std::uint32_t event_head_ = 0;
+  std::uint32_t ability_count_ = 0;
 };
 
 }  // namespace icp::agent::bb

@@ -13,6 +13,8 @@ enum class ErrorKind {
   kNotReady,         ///< the body is still initialising it
   kVersionMismatch,  ///< layout version or sizes differ between the two sides
   kBusy,             ///< another body or controller is attached
+  kUntrusted,        ///< owned by another user, or others may write it
+  kCorrupt,          ///< overwritten at run time: header, indices or sequence not ours
 };
 
 class BlackboardError : public std::runtime_error {

@@ -11,7 +11,9 @@ class ShmSegment {
   /// Creates `name` exclusively with mode 0600 and `size` zero bytes;
   /// sets `existed` instead (and returns an empty segment) if it exists.
   static ShmSegment create(const std::string& name, std::size_t size, bool& existed);
-  /// Maps an existing object whole (read-write).
+  /// Maps an existing object whole (read-write), after checking with fstat
+  /// that this user owns it and nobody else may use it (mode 0600 or
+  /// stricter): kUntrusted otherwise, naming the owner or the mode.
   static ShmSegment open(const std::string& name);
 
   ShmSegment() = default;
