@@ -22,7 +22,7 @@ what a real team's defenders do):
   |------------------|-------------------------------------------------------|
   | `intercept`      | runs to where it first reaches the ball, at once,     |
   |                  | re-aiming every cycle (a ball one of ours keeps       |
-  |                  | kicking about while holding it stalls it)             |
+  |                  | kicking about while holding it slows it down)         |
   | `intercept_late` | the same, reacting late and slower                    |
   | `press`          | intercepts a rolling ball; while one of ours holds    |
   |                  | the ball, waits 5 m in front of it towards its goal   |
@@ -215,20 +215,12 @@ ours_hold(obs(_, _, Ps), BVel) :-
     vec_norm(BVel, S), S < 0.3,
     member(p(P, _, _, true), Ps), integer(P), !.
 
-%   One of ours holds the ball and keeps kicking it about (the body's
-%   holdBall places it every cycle): it moves, a little. An interceptor
-%   that aims at where it would reach the ball (the server's bots) then
-%   turns after it every cycle instead of running.
-kicked_about(Obs, BVel) :-
-    ours_hold(Obs, BVel),
-    vec_norm(BVel, S), S >= 0.02.
-
 %   Where an interceptor running at Scale of full speed first reaches the
-%   ball (the ball itself when it is slow and one of ours holds it).
+%   ball (the ball itself when it is slow and one of ours holds it; a ball
+%   kept kicked about slows it, turning after it, but it still closes in:
+%   soccer.pl, creep_model/4).
 intercept_target(Obs, Pos, BPos, BVel, Scale, T) :-
-    (   kicked_about(Obs, BVel)
-    ->  T = Pos                  % it turns after the ball, it does not close in
-    ;   ours_hold(Obs, BVel)
+    (   ours_hold(Obs, BVel)
     ->  T = BPos
     ;   soccer_param(ball_decay, Dec),
         (   intercept_reach(Pos, decay(BPos, BVel, 0, Dec), Scale, T0)

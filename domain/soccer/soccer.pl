@@ -1373,7 +1373,7 @@ opp_move(O, Variant, TOpp, TRec, Model) :-
     ;   intercepting(B)
     ->  val(ballPos, BP),
         (   B \== press, held_ball(BP)
-        ->  Model = run(P0, P0, 1, Now)        % stalled by the ball kicked about
+        ->  creep_model(P0, BP, Now, Model)    % slowed by the ball kicked about
         ;   (   B == press, ours_at_ball(BP)
             ->  press_point(BP, Target)
             ;   Target = BP
@@ -1401,9 +1401,23 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         Model = run_by(P0, Target, Start, TArr)
     ).
 
+%   An interceptor re-aiming at a ball kicked about turns after it every
+%   few cycles and closes in at held_ball_approach, not at full speed.
+%   It stops at the edge of its reach, which it gets to at TArr.
+creep_model(P0, BP, Now, run_by(P0, Target, Now, TArr)) :-
+    soccer_param(held_ball_approach, V),
+    soccer_param(kickable_distance, R),
+    vec_sub(P0, BP, Away),
+    vec_norm(Away, D),
+    (   D > R
+    ->  vec_unit(Away, U), Edge is 0.9 * R, vec_scale(Edge, U, Off), vec_add(BP, Off, Target),
+        TArr is Now + max(1, ceiling((D - Edge) / V))
+    ;   Target = P0, TArr is Now + 1
+    ).
+
 %   One of ours holds the ball with holdBall/2, whose ball the body kicks
 %   about every cycle; an interceptor re-aiming at it turns after it
-%   instead of running (opponent_belief.pl, `intercept`).
+%   instead of running straight at it (opponent_belief.pl, `intercept`).
 held_ball(BP) :-
     catch(ll(ballPos, constant(_)), _, fail),
     catch(val(ballKickedAbout, true), _, fail),

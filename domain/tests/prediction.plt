@@ -171,14 +171,19 @@ test(double_pass_under_prior) :-
     reliability(R),
     assertion(abs(P - R*R*4/6) < 1.0e-6).
 
-%   The interceptor stands off a hold: it turns after the ball the body
-%   kicks about (the belief's intercept target is where it stands then).
-test(interceptor_stalled_by_a_hold) :-
-    proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P, _),
-    assertion(P =:= 1.0),
+%   An interceptor closes in on a hold at held_ball_approach (it turns
+%   after the ball the body kicks about): 2 m off the ball it is there
+%   within the hold's horizon, 5 m off it is not (a stalled one never
+%   was); the belief's intercept target is the held ball either way.
+test(interceptor_slowed_by_a_hold) :-
+    forall(member(D-P, [2.0-0.0, 5.0-1.0]),
+           ( proj(holder_faced(D), [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P1, _),
+             assertion(P1 =:= P) )),
+    proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P8, _),
+    assertion(P8 =:= 1.0),
     start_obs(obs(C, ball(B, _), Ps)),
     behaviour_target(intercept, obs(C, ball(B, [0.1, 0.05]), Ps), opp(1), T1),
-    assertion(T1 == [-22.5, -2.0]),
+    assertion(T1 == B),
     behaviour_target(intercept, obs(C, ball(B, [0.0, 0.0]), Ps), opp(1), T2),
     assertion(T2 == B).
 

@@ -49,6 +49,14 @@ world(near_receiver,
         player(3) = [15.0, 0.0],
         player(opp(1)) = [14.0, 4.0],
         kickable(2) = true ]).
+%   Player 2 holds the ball, one opponent D metres in front of it.
+world(holder_faced(D),
+      [ ball = [0.5, 0.0],
+        player(2) = [0.0, 0.0],
+        player(3) = [0.0, -15.0],
+        player(opp(1)) = [X, 0.0],
+        kickable(2) = true ]) :-
+    X is 0.5 + D.
 %   Player 2 with the ball 14 m in front of the goal, the goalie near the
 %   left post.
 world(goal_chance,
