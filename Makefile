@@ -6,7 +6,7 @@ JOBS        ?= 2
 MAKEFLAGS   += --no-print-directory
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build debug asan test test-prolog test-cpp test-asan demo bench experiments clean
+.PHONY: all deps build debug asan test test-prolog test-cpp test-asan demo bench experiments clean shm-clean
 
 all: build
 
@@ -48,3 +48,8 @@ experiments: build
 
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR) out
+
+# Lists the project's shared-memory segments and removes the stale ones
+# (those no process maps, e.g. a killed body's); see docs/AGENT.md.
+shm-clean:
+	@bash scripts/shm_clean --remove

@@ -92,7 +92,8 @@ ShmSegment ShmSegment::open(const std::string& name) {
     throw BlackboardError(ErrorKind::kUntrusted,
                           "blackboard '" + name + "' " + *why +
                               ": refusing it (whoever can write it can command the body); "
-                              "remove it (scripts/shm_clean) or use another name");
+                              "use another name, or have its owner remove it (scripts/shm_clean "
+                              "--remove removes a stale one of this user)");
   }
   ShmSegment seg;
   seg.name_ = name;
