@@ -40,7 +40,7 @@ if(ICP_FUZZ)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_executable(icp_protocol_fuzz_command_parser tests/fuzz_command_parser.cpp
       src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/command_parser.cpp
-      src/command_printer.cpp)
+      src/command_printer.cpp src/command_limits.cpp)
     target_include_directories(icp_protocol_fuzz_command_parser PRIVATE include)
     target_compile_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,11 +1,14 @@
 // libFuzzer harness for the player and trainer command parsers: any input
-// must parse without crashing, undefined behaviour or unbounded recursion, and
+// must parse without crashing, undefined behaviour or unbounded recursion,
 // every command it yields must print to text that parses back to the same
-// command. Built and run by tests/protocol/test_fuzz_command_parser.sh.
+// command, and the argument ranges (command_limits) judge every command
+// without undefined behaviour. Built and run by
+// tests/protocol/test_fuzz_command_parser.sh.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
+#include "icp/protocol/command_limits.hpp"
 #include "icp/protocol/command_parser.hpp"
 #include "icp/protocol/command_printer.hpp"
 #include "icp/protocol/sexp.hpp"
@@ -20,6 +23,12 @@ void check_round_trip(const std::vector<Command>& commands, Parse parse) {
     if (!again.ok() || again.commands.size() != 1) __builtin_trap();
     // Numbers print exactly: the command itself comes back.
     if (!(again.commands[0] == c)) __builtin_trap();
+    // The ranges are a pure function of the command: the same verdict twice.
+    const icp::protocol::ServerParams params;
+    if (icp::protocol::out_of_range(c, params) !=
+        icp::protocol::out_of_range(again.commands[0], params)) {
+      __builtin_trap();
+    }
   }
 }
 

@@ -16,7 +16,8 @@ cxx=$(command -v clang++ || command -v clang++-14 || true)
 [ -n "$cxx" ] || { echo "clang++ not found (scripts/deps.sh installs clang)"; exit 1; }
 
 srcs=(protocol/src/sexp.cpp protocol/src/number_format.cpp protocol/src/play_mode.cpp
-      protocol/src/command_parser.cpp protocol/src/command_printer.cpp protocol/tests/fuzz_command_parser.cpp)
+      protocol/src/command_parser.cpp protocol/src/command_printer.cpp protocol/src/command_limits.cpp
+      protocol/tests/fuzz_command_parser.cpp)
 bin="$out/fuzz_command_parser"
 stale=0
 [ -x "$bin" ] || stale=1
@@ -33,7 +34,8 @@ i=0
 for s in '(init ICPGolog (version 15))' '(init Opp (version 19) (goalie))' '(dash 100 -45)(turn_neck 10)(done)' \
          '(kick 80 30)' '(move -10 5)' '(say "pass")' '(catch -20)' '(change_view wide high)' \
          '(reconnect ICP 3)' '(move (player ICP 2) -30 -3 90 0 0)' '(move (ball) 0 0 1 1)' \
-         '(change_mode kick_in_r)' '(look)' '(turn 30)(fly)'; do
+         '(change_mode kick_in_r)' '(look)' '(turn 30)(fly)' '(move 1e308 -1)' \
+         '(move (ball) 0 0 1e300 -1e300)'; do
   printf '%s' "$s" > "$out/corpus/seed$i"
   i=$((i + 1))
 done

@@ -9,5 +9,9 @@ template <typename... Handlers>
 struct Overloaded : Handlers... {
   using Handlers::operator()...;
 };
+// Spelled out for compilers without C++20's aggregate deduction (clang < 17,
+// which builds the fuzz harness).
+template <typename... Handlers>
+Overloaded(Handlers...) -> Overloaded<Handlers...>;
 
 }  // namespace icp::protocol
