@@ -62,6 +62,10 @@ fills it in.
 %     - proj_memory(MB): projection and search stop with an error naming the
 %       procedure being expanded when the Prolog stacks use more than MB
 %       megabytes (512; the default stack limit is 1024)
+%     - replan(R): on-line `search/1` keeps the plan it found while the
+%       state is the one the plan expects (`on_change`, the default), or
+%       searches again at every step (`every_step`: the old behaviour, kept
+%       to measure against)
 %     - projector(Closure): called as `call(Closure, Ctx, State, C, P, Prob)`
 %       to evaluate `pproj(C, P)` (default none: such an expression raises
 %       an existence error)
@@ -87,13 +91,15 @@ ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed), budge
     option(projector(Pj), Options, none),
     option(max_silent(MSil), Options, 300000),
     option(proj_memory(PM), Options, 512),
+    option(replan(RP), Options, on_change),
+    must_be(oneof([on_change, every_step]), RP),
     must_be(boolean, Hist),
     must_be(positive_integer, MSil),
     must_be(positive_integer, PM),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
              max_actions:MA, deadline:none, history:Hist, wait_horizon:WH,
-             projector:Pj, max_silent:MSil, proj_memory:PM}.
+             projector:Pj, max_silent:MSil, proj_memory:PM, replan:RP}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).

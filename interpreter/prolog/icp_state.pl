@@ -13,7 +13,8 @@
             state_history/2,      % +State, -History
             state_length/2,       % +State, -NumberOfActions
             state_models/3,       % +Ctx, +State, -Pairs
-            state_evaluator/2     % +State, -progression|regression
+            state_evaluator/2,    % +State, -progression|regression
+            state_agrees/2        % +State, +Expected
           ]).
 :- use_module(library(assoc)).
 :- use_module(library(error)).
@@ -212,3 +213,26 @@ state_do(state(regr(E), Vals, T, H, N0), A, _, state(regr(E), Vals, T, [do(A, T)
     N is N0 + 1.
 
 put_effect(F-V, A0, A) :- put_assoc(F, A0, V, A).
+
+%!  state_agrees(+S, +Expected) is semidet.
+%
+%   S holds what Expected holds, whatever their clocks: the same fluent
+%   values under progression; under regression (where the values are
+%   the history) the same actions and world updates. On-line search keeps
+%   its plan while the state is the one the plan expects (icp_trans):
+%   an exogenous action, a world update or a sensing result that changed
+%   a value makes them disagree; the clock moving on does not.
+state_agrees(state(prog, V1, _, _, _), state(prog, V2, _, _, _)) :- !,
+    (   V1 == V2
+    ->  true
+    ;   assoc_to_list(V1, L1),      % same content, another tree shape
+        assoc_to_list(V2, L2),
+        L1 == L2
+    ).
+state_agrees(state(regr(_), I1, _, H1, N), state(regr(_), I2, _, H2, N)) :-
+    I1 == I2,
+    exclude(is_time_entry, H1, E1),
+    exclude(is_time_entry, H2, E2),
+    E1 == E2.
+
+is_time_entry(time(_)).

@@ -27,6 +27,7 @@ Events (Prolog terms given to trace_event/3):
 | `sense(A, V)` | `sensed(A, V)` |
 | `print(T)` | `write(T)` |
 | `path(Obj, Points)` | `path(ball,[X,Y],...)` (the end point; the soccer domain prints `setBallProj([X,Y],...)`) |
+| `search(Reason, Steps)` | none (JSON only): an on-line search, why (`start`, `changed`, `off_plan`, `plan_end`, `every_step`) and the steps of the plan found (`none`) |
 | `end(Status)` | `END(Status)` (`END(error)` for a run-time error, whose message is printed apart) |
 
 A domain prints lines of its own through the hook trace_line_hook/2
@@ -36,7 +37,8 @@ The JSON lines (one object per line, see docs/INTERPRETER.md) carry
 `agent` (string or null), `time` (number) and `kind`, plus per kind:
 send {action, actor, own}, project {cond, prob, cached, configs, traces,
 pruned}, wait {cond}, exog {action}, sense {action, value}, print {text},
-path {object, points: [[t,x,y],...]}, end {status}.
+path {object, points: [[t,x,y],...]}, search {reason, steps (null: no
+plan)}, end {status}.
 */
 
 :- multifile trace_line_hook/2.
@@ -101,6 +103,7 @@ human(Out, _, print(T)) :- !,
 human(Out, _, path(Obj, Points)) :- !,
     last(Points, [_, X, Y]),
     format(Out, "path(~q,[~2f,~2f],...)~n", [Obj, X, Y]).
+human(_, _, search(_, _)) :- !.    % not a line of the paper's traces
 human(Out, _, end(error(_))) :- !, format(Out, "END(error)~n", []).
 human(Out, _, end(St)) :- !, format(Out, "END(~q)~n", [St]).
 human(Out, _, E) :- format(Out, "~q~n", [E]).
@@ -152,5 +155,7 @@ event_dict(sense(A, V), sense, _{action:AT, value:VT}) :- !,
 event_dict(print(T), print, _{text:S}) :- !, text_of(T, S).
 event_dict(path(Obj, Points), path, _{object:OT, points:Points}) :- !,
     term_text_plain(Obj, OT).
+event_dict(search(R, N), search, _{reason:R, steps:NJ}) :- !,
+    ( N == none -> NJ = null ; NJ = N ).
 event_dict(end(St), end, _{status:ST}) :- !, term_text(St, ST).
 event_dict(E, other, _{event:ET}) :- term_text(E, ET).

@@ -17,6 +17,8 @@
 :- use_module(icp_eval).
 :- use_module(icp_progress).
 :- use_module(icp_wait).
+:- use_module(icp_trace, [trace_event/3]).
+:- use_module(library(aggregate)).
 
 /** <module> The transition semantics of every construct (docs/LANGUAGE.md section 3)
 
@@ -49,7 +51,8 @@ other one's wake-up.
 is. A sequence whose first element is final steps that element first
 on-line (committed execution) and the rest first off-line (projection and
 search find short executions of loops first); `search/1` deepens its
-bound on the number of steps. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
+bound on the number of steps and, on-line, keeps the plan it found
+(`'$plan'/3`) while the state is the one the plan expects. `pconc(P1, P2)` lets P2 step only when P1 has no transition; it is final
 when both are. Procedure arguments are passed by name (IndiGolog); action
 arguments are evaluated when the action is executed.
 
@@ -139,11 +142,18 @@ trans(Ctx, '$sel'(Sel, A, B), S, P1, S1, St) :- !,
     ;   Sel == right -> trans(Ctx, B, S, P1, S1, St)
     ;   instantiation_error(Sel)
     ).
-trans(Ctx, search(P), S, search(P1), S1, St) :- !,
-    ctx_with_mode(Ctx, offline, Off),
-    ctx_opt(Off, max_steps, Max),
-    B is min(2, Max),
-    search_step(Off, P, S, B, Max, P1, S1, St).
+trans(Ctx, search(P), S, P1, S1, St) :- !,
+    (   ctx_mode(Ctx, offline)
+    ->  % a lookahead inside a lookahead or a projection: no world to follow
+        search_step(Ctx, P, S, Q, S1, St, _, _),
+        P1 = search(Q)
+    ;   online_search(Ctx, start, P, S, P1, S1, St)
+    ).
+trans(Ctx, '$plan'(P, Exp, Path), S, P1, S1, St) :- !,
+    (   \+ state_agrees(S, Exp)
+    ->  online_search(Ctx, changed, P, S, P1, S1, St)
+    ;   follow_plan(Path, Ctx, P, S, P1, S1, St)
+    ).
 trans(_, print(T), S, [], S, print(T)) :- !.
 trans(Ctx, A, S, P1, S1, St) :-
     ctx_dom(Ctx, Dom),
@@ -187,6 +197,7 @@ final_with_steps(pi(_, _, P), Dom, D) :- !, final_with_steps(P, Dom, D).
 final_with_steps(withCtrl(_, P), Dom, D) :- !, final_with_steps(P, Dom, D).
 final_with_steps(abortIf(_, P), Dom, D) :- !, final_with_steps(P, Dom, D).
 final_with_steps(search(P), Dom, D) :- !, final_with_steps(P, Dom, D).
+final_with_steps('$plan'(P, _, _), Dom, D) :- !, final_with_steps(P, Dom, D).
 final_with_steps('$sel'(_, A, B), Dom, D) :- !, final_with_steps(ndet(A, B), Dom, D).
 final_with_steps('$pi'(_), _, _) :- !.
 final_with_steps(P, Dom, D) :- proc_form(P, Dom, D, final_with_steps).
@@ -210,6 +221,7 @@ may_be_final(pi(_, P), Dom, D) :- !, may_be_final(P, Dom, D).
 may_be_final(pi(_, _, P), Dom, D) :- !, may_be_final(P, Dom, D).
 may_be_final(withCtrl(_, P), Dom, D) :- !, may_be_final(P, Dom, D).
 may_be_final(search(P), Dom, D) :- !, may_be_final(P, Dom, D).
+may_be_final('$plan'(P, _, _), Dom, D) :- !, may_be_final(P, Dom, D).
 may_be_final('$sel'(_, A, B), Dom, D) :- !, may_be_final(ndet(A, B), Dom, D).
 may_be_final(P, _, _) :-
     (   compound(P) ; atom(P) ), functor(P, N, A),
@@ -303,6 +315,81 @@ interrupt_cond(I, _) :- type_error(icp_interrupt, I).
 bind_prob(prob(_, Sel), _) :- !, ( Sel = left ; Sel = right ).
 bind_prob(_, _).
 
+%   On-line search (docs/LANGUAGE.md section 3): search P from S and take
+%   the first step of the plan found. With the option replan(on_change)
+%   the rest of the plan is kept, as IndiGolog's followpath does:
+%   '$plan'(Rest, Expected, Path) is the program left, the state the plan
+%   expects after this step and the plan's further entries
+%   e(Step, Program, State). Every search is reported to the trace
+%   (`search(Reason, Steps)`, Steps the plan's number of steps or `none`),
+%   which is how tests and benchmarks count them.
+online_search(Ctx, Reason0, P, S, P1, S1, St) :-
+    ctx_opt(Ctx, replan, Replan),
+    ( Replan == every_step -> Reason = every_step ; Reason = Reason0 ),
+    ctx_with_mode(Ctx, offline, Off),
+    (   search_step(Off, P, S, _, S2, _, Path, World)
+    ->  World = world(Q, St),       % a prob step's branch is drawn on-line
+        S1 = S2,
+        plan_steps(Path, N),
+        searched(Ctx, S, Reason, N),
+        (   Replan == every_step
+        ->  P1 = search(Q)
+        ;   P1 = '$plan'(Q, S2, Path)
+        )
+    ;   searched(Ctx, S, Reason, none),
+        fail
+    ).
+
+searched(Ctx, S, Reason, N) :-
+    (   ctx_mode(Ctx, online)
+    ->  ctx_sink(Ctx, Sink),
+        state_now(S, T),
+        trace_event(Sink, T, search(Reason, N))
+    ;   true
+    ).
+
+%   The number of steps of a plan: its first step and its further
+%   entries that are steps (not passages of time).
+plan_steps(Path, N) :-
+    aggregate_all(count, ( member(e(St, _, _), Path), St \= time(_) ), N0),
+    N is N0 + 1.
+
+%   Follow a plan whose expected state holds: a passage of time in it
+%   waits in the world (no transition now) until its time has come, and
+%   then its program is taken on (a choice it resolved ahead included);
+%   a step is taken if the program has that step now, leading to the
+%   planned program. Otherwise (the plan's step is not a step of the
+%   program now: a prob drawn the other way, a test that no longer holds
+%   at the world's clock) or when the plan is over and the program is
+%   not final, search again.
+follow_plan([], Ctx, P, S, P1, S1, St) :-
+    online_search(Ctx, plan_end, P, S, P1, S1, St).
+follow_plan([e(time(T), P2, _)|Path], Ctx, _, S, P1, S1, St) :- !,
+    time_has_come(S, T),
+    follow_plan(Path, Ctx, P2, S, P1, S1, St).
+follow_plan([e(St0, P2, S2)|Path], Ctx, P, S, P1, S1, St) :-
+    ctx_with_mode(Ctx, offline, Off),   % the order the plan was found in
+    (   trans(Off, P, S, Q, S3, St),
+        planned(St, St0, Q, P2)
+    ->  P1 = '$plan'(Q, S2, Path), S1 = S3
+    ;   online_search(Ctx, off_plan, P, S, P1, S1, St)
+    ).
+
+%   A prob step matches whatever the branch (it is drawn after this, in
+%   the world: the next step tells whether it is the planned one); other
+%   steps bind what the plan bound.
+planned(prob(Pr, Sel), St0, Q, P2) :- !,
+    \+ \+ ( prob(Pr, Sel) = St0, Q = P2 ).
+planned(St, St, P2, P2).
+
+%   The clock has reached T (up to rounding: the environment is asked
+%   to wait T - now).
+time_has_come(S, T) :-
+    state_now(S, Now),
+    Now >= T - 1.0e-9 * max(1.0, abs(T)).
+
+%!  search_step(+Ctx, +P, +S, -P1, -S1, -Step, -Path, -World) is semidet.
+%
 %   The first step of P (in the off-line order) after which an off-line
 %   execution of the rest completes, by iterative deepening on the number
 %   of steps (bounds 2, 4, 8, ..., max_steps), so the step of a short
@@ -311,30 +398,45 @@ bind_prob(_, _).
 %   test: exponential in max_steps), and a step that leads nowhere was
 %   explored to that depth before the next one was tried. A bound is
 %   deepened only if some branch was cut off by it (Cut), so a search
-%   without any execution ends once every branch has ended.
-search_step(Ctx, P, S, B, Max, P1, S1, St) :-
+%   without any execution ends once every branch has ended. Path is the
+%   rest of the execution found (e(Step, Program, State) after each
+%   further step or passage of time); World is world(P1', Step') with a
+%   prob step's selector left unbound in both, for the world to draw
+%   (the plan's own choice is in P1 and Step).
+search_step(Ctx, P, S, P1, S1, St, Path, World) :-
+    ctx_opt(Ctx, max_steps, Max),
+    B is min(2, Max),
+    search_step(Ctx, P, S, B, Max, P1, S1, St, Path, World).
+
+search_step(Ctx, P, S, B, Max, P1, S1, St, Path, World) :-
     Cut = cut(false),
     (   trans(Ctx, P, S, Q, S2, St0),
+        unbound_draw(St0, Q, World0),
         bind_prob(St0, Q),
-        completes_within(Ctx, Q, S2, 1, B, Cut)
-    ->  P1 = Q, S1 = S2, St = St0
+        completes_within(Ctx, Q, S2, 1, B, Cut, Path0)
+    ->  P1 = Q, S1 = S2, St = St0, Path = Path0, World = World0
     ;   arg(1, Cut, true),
         B < Max
     ->  B1 is min(Max, B * 2),
-        search_step(Ctx, P, S, B1, Max, P1, S1, St)
+        search_step(Ctx, P, S, B1, Max, P1, S1, St, Path, World)
     ).
 
-completes_within(Ctx, P, S, N, B, Cut) :-
+unbound_draw(prob(Pr, Sel), Q, world(Q1, prob(Pr, Sel1))) :- var(Sel), !,
+    icp_subst(Sel, Sel1, Q, Q1).
+unbound_draw(St, Q, world(Q, St)).
+
+completes_within(Ctx, P, S, N, B, Cut, Path) :-
     (   N >= B
     ->  nb_setarg(1, Cut, true),
         fail
     ;   ctx_memory_check(Ctx),
         (   final(Ctx, P, S)
-        ->  true
+        ->  Path = []
         ;   offline_step(Ctx, P, S, P1, S1, St),
             bind_prob(St, P1),
             N1 is N + 1,
-            completes_within(Ctx, P1, S1, N1, B, Cut)
+            Path = [e(St, P1, S1)|Path1],
+            completes_within(Ctx, P1, S1, N1, B, Cut, Path1)
         )
     ).
 
@@ -384,6 +486,7 @@ has_choice(ndet(_, _), _, _) :- !.
 has_choice(pi(_, _, _), _, _) :- !.
 has_choice(conc(_, _), _, _) :- !.
 has_choice(conc(_), _, _) :- !.
+has_choice('$plan'(_, _, _), _, _) :- !, fail.    % its own lookahead (and states)
 has_choice(P, Dom, D) :-
     (   atom(P) ; compound(P) ),
     (   dom_is_action(Dom, P)
@@ -457,6 +560,7 @@ resolve_choice(waitFor(_), _, _, _, _) :- !, fail.
 resolve_choice(print(_), _, _, _, _) :- !, fail.
 resolve_choice(prob(_, _, _), _, _, _, _) :- !, fail.
 resolve_choice(search(_), _, _, _, _) :- !, fail.          % its own lookahead
+resolve_choice('$plan'(_, _, _), _, _, _, _) :- !, fail.
 resolve_choice(prioritized_interrupts(_), _, _, _, _) :- !, fail.
 resolve_choice('$pi'(_), _, _, _, _) :- !, fail.
 resolve_choice(A, Ctx, S, D, Q) :-
@@ -512,6 +616,7 @@ final(_, prob(_, _, _), _) :- !, fail.
 final(Ctx, '$sel'(Sel, A, B), S) :- !,
     (   Sel == left -> final(Ctx, A, S) ; final(Ctx, B, S) ).
 final(Ctx, search(P), S) :- !, final(Ctx, P, S).
+final(Ctx, '$plan'(P, _, _), S) :- !, final(Ctx, P, S).
 final(_, print(_), _) :- !, fail.
 final(Ctx, A, S) :-
     ctx_dom(Ctx, Dom),
@@ -585,6 +690,10 @@ wait_cond(pi(V, Dm, P), Ctx, S, D, W) :- !,
     icp_subst(V, X, P, P0), wait_cond(P0, Ctx, S, D, W).
 wait_cond(star(P), Ctx, S, D, W) :- !, wait_cond(P, Ctx, S, D, W).
 wait_cond(search(P), Ctx, S, D, W) :- !, wait_cond(P, Ctx, S, D, W).
+%   A plan that waits until T wakes up when its program would (T is the
+%   earliest of those, or a later one a choice waits for: woken earlier,
+%   it waits again)
+wait_cond('$plan'(P, _, _), Ctx, S, D, W) :- !, wait_cond(P, Ctx, S, D, W).
 wait_cond('$sel'(Sel, A, B), Ctx, S, D, W) :- !,
     (   Sel == left -> wait_cond(A, Ctx, S, D, W) ; wait_cond(B, Ctx, S, D, W) ).
 wait_cond(prioritized_interrupts(L), Ctx, S, D, W) :- !,
@@ -687,6 +796,7 @@ focus(conc([A|_]), F) :- !, focus(A, F).
 focus(pconc([A|_]), F) :- !, focus(A, F).
 focus('$sel'(_, A, _), F) :- !, focus(A, F).
 focus(search(P), F) :- !, focus(P, F).
+focus('$plan'(P, _, _), F) :- !, focus(P, F).
 focus('$pi'(_), prioritized_interrupts('...')) :- !.
 focus(if(C, _, _), if(C, '...', '...')) :- !.
 focus(if(C, _), if(C, '...')) :- !.
