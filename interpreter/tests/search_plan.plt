@@ -63,6 +63,12 @@ test(one_search_per_step_when_replanning_every_step,
      [St-Sends-Searches == done-[0-"a", 0-"a", 0-"a", 0-"b"]
                           -["every_step"-4, "every_step"-3, "every_step"-2, "every_step"-1]]) :-
     run(search(count_then_b), [replan(every_step)], St, Sends, Searches).
+% the human trace has no line for a search (the paper's traces have none)
+test(no_human_line_for_a_search,
+     [Lines == ["send(a)", "send(a)", "send(a)", "send(b)", "END(done)", ""]]) :-
+    dom(D),
+    with_output_to(string(Out), icp_run_sim(D, search(count_then_b), [human(current_output)], _)),
+    split_string(Out, "\n", "", Lines).
 % a plan that waits: the wait is done in the world, the plan kept
 test(plan_with_a_wait_kept,
      [St-Sends-Searches == done-[0-"a", 2-"a", 2-"a", 2-"a"]-["start"-6]]) :-
