@@ -10,6 +10,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(http/json)).
 
 :- begin_tests(search_plan).
 
@@ -122,6 +123,16 @@ test(regression_keeps_the_plan,
      [St-Sends-Searches == done-[0-"a", 0-"a", 0-"a", 0-"b"]-["start"-4]]) :-
     run(search(count_then_b), [evaluator(regression)], St, Sends, Searches).
 
+% a plan that has ended on a program that is not final (the world's clock
+% moved on, say) is searched again
+test(plan_end_searches_again, [St-Reason == act(a)-"plan_end"]) :-
+    dom(D),
+    with_output_to(string(Out),
+                   ( trace_sink([json(current_output)], Sink),
+                     icp_context(D, [sink(Sink)], Ctx), icp_initial_state(Ctx, S),
+                     once(trans(Ctx, '$plan'(a, S, []), S, '$plan'([], _, []), _, St)) )),
+    atom_json_dict(Out, E, []),
+    get_dict(reason, E, Reason).
 % the kept plan is a program: final, wait_conditions and advance know it
 test(plan_is_a_program, [Final-Conds-T == false-[now>=2]-2]) :-
     dom(D), icp_context(D, [], Ctx), icp_initial_state(Ctx, S),
