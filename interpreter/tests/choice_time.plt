@@ -65,18 +65,24 @@ test(search_online_agrees, [St-Sends == done-[0-"start", 2-"b"]]) :-
 test(projection_pi_waits_for_the_later_value,
      [Pr-Ts == 1.0-[final-1.0-true-[2-mark(2)]]]) :-
     projected(got = 2, choice_pi, Pr, Ts).
+test(search_offline_pi_agrees, [Timed == [2-mark(2)]]) :-
+    offline_timed(search(choice_pi), Timed).
 test(search_online_pi_agrees, [St-Sends == done-[2-"mark(2)"]]) :-
     online_sends(search(choice_pi), St, Sends).
 
 test(projection_conc_branch_waits_for_the_other,
      [Pr-Ts == 1.0-[final-1.0-true-[2-lock, 2-b]]]) :-
     projected(got = b, race, Pr, Ts).
+test(search_offline_conc_agrees, [Timed == [2-lock, 2-b]]) :-
+    offline_timed(search(race), Timed).
 test(search_online_conc_agrees, [St-Sends == done-[2-"lock", 2-"b"]]) :-
     online_sends(search(race), St, Sends).
 
 test(projection_waiting_alternative_after_one_that_steps_now,
      [Pr-Ts == 1.0-[final-1.0-true-[2-b]]]) :-
     projected(got = b, choice_now, Pr, Ts).
+test(search_offline_waiting_alternative_agrees, [Timed == [2-b]]) :-
+    offline_timed(search(choice_now), Timed).
 test(search_online_waiting_alternative_agrees, [St-Sends == done-[2-"b"]]) :-
     online_sends(search(choice_now), St, Sends).
 

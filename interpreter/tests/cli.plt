@@ -102,6 +102,10 @@ cont_fluent(pos). initial_ll(pos, constant([0, 0])).
 proc(p, [a, inner]).
 proc(inner, [?(prolog(atom_length(_, _))), a]).
 proc(q, [a, ?(pos > 1)]).
+prim_action(mv(_)). poss(mv(_), true).
+prim_fluent(m).
+proc(nf, [a, ?(m > 1)]).
+proc(ng, pi(x, [a, mv(x)])).
 ").
 
 test(runtime_error_names_procedure_and_construct) :-
@@ -118,6 +122,18 @@ test(runtime_error_names_procedure_and_construct) :-
     assertion(Err2 == "ERROR: ICPGolog run-time error in procedure q/0 at ?(pos>1): Type error: `number' expected, found `pos>1' (a compound)\n"),
     assertion(Code3 =:= 1),
     assertion(Err3 == "ERROR: ICPGolog run-time error in procedure inner/0 at projection(p): Arguments are not sufficiently instantiated\n").
+
+% a fluent without a value and an action that is not ground are named too
+test(runtime_error_names_fluent_and_action) :-
+    rt_domain(T), domain_file(T, F),
+    cli([run, F, nf], Code, _, Err),
+    cli([run, F, ng], Code2, _, Err2),
+    delete_file(F),
+    assertion(Code =:= 1),
+    assertion(Err == "ERROR: ICPGolog run-time error in procedure nf/0 at ?(m>1): icp_fluent_value `m' does not exist\n"),
+    assertion(Code2 =:= 1),
+    assertion(sub_string(Err2, 0, _, _, "ERROR: ICPGolog run-time error in procedure ng/0 at mv(_")),
+    assertion(sub_string(Err2, _, _, _, "Arguments are not sufficiently instantiated (mv(_")).
 
 test(max_silent_option) :-
     domain_file("prim_action(a). poss(a, true). prim_fluent(n). initial_val(n, 0).\nproc(loop, [?(n = 0), loop]).\n", F),
