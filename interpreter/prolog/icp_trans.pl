@@ -152,7 +152,7 @@ trans(Ctx, search(P), S, P1, S1, St) :- !,
 trans(Ctx, '$plan'(P, Exp, Path), S, P1, S1, St) :- !,
     (   \+ state_agrees(S, Exp)
     ->  online_search(Ctx, changed, P, S, P1, S1, St)
-    ;   follow_plan(Path, Ctx, P, S, P1, S1, St)
+    ;   follow_plan(Path, Ctx, P, P, S, P1, S1, St)
     ).
 trans(_, print(T), S, [], S, print(T)) :- !.
 trans(Ctx, A, S, P1, S1, St) :-
@@ -361,18 +361,19 @@ plan_steps(Path, N) :-
 %   planned program. Otherwise (the plan's step is not a step of the
 %   program now: a prob drawn the other way, a test that no longer holds
 %   at the world's clock) or when the plan is over and the program is
-%   not final, search again.
-follow_plan([], Ctx, P, S, P1, S1, St) :-
-    online_search(Ctx, plan_end, P, S, P1, S1, St).
-follow_plan([e(time(T), P2, _)|Path], Ctx, _, S, P1, S1, St) :- !,
+%   not final, search again, from P0, the program before the passages of
+%   time just taken on (not committed to the choices they resolved).
+follow_plan([], Ctx, P0, _, S, P1, S1, St) :-
+    online_search(Ctx, plan_end, P0, S, P1, S1, St).
+follow_plan([e(time(T), P2, _)|Path], Ctx, P0, _, S, P1, S1, St) :- !,
     time_has_come(S, T),
-    follow_plan(Path, Ctx, P2, S, P1, S1, St).
-follow_plan([e(St0, P2, S2)|Path], Ctx, P, S, P1, S1, St) :-
+    follow_plan(Path, Ctx, P0, P2, S, P1, S1, St).
+follow_plan([e(St0, P2, S2)|Path], Ctx, P0, P, S, P1, S1, St) :-
     ctx_with_mode(Ctx, offline, Off),   % the order the plan was found in
     (   trans(Off, P, S, Q, S3, St),
         planned(St, St0, Q, P2)
     ->  P1 = '$plan'(Q, S2, Path), S1 = S3
-    ;   online_search(Ctx, off_plan, P, S, P1, S1, St)
+    ;   online_search(Ctx, off_plan, P0, S, P1, S1, St)
     ).
 
 %   A prob step matches whatever the branch (it is drawn after this, in

@@ -12,6 +12,10 @@
 :- use_module(library(apply)).
 :- use_module(library(http/json)).
 
+:- prolog_load_context(directory, Dir),
+   atom_concat(Dir, '/../../domain/examples/elevator.pl', F),
+   asserta(elevator_file(F)).
+
 :- begin_tests(search_plan).
 
 text("
@@ -52,7 +56,7 @@ test(same_actions_as_replanning_every_step, [forall(deterministic(P)), Keep == E
     run(P, [], St1, S1, _), Keep = St1-S1,
     run(P, [replan(every_step)], St2, S2, _), Every = St2-S2.
 test(same_actions_elevator, [Keep == Every]) :-
-    icp_load_domain('../../domain/examples/elevator.pl', D),
+    elevator_file(F), icp_load_domain(F, D),
     icp_run_sim(D, control_search, [], result(St1, _, Ex1)), Keep = St1-Ex1,
     icp_run_sim(D, control_search, [replan(every_step)], result(St2, _, Ex2)), Every = St2-Ex2.
 
