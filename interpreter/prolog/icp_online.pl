@@ -21,7 +21,8 @@
 
 IndiGolog-style: every transition found is committed at once (a test is
 a step of its own, a failure later is not undone; `search/1` gives
-lookahead). Between two steps every pending event of the environment is
+lookahead, and keeps the plan it found while the state is the one the plan
+expects: icp_trans). Between two steps every pending event of the environment is
 taken in, in arrival order (exogenous actions with their effects, world
 updates `set(F, V)`, the clock `time(T)`).
 
