@@ -91,7 +91,7 @@ void GameLog::write_cycle(const Game& game, const std::vector<RefereeCall>& call
 }
 
 std::string format_outcome(const Game& game, std::uint64_t seed, const std::string& log_path,
-                           long errors, long oversized) {
+                           const OutcomeCounts& counts) {
   using json = nlohmann::ordered_json;
   const World& w = game.world();
   json j;
@@ -128,8 +128,9 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
                      {"message", c.message}});
   }
   j["referee"] = calls;
-  j["protocol_errors"] = errors;
-  j["oversized_datagrams"] = oversized;
+  j["protocol_errors"] = counts.protocol_errors;
+  j["oversized_datagrams"] = counts.oversized_datagrams;
+  j["stray_datagrams"] = counts.stray_datagrams;
   j["log"] = log_path;
   return j.dump(2) + "\n";
 }

@@ -136,6 +136,20 @@ bool Server::refuse_oversized(const protocol::Datagram& d, const protocol::UdpSo
   return true;
 }
 
+void Server::refuse_stray(const protocol::Datagram& d, const protocol::UdpSocket& via,
+                          const std::string& word, const std::string& why) {
+  // Answered so that a misdirected client learns why; one short reply per
+  // datagram, never more than came in.
+  ++stray_;
+  info("refused a datagram from " + d.from.to_string() + ": " + why);
+  via.send_to(d.from, error_text(word));
+}
+
+bool Server::has_client_at(const protocol::Endpoint& peer) const {
+  return std::any_of(clients_.begin(), clients_.end(),
+                     [&](const std::unique_ptr<Client>& c) { return c->peer == peer; });
+}
+
 void Server::on_main_port(const protocol::Datagram& d) {
   const auto parsed = protocol::parse_player_message(d.text);
   if (parsed.commands.empty()) {
@@ -144,6 +158,14 @@ void Server::on_main_port(const protocol::Datagram& d) {
     return;
   }
   const protocol::PlayerCommand& first = parsed.commands.front();
+  const bool joins = std::holds_alternative<protocol::InitCmd>(first) ||
+                     std::holds_alternative<protocol::ReconnectCmd>(first);
+  if (joins && has_client_at(d.from)) {
+    // One player per source: otherwise one socket could claim every slot.
+    refuse_stray(d, player_socket_, "already_connected",
+                 "that address and port already has a player");
+    return;
+  }
   if (const auto* init = std::get_if<protocol::InitCmd>(&first)) {
     const auto slot = game_.claim(init->team, init->goalie);
     if (!slot) {
@@ -221,7 +243,14 @@ void Server::on_client(Client& c, const std::string& text) {
 }
 
 void Server::on_trainer(const protocol::Datagram& d) {
-  if (!trainer_ || !(trainer_->peer == d.from)) trainer_ = Trainer{d.from, false, false, false};
+  // One trainer at a time: the first source keeps the port until its (bye),
+  // so a stray (look) cannot replace a trainer the sync mode waits for.
+  if (trainer_ && !(trainer_->peer == d.from)) {
+    refuse_stray(d, trainer_socket_, "trainer_busy",
+                 "the trainer port is taken by " + trainer_->peer.to_string());
+    return;
+  }
+  if (!trainer_) trainer_ = Trainer{d.from, false, false, false};
   Trainer& t = *trainer_;
   const auto parsed = protocol::parse_trainer_message(d.text);
   if (!parsed.ok()) {
@@ -324,7 +353,14 @@ void Server::poll_once(int timeout_ms) {
     Client& c = *clients_[k];
     while (auto d = c.socket.receive()) {
       if (c.player == static_cast<std::size_t>(-1)) break;
-      c.peer = d->from;
+      // The port is its client's alone: a datagram from elsewhere would
+      // steer the player and take over its stream.
+      if (!(d->from == c.peer)) {
+        refuse_stray(
+            *d, c.socket, "not_your_port",
+            "port " + std::to_string(c.socket.port()) + " belongs to " + c.peer.to_string());
+        continue;
+      }
       if (!refuse_oversized(*d, c.socket, c.peer)) on_client(c, d->text);
     }
   }
@@ -402,8 +438,8 @@ void Server::finish(const std::string& reason) {
   }
   if (!outcome_path_.empty()) {
     std::ofstream out(outcome_path_, std::ios::binary);
-    out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(), errors_,
-                          oversized_);
+    out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(),
+                          OutcomeCounts{errors_, oversized_, stray_});
   }
   if (!options_.quiet) {
     std::cout << "icp_server outcome=" << game_.outcome()->name

@@ -145,7 +145,7 @@ TEST(Bots, DoublePassCompletesWhenPlayedWell) {
   EXPECT_EQ(g.kick_history()[0].cycle, 0);
   EXPECT_EQ(g.kick_history()[0].unum, 2);
   EXPECT_EQ(g.kick_history()[1].unum, 3);
-  const std::string json = format_outcome(g, 1, "", 0);
+  const std::string json = format_outcome(g, 1, "");
   EXPECT_NE(json.find("\"kicks\": ["), std::string::npos);
 }
 
@@ -159,7 +159,7 @@ TEST(EndConditions, CycleLimitAndOutcomeJson) {
   ASSERT_TRUE(g.outcome());
   EXPECT_EQ(g.outcome()->name, "cycle_limit");
   EXPECT_EQ(g.outcome()->cycle, 5);
-  const std::string json = format_outcome(g, 9, "x.rcg", 0);
+  const std::string json = format_outcome(g, 9, "x.rcg");
   EXPECT_EQ(json.rfind("{\n  \"scenario\": \"double_pass\",\n  \"seed\": 9,\n  \"outcome\": "
                        "\"cycle_limit\",\n  \"cycle\": 5,",
                        0),

@@ -47,10 +47,17 @@ class GameLog {
 /// One show line (without newline): exposed for tests.
 std::string format_show(const Game& game);
 
+/// What the server counted of its clients' traffic, for the outcome.
+struct OutcomeCounts {
+  long protocol_errors = 0;
+  long oversized_datagrams = 0;  ///< refused for their size (also protocol errors)
+  long stray_datagrams = 0;      ///< from a source not entitled to the port
+};
+
 /// The outcome JSON text: {"scenario","seed","outcome","cycle","score":[l,r],
 /// "ball":[x,y],"ball_vel":[vx,vy],"play_mode","players":[...],
-/// "protocol_errors","oversized_datagrams","log"}.
+/// "protocol_errors","oversized_datagrams","stray_datagrams","log"}.
 std::string format_outcome(const Game& game, std::uint64_t seed, const std::string& log_path,
-                           long errors, long oversized = 0);
+                           const OutcomeCounts& counts = {});
 
 }  // namespace icp::sim

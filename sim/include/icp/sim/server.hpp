@@ -66,6 +66,10 @@ class Server {
   /// Datagrams refused for being longer than protocol::kMaxMessageSize
   /// (also counted in protocol_errors()).
   long oversized_datagrams() const { return oversized_; }
+  /// Datagrams refused for their source: to a per-client port from another
+  /// address or port than its client's, to the trainer port from another
+  /// than the trainer there, a second init from a source that has a player.
+  long stray_datagrams() const { return stray_; }
   std::uint64_t cycles_run() const { return cycles_; }
 
  private:
@@ -91,6 +95,11 @@ class Server {
   /// true when it did, and then nothing of it is parsed.
   bool refuse_oversized(const protocol::Datagram& d, const protocol::UdpSocket& via,
                         const protocol::Endpoint& to);
+  /// Refuses (answers `(error WORD)`, counts, logs) a datagram from a source
+  /// not entitled to the port it came to; nothing of it is parsed.
+  void refuse_stray(const protocol::Datagram& d, const protocol::UdpSocket& via,
+                    const std::string& word, const std::string& why);
+  bool has_client_at(const protocol::Endpoint& peer) const;
   void add_client(const protocol::Endpoint& peer, std::size_t player, double version,
                   bool reconnect);
   void send_cycle_messages();
@@ -111,6 +120,7 @@ class Server {
   Rng see_rng_;  ///< the visual sensor's own noise, apart from the physics
   long errors_ = 0;
   long oversized_ = 0;
+  long stray_ = 0;
   std::uint64_t cycles_ = 0;
   bool finished_ = false;
 };
