@@ -42,8 +42,8 @@ icp_check_domain(Dom, File, Errors) :-
 
 domain_error_(Dom, File, E) :-
     conflicting_decl(Dom, File, E).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, proc(H, B), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, proc(H, B), File0, File, Line),
     (   \+ callable(H)
     ->  E = load_error(File, Line, proc(H), malformed(proc_head), H)
     ;   functor(H, N, A),
@@ -53,19 +53,19 @@ domain_error_(Dom, File, E) :-
         Ctx = c(Dom, File, Line, proc(N/A)),
         check_program(B, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, def(H, B), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, def(H, B), File0, File, Line),
     functor(H, N, A),
     Ctx = c(Dom, File, Line, def(N/A)),
     check_cond_or_expr(B, Ctx, E).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, poss(A, C), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, poss(A, C), File0, File, Line),
     Ctx = c(Dom, File, Line, poss(A)),
     (   check_action_head(A, Ctx, E)
     ;   check_cond(C, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, causes_val(A, F, V, C), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, causes_val(A, F, V, C), File0, File, Line),
     Ctx = c(Dom, File, Line, causes_val(A, F)),
     (   check_action_head(A, Ctx, E)
     ;   check_fluent_head(F, Ctx, E)
@@ -74,20 +74,20 @@ domain_error_(Dom, File, E) :-
     ;   unbound_value(A-F-C, V, Vs),
         err(Ctx, unbound_value(Vs), V, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, senses(A, F), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, senses(A, F), File0, File, Line),
     Ctx = c(Dom, File, Line, senses(A, F)),
     (   check_action_head(A, Ctx, E)
     ;   check_fluent_head(F, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, initial_val(F, V), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, initial_val(F, V), File0, File, Line),
     Ctx = c(Dom, File, Line, initial_val(F)),
     (   check_fluent_head(F, Ctx, E)
     ;   check_expr(V, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, initial_ll(F, M), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, initial_ll(F, M), File0, File, Line),
     Ctx = c(Dom, File, Line, initial_ll(F)),
     (   check_fluent_head(F, Ctx, E)
     ;   nonvar(F), \+ dom_fluent_kind(Dom, F, cont),
@@ -96,14 +96,14 @@ domain_error_(Dom, File, E) :-
     ;   compound(M), \+ is_list(M),
         check_model(M, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, ends_when(A, C), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, ends_when(A, C), File0, File, Line),
     Ctx = c(Dom, File, Line, ends_when(A)),
     (   check_action_head(A, Ctx, E)
     ;   check_cond(C, Ctx, E)
     ).
-domain_error_(Dom, File, E) :-
-    clause_of(Dom, actor(A, _), File, Line),
+domain_error_(Dom, File0, E) :-
+    clause_of(Dom, actor(A, _), File0, File, Line),
     Ctx = c(Dom, File, Line, actor(A)),
     check_action_head(A, Ctx, E).
 domain_error_(Dom, File, E) :-
@@ -124,12 +124,14 @@ conflicting_decl(Dom, File, load_error(File, 0, declarations, conflict(N/A, K1, 
 
 duplicate_proc(Dom, N, A, Line, File, load_error(File, Line, proc(N/A), duplicate(proc, N/A), N/A)) :-
     functor(H, N, A),
-    findall(L, clause_of(Dom, proc(H, _), File, L), [First|_]),
+    findall(L, clause_of(Dom, proc(H, _), File, File, L), [First|_]),
     First \== Line.
 
 %   Clauses of a hook that are facts (bodies cannot be checked statically;
-%   declarations with a body are enumerated instead).
-clause_of(Dom, Head, File, Line) :-
+%   declarations with a body are enumerated instead), with the file and
+%   line they come from (File0 if the clause has no file: a domain
+%   loaded from a string).
+clause_of(Dom, Head, File0, File, Line) :-
     Head =.. [Name|Args],
     length(Args, Ar),
     functor(G, Name, Ar),
@@ -141,7 +143,7 @@ clause_of(Dom, Head, File, Line) :-
         catch(call(Dom:Body), _, fail)
     ),
     (   clause_property(Ref, line_count(Line)) -> true ; Line = 0 ),
-    (   clause_property(Ref, file(F)) -> File = F ; true ).
+    (   clause_property(Ref, file(F)) -> File = F ; File = File0 ).
 
 %!  icp_check_program(+Dom, +Program, -Errors) is det.
 icp_check_program(Dom, P, Errors) :-
@@ -691,4 +693,22 @@ problem(recursion_before_step(Cycle)) -->
     [ 'procedure calls itself before any action or test: ~w (it would never step)'-[Cycle] ].
 problem(silent_loop(L)) -->
     [ 'the body of ~w can end without an action or a wait: the loop would repeat forever without time passing'-[L] ].
+problem(clash(What, Earlier)) -->
+    clash_text(What),
+    [ ' (~w); a file loaded after the domain may add new names, effects on new fluents and new models, and override procedures (proc/2)'-[Earlier] ].
 problem(P) --> [ '~q'-[P] ].
+
+clash_text(declared(Kind, N/A)) -->
+    { kind_text(Kind, K) }, [ '~q is already declared as a ~w'-[N/A, K] ].
+clash_text(predicate(N/A)) --> [ 'Prolog predicate ~q is already defined'-[N/A] ].
+clash_text(causes_val(A, F)) --> [ 'an effect of the domain''s action ~q on its fluent ~q'-[A, F] ].
+clash_text(model(M)) --> [ 'low-level model ~q is already defined'-[M] ].
+clash_text(W) --> { W =.. [P, PI] }, [ '~w of ~q, which the domain declares'-[P, PI] ].
+
+kind_text(fluent(prim), fluent).
+kind_text(fluent(cont), 'continuous fluent').
+kind_text(action(prim), 'primitive action').
+kind_text(action(exog), 'exogenous action').
+kind_text(proc, procedure).
+kind_text(def, definition).
+kind_text(K, K).

@@ -18,6 +18,10 @@
     icpgolog project DOMAIN 'pproj(C, P)' [--trace-json FILE]
     icpgolog check DOMAIN
 
+Every command takes `--domain FILE` (repeatable): files loaded after
+DOMAIN into the same domain, in order (icp_load_domain/3, option
+`extend`: new procedures and models, overrides of procedures).
+
 Exit status 0 on success (`run`: the program ended), 1 otherwise, 2 for
 bad usage (a bad option value included), 130 / 143 when ended by SIGINT /
 SIGTERM (the trace is flushed and ends with `END(interrupted(Signal))`).
@@ -77,13 +81,17 @@ bad_option(Opts, Name, V, What) :-
     \+ call(Test).
 
 %!  icp_main(+Argv) is det.
-icp_main(Argv) :-
+icp_main(Argv0) :-
     install_signal_handlers,
     opt_spec(Spec),
-    catch(opt_parse(Spec, Argv, Opts, Pos), E,
+    domain_args(Argv0, Argv, Exts),
+    catch(opt_parse(Spec, Argv, Opts0, Pos), E,
           ( print_message(error, E), halt(2) )),
+    Opts = [extend(Exts)|Opts0],
     (   option(help(true), Opts)
-    ->  usage_text, opt_help(Spec, Help), format("~w", [Help]), halt(0)
+    ->  usage_text, opt_help(Spec, Help), format("~w", [Help]),
+        format("--domain FILE                  a domain file loaded after DOMAIN (repeatable)~n"),
+        halt(0)
     ;   true
     ),
     (   bad_option(Opts, Name, V, What)
@@ -95,6 +103,14 @@ icp_main(Argv) :-
     catch(command(Pos, Opts, Code), Err,
           ( print_message(error, Err), Code = 1 )),
     halt(Code).
+
+%   optparse keeps only the last of a repeated option: the --domain files
+%   are taken out of the arguments first, in order.
+domain_args([], [], []).
+domain_args(['--domain', F|As], Bs, [F|Fs]) :- !, domain_args(As, Bs, Fs).
+domain_args([A|As], Bs, [F|Fs]) :-
+    atom_concat('--domain=', F, A), !, domain_args(As, Bs, Fs).
+domain_args([A|As], [A|Bs], Fs) :- domain_args(As, Bs, Fs).
 
 %   SIGINT and SIGTERM end every command at once, the trace flushed. A
 %   signal handler cannot be given a value, so the trace of the running
@@ -116,7 +132,7 @@ interrupted(Sig) :-
     halt(Code).
 
 command([run, DomF, ProcText], Opts, Code) :- !,
-    load(DomF, Dom),
+    load(DomF, Opts, Dom),
     parse_term(ProcText, Proc),
     option(agent(Agent), Opts),
     (   option(quiet(true), Opts) -> H = none ; H = user_output ),
@@ -134,7 +150,7 @@ command([run, DomF, ProcText], Opts, Code) :- !,
           M:env_close(Handle), trace_close(Sink), close_json(J) )),
     ( Status == done -> Code = 0 ; Code = 1 ).
 command([project, DomF, Text], Opts, 0) :- !,
-    load(DomF, Dom),
+    load(DomF, Opts, Dom),
     parse_term(Text, T),
     (   T = pproj(C, P) -> true
     ;   domain_error(pproj_term, T)
@@ -159,14 +175,18 @@ command([project, DomF, Text], Opts, 0) :- !,
                            write_traces(Out, C, P, Prob, NC, NT, Pruned, Cut, Traces),
                            close(Out))
     ).
-command([check, DomF], _, 0) :- !,
-    load(DomF, _),
-    format("~w: ok~n", [DomF]).
+command([check, DomF], Opts, 0) :- !,
+    load(DomF, Opts, _),
+    option(extend(Exts), Opts),
+    atomic_list_concat([DomF|Exts], ' + ', Text),
+    format("~w: ok~n", [Text]).
 command(Pos, _, 2) :-
     format(user_error, "icpgolog: bad arguments ~q~n", [Pos]),
     usage_text.
 
-load(DomF, Dom) :- icp_load_domain(DomF, Dom).
+load(DomF, Opts, Dom) :-
+    option(extend(Exts), Opts),
+    icp_load_domain(DomF, Dom, [extend(Exts)]).
 
 parse_term(Text, T) :-
     catch(term_string(T, Text), E,

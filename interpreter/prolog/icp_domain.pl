@@ -1,5 +1,6 @@
 :- module(icp_domain,
           [ dom_load_file/4,            % +File, -Dom, -Path, +Options
+            dom_extend_file/4,          % +Dom, +File, -Path, -Overrides
             dom_load_string/3,          % +Text, -Dom, +Options
             dom_kind/3,                 % +Dom, +Term, -Kind
             dom_decl/4,                 % ?Dom, ?Kind, ?Name, ?Arity
@@ -15,6 +16,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(option)).
+:- use_module(library(apply)).
 
 /** <module> Domains: a domain file in its own module, and its declarations
 
@@ -187,6 +189,154 @@ load_copy(Dom, File) :-
         open(File, read, In),
         load_files(Dom:Id, [stream(In), silent(true)]),
         close(In)).
+
+%!  dom_extend_file(+Dom, +File, -Path, -Overrides) is det.
+%
+%   Load the domain file File (absolute path Path) into the module Dom,
+%   which already holds a domain (dom_load_file/4), after what is there:
+%   a user's procedures and models beside a shipped domain. The file may
+%   add declarations, procedures, definitions, models and Prolog
+%   predicates of its own, and effects (`causes_val`) of the domain's
+%   actions on its own fluents; a `proc` whose name and arity the domain
+%   already defines *overrides* it (the earlier clauses are removed).
+%   Anything else the domain already has is a clash, and the file is
+%   rejected before any of it is loaded, with
+%   `error(icp_domain_invalid(Path, Errors), _)` whose errors are
+%   `load_error(Path, Line, Where, clash(What, Earlier), Term)`: What is
+%   e.g. `declared(fluent(cont), ballPos/0)`, `predicate(free_space/5)`
+%   or `poss(directPass/3)`, Earlier the `File:Line` (or module) that
+%   has it. Syntax errors and refused directives are reported as for
+%   dom_load_file/4. Overrides is the list of
+%   `override(N/A, Line, Earlier)` of the procedures replaced.
+
+dom_extend_file(Dom, File0, File, Overrides) :-
+    must_be(atom, File0),
+    (   absolute_file_name(File0, File, [access(read), file_errors(fail),
+                                         extensions(['',pl])])
+    ->  true
+    ;   existence_error(domain_file, File0)
+    ),
+    setup_call_cleanup(open(File, read, In0),
+                       syntax_check(In0, File, Dom),
+                       close(In0)),
+    setup_call_cleanup(open(File, read, In1),
+                       findall(T-L, file_term(In1, Dom, T, L), Terms),
+                       close(In1)),
+    findall(E, ( member(T-L, Terms), clash(Dom, File, T, L, E) ), Clashes0),
+    sort(Clashes0, Clashes),
+    (   Clashes == [] -> true
+    ;   throw(error(icp_domain_invalid(File, Clashes), _))
+    ),
+    findall(override(N/A, L, Where),
+            ( member(T-L, Terms), clause_head(T, proc(H, _)), callable(H),
+              functor(H, N, A), dom_decl(Dom, proc, N, A),
+              earlier_clause(Dom, proc(H, _), Where) ),
+            Overrides0),
+    sort(1, @<, Overrides0, Overrides),
+    %  the hooks take clauses from several files; procedures are
+    %  replaced clause by clause
+    forall(dom_hook(PI), Dom:multifile(PI)),
+    Dom:dynamic(proc/2),
+    findall(Ref, ( member(override(N/A, _, _), Overrides), functor(H, N, A),
+                   clause(Dom:proc(H, _), _, Ref) ),
+            Replaced),
+    catch(load_files(Dom:File, [silent(true), if(true)]),
+          error(permission_error(load, source, _), _),
+          load_copy(Dom, File)),
+    maplist(erase, Replaced),
+    finish_module(Dom).
+
+file_term(In, Dom, T, Line) :-
+    repeat,
+    read_term(In, T0, [module(Dom), term_position(TP)]),
+    (   T0 == end_of_file
+    ->  !, fail
+    ;   T = T0,
+        stream_position_data(line_count, TP, Line)
+    ).
+
+clause_head((H :- _), H) :- !.
+clause_head((H --> _), H2) :- !, callable(H), H =.. L0, append(L0, [_, _], L), H2 =.. L.
+clause_head((:- _), _) :- !, fail.
+clause_head((?- _), _) :- !, fail.
+clause_head(H, H).
+
+%   clash(+Dom, +File, +Term, +Line, -Error) is nondet.
+clash(Dom, File, T, Line, load_error(File, Line, Where, clash(What, Earlier), H)) :-
+    clause_head(T, H),
+    callable(H),
+    functor(H, HN, HA),
+    (   dom_hook(HN/HA)
+    ->  hook_clash(Dom, H, What, Earlier),
+        (   arg(1, H, X), callable(X)
+        ->  functor(X, XN, XA), Where =.. [HN, XN/XA]
+        ;   Where = HN/HA
+        )
+    ;   local_predicate(Dom, H, Earlier),
+        What = predicate(HN/HA),
+        Where = clause
+    ).
+
+%   A declaration of a name the domain has: only proc over proc overrides.
+hook_clash(Dom, H, declared(Kind, N/A), Earlier) :-
+    decl_source(Kind0, H, T, _),
+    callable(T), functor(T, N, A),
+    dom_decl(Dom, Kind, N, A), Kind \== data,
+    \+ ( Kind0 == proc, Kind == proc ),
+    once(( decl_source(Kind, G, T1, _), functor(T1, N, A) )),
+    (   earlier_clause(Dom, G, Earlier) -> true ; Earlier = Dom ).
+hook_clash(Dom, H, Clash, Earlier) :-
+    H =.. [P, X|_],
+    memberchk(P, [poss, senses, ends_when, actor, initial_val, initial_ll]),
+    callable(X), functor(X, N, A),
+    (   dom_decl(Dom, action(_), N, A) ; dom_decl(Dom, fluent(_), N, A) ),
+    functor(X1, N, A),
+    H =.. [P, _|Rest], H1 =.. [P, X1|Rest],
+    Clash =.. [P, N/A],
+    (   earlier_clause(Dom, H1, Earlier) -> true ; earlier_decl(Dom, N, A, Earlier) ).
+hook_clash(Dom, causes_val(Act, F, _, _), causes_val(N/A, FN/FA), Earlier) :-
+    callable(Act), callable(F), functor(Act, N, A), functor(F, FN, FA),
+    dom_decl(Dom, action(_), N, A), dom_decl(Dom, fluent(_), FN, FA),
+    functor(F1, FN, FA),
+    earlier_decl(Dom, FN, FA, Earlier0),
+    (   earlier_clause(Dom, causes_val(_, F1, _, _), Earlier) -> true ; Earlier = Earlier0 ).
+hook_clash(Dom, H, model(N/A), Earlier) :-
+    H =.. [P, M|_],
+    memberchk(P, [ll_value, ll_velocity, ll_steps]),
+    callable(M), functor(M, N, A),
+    functor(M1, N, A), H =.. [P|Args], length(Args, Ar), length(Args1, Ar),
+    Args1 = [M1|_], H1 =.. [P|Args1],
+    earlier_clause(Dom, H1, Earlier).
+
+earlier_decl(Dom, N, A, Earlier) :-
+    functor(T, N, A),
+    once(( member(G, [prim_fluent(T), cont_fluent(T), prim_action(T), exog_action(T)]),
+           earlier_clause(Dom, G, Earlier) )).
+
+%   Where a clause of the domain for Head is: File:Line.
+earlier_clause(Dom, Head, Where) :-
+    catch(clause(Dom:Head, _, Ref), _, fail),
+    !,
+    (   clause_property(Ref, file(F)), clause_property(Ref, line_count(L))
+    ->  format(atom(Where), '~w:~w', [F, L])
+    ;   Where = Dom
+    ).
+
+%   A Prolog predicate the domain defines or imports from a user module
+%   (a library's predicates may be redefined, as in any module).
+local_predicate(Dom, H, Where) :-
+    (   predicate_property(Dom:H, imported_from(M))
+    ->  module_property(M, class(user)),
+        pred_where(M:H, M, Where)
+    ;   current_predicate(_, Dom:H),
+        pred_where(Dom:H, Dom, Where)
+    ).
+
+pred_where(MH, M, Where) :-
+    (   predicate_property(MH, file(F)), predicate_property(MH, line_count(L))
+    ->  format(atom(Where), '~w:~w', [F, L])
+    ;   Where = M
+    ).
 
 %!  dom_load_string(+Text, -Dom, +Options) is det.
 %

@@ -25,12 +25,31 @@ where every error names the file, the line, the procedure and the term.
 %   Load the domain File into a fresh module and check it. Options:
 %     - module(M): the module name (default: the absolute path of File)
 %     - check(Bool): run the load-time checks (default `true`)
+%     - extend(Files): domain files loaded after File into the same
+%       module, in order (a user's procedures and models beside a
+%       shipped domain, dom_extend_file/4): each may add declarations,
+%       procedures and models and override `proc` definitions; any other
+%       name defined again is a clash, reported as
+%       `error(icp_domain_invalid(ExtFile, Errors), _)`. Each override
+%       is reported by print_message/2 (informational).
+%
+%   The checks run once, over the whole domain; their errors name the
+%   file and line of each clause.
 
 icp_load_domain(File, Dom) :-
     icp_load_domain(File, Dom, []).
 
 icp_load_domain(File, Dom, Options) :-
     dom_load_file(File, Dom, Path, Options),
+    option(extend(Exts), Options, []),
+    (   Exts == []
+    ->  true
+    ;   install_escapes(Dom),
+        forall(member(Ext, Exts),
+               ( dom_extend_file(Dom, Ext, ExtPath, Overrides),
+                 forall(member(O, Overrides),
+                        print_message(informational, icp_domain_override(ExtPath, O))) ))
+    ),
     finish(Dom, Path, Options).
 
 %!  icp_load_domain_string(+Text, -Dom, +Options) is det.
@@ -57,6 +76,8 @@ finish(Dom, File, Options) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(icp_domain_override(File, override(N/A, Line, Earlier))) -->
+    [ '~w:~w: procedure ~q overrides the one of ~w'-[File, Line, N/A, Earlier] ].
 prolog:message(error(icp_domain_invalid(File, Errors), _)) -->
     { length(Errors, N) },
     [ 'ICPGolog domain ~w rejected: ~d error(s)'-[File, N] ],

@@ -142,4 +142,26 @@ test(max_silent_option) :-
     assertion(Code =:= 1),
     assertion(Err == "ERROR: ICPGolog: more than 1,000 transitions without an action or a passage of time (option max_silent) while expanding procedure loop/0: the program would not end\n").
 
+test(domain_files_extend_the_domain) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    tmp_file_stream(text, F1, S1),
+    format(S1, "proc(park, [down(0), open, close]).~nproc(shut, close).~n", []), close(S1),
+    tmp_file_stream(text, F2, S2), format(S2, "proc(twice, [shut, shut]).~n", []), close(S2),
+    cli([check, Dom, '--domain', F1, '--domain', F2], Code, Out, Err),
+    assertion(Code =:= 0),
+    format(string(Ok), "~w + ~w + ~w: ok~n", [Dom, F1, F2]),
+    assertion(Out == Ok),
+    assertion(sub_string(Err, _, _, _, "procedure park/0 overrides the one of")),
+    cli([run, Dom, twice, '--domain', F1, '--domain', F2], Code2, Out2, _),
+    assertion(Code2 =:= 0),
+    assertion(sub_string(Out2, _, _, _, "close")).
+
+test(domain_file_clash_exit_1) :-
+    repo_file('domain/examples/elevator.pl', Dom),
+    tmp_file_stream(text, F, S), format(S, "prim_action(open).~n", []), close(S),
+    cli([check, Dom, '--domain', F], Code, Out, Err),
+    assertion(Code =:= 1), assertion(Out == ""),
+    format(string(Msg), "~w:1: in prim_action(open/0): open/0 is already declared as a primitive action", [F]),
+    assertion(sub_string(Err, _, _, _, Msg)).
+
 :- end_tests(cli).
