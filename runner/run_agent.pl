@@ -3,13 +3,24 @@
 
     usage: swipl runner/run_agent.pl --unum N --blackboard NAME
                  [--trace FILE] [--json FILE] [--proc NAME]
-                 [--quiet]
+                 [--domain FILE]... [--quiet]
+
+    The soccer domain (domain/soccer/soccer.pl) is loaded, then every
+    --domain FILE in order into the same domain (icp_load_domain/3,
+    option extend): a user's file may add procedures, declarations and
+    models and override the domain's procedures (`proc`); any other name
+    the domain already has is a clash, reported with the file and line.
+    The procedure (--proc, a goal such as 'my_plan(2, 3)' is read as a
+    term) is checked against the domain before the agent attaches to its
+    blackboard, so a typo ends the agent at once.
 
     The human-readable trace (Figure 9 style) goes to --trace and, unless
     --quiet, to standard output; the JSON-lines trace to --json. The
     foreign library of the blackboard is found through ICP_BUILD_DIR
     (default build/). Exit status 0 when the run ended (done, blocked,
-    lost: the body went away), 1 on an error.
+    lost: the body went away), 1 on an error (the domain or the procedure
+    rejected, a run-time error: the message is on standard error), 2 on a
+    bad command line.
 */
 :- use_module(library(optparse)).
 :- use_module(library(option)).
@@ -20,6 +31,8 @@
    assertz(icp_root(Root)),
    atomic_list_concat([Root, '/interpreter/prolog/icpgolog'], Icp),
    use_module(Icp),
+   atomic_list_concat([Root, '/interpreter/prolog/icp_check'], Chk),
+   use_module(Chk, [icp_check_program/3]),
    atomic_list_concat([Root, '/agent_cpp/prolog/blackboard_env'], Bb),
    use_module(Bb, []),
    atomic_list_concat([Root, '/domain/soccer/soccer_env'], Se),
@@ -36,17 +49,21 @@ opts_spec(
        help('file for the human-readable trace')],
       [opt(json), type(atom), default(''), longflags([json]),
        help('file for the JSON-lines trace')],
-      [opt(proc), type(atom), default(soccer_agent), longflags([proc]),
-       help('the procedure to run')],
+      [opt(proc), type(term), default(soccer_agent), longflags([proc]),
+       help('the procedure to run (a term: NAME or NAME(ARGS))')],
+      [opt(domain), type(atom), default(''), longflags([domain]),
+       help('a domain file loaded after the soccer domain (repeatable)')],
       [opt(quiet), type(boolean), default(false), longflags([quiet]),
        help('do not copy the trace to standard output')],
       [opt(help), type(boolean), default(false), longflags([help]),
        help('show this help')]
     ]).
 
-main(Argv) :-
+main(Argv0) :-
     opts_spec(Spec),
-    catch(opt_parse(Spec, Argv, Opts, _), E, (print_message(error, E), halt(2))),
+    domain_args(Argv0, Argv, Domains),
+    catch(opt_parse(Spec, Argv, Opts0, _), E, (print_message(error, E), halt(2))),
+    Opts = [domains(Domains)|Opts0],
     (   option(help(true), Opts)
     ->  opt_help(Spec, Help), format("~w", [Help]), halt(0)
     ;   true
@@ -60,12 +77,23 @@ main(Argv) :-
     ),
     catch(run(U, BB, Opts, Status), E2, (print_message(error, E2), halt(1))),
     format(user_error, "run_agent ~w: ~q~n", [U, Status]),
-    halt(0).
+    (   Status = error(_) -> halt(1) ; halt(0) ).
+
+%   optparse keeps the last of a repeated option: the --domain files are
+%   taken out of the arguments first, in order.
+domain_args([], [], []).
+domain_args(['--domain', F|As], Bs, [F|Fs]) :- !, domain_args(As, Bs, Fs).
+domain_args([A|As], Bs, [F|Fs]) :-
+    atom_concat('--domain=', F, A), !, domain_args(As, Bs, Fs).
+domain_args([A|As], [A|Bs], Fs) :- domain_args(As, Bs, Fs).
 
 run(U, BB, Opts, Status) :-
     icp_root(Root),
     atomic_list_concat([Root, '/domain/soccer/soccer.pl'], DomFile),
-    icp_load_domain(DomFile, Dom),
+    option(domains(Exts), Opts),
+    icp_load_domain(DomFile, Dom, [extend(Exts)]),
+    option(proc(Proc), Opts),
+    check_proc(Dom, Proc),
     option(trace(TraceFile), Opts),
     option(json(JsonFile), Opts),
     option(quiet(Quiet), Opts),
@@ -81,13 +109,21 @@ run(U, BB, Opts, Status) :-
     Env = env(soccer_env, H),
     on_signal(term, _, stop_agent),
     on_signal(int, _, stop_agent),
-    option(proc(Proc), Opts),
     setup_call_cleanup(
         true,
         catch(icp_run(Ctx, Proc, Env, Status, _), stop_agent, Status = stopped),
         ( catch(soccer_env:env_close(H), _, true),
           trace_close(Sink),
           close_optional(HumanFile), close_optional(Json) )).
+
+%   The procedure must be a program of the domain: checked before the
+%   agent attaches, so that a typo ends it before the game starts.
+check_proc(Dom, Proc) :-
+    icp_check_program(Dom, Proc, Errors),
+    (   Errors == []
+    ->  true
+    ;   throw(error(icp_program_invalid(Proc, Errors), _))
+    ).
 
 stop_agent(_Signal) :-
     throw(stop_agent).

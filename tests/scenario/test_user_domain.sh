@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# A user's domain file, written here, run end to end with --domain (sync,
+# seed 1, no noise): it overrides the soccer domain's play_soccer with a
+# plan of its own (a new procedure user_pass, a new fluent and a new
+# bookkeeping action), which both agents run in the direct-pass scenario:
+# Player 2 passes to Player 3 without projecting, Player 3 controls the
+# ball. The file is given relative to the folder the runner is called from.
+#   tests/scenario/test_user_domain.sh BUILD_DIR
+source "$(dirname "$0")/lib.sh"
+work="$build/test-logs/scenario/user_domain_files"
+rm -rf "$work"; mkdir -p "$work"
+cat >"$work/my_plays.pl" <<'PL'
+%  A user's plan: pass to Player 3 once, then keep the ball.
+prim_fluent(userPasses).
+initial_val(userPasses, 0).
+prim_action(countUserPass).
+poss(countUserPass, true).
+actor(countUserPass, none).
+causes_val(countUserPass, userPasses, userPasses + 1, true).
+
+proc(user_pass(Own, To),
+     [ print('USER PASS.'), countUserPass,
+       directPass(Own, To, pass_NORMAL), receivePass(To) ]).
+
+%  overrides the soccer domain's play_soccer (soccer_agent runs it in play_on)
+proc(play_soccer,
+     pi(Own, [ ?(ball_holder(Own)),
+               if(neg(has_ball(Own)), intercept(Own)),
+               if(and(userPasses = 0, neg(Own = 3)), user_pass(Own, 3), keep_ball(Own)) ])).
+PL
+cp "$root/sim/scenarios/direct_pass.json" "$work/my_direct_pass.json"
+# called from the folder of the files, with a relative --domain and --scenario
+cd "$work"
+run_case user_domain --scenario my_direct_pass.json --domain my_plays.pl
+cd "$root"
+expect outcome=controlled success=1
+check_clean
+for p in 2 3; do
+  has_line "$dir/trace$p.txt" "write(USER PASS.)"
+  has_line "$dir/prolog$p.err" "procedure play_soccer/0 overrides the one of $root/domain/soccer/soccer.pl:"
+  grep -qF "PLANNED DIRECT PASS" "$dir/trace$p.txt" && fail "player $p ran the domain's play_soccer"
+  grep -qF '"action":"directPass(2,3,pass_NORMAL)"' "$dir/trace$p.jsonl" ||
+    fail "player $p: no directPass(2,3,pass_NORMAL) in its JSON trace"
+done
+has_line "$dir/trace2.txt" "send(nextSkill(2), [directPass,[3,pass_NORMAL]])"
+has_line "$dir/trace3.txt" "send(nextSkill(3), holdBall)"
+echo "PASS: $result"
