@@ -132,7 +132,8 @@ test(ball_holder_plans_double_pass) :-
     assertion(Status == done),
     assertion(Executed = [directPass(2, 3, pass_NORMAL), moveToPos(2, _), receivePass(2)]),
     assertion(has_line(Lines, "write(PLANNED DOUBLE PASS.)")),
-    assertion(has_line(Lines, "Prob. Proj. Test (cached result)")),
+    assertion(has_line(Lines, " (cached result)")),
+    assertion(has_line(Lines, "Prob. Proj. Test pproj(")),
     assertion(has_line(Lines, "send(nextSkill(3), receivePass)")).
 
 test(partner_plans_same_double_pass) :-

@@ -21,7 +21,7 @@ Events (Prolog terms given to trace_event/3):
 | event | human line (like the paper's Figure 9) |
 |---|---|
 | `send(A, Actor, Own)` | `send(nextSkill(2), [directPass, [3, pass_NORMAL]])` |
-| `project(C, P, Prob, Cached, NConfigs, NTraces, Pruned)` | `Prob. Proj. Test (# of initial configs: 1, # of traces: 2) = 0.7` or `Prob. Proj. Test (cached result) = 0.7` |
+| `project(C, P, Prob, Cached, NConfigs, NTraces, Pruned)` | `Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (# of initial configs: 1, # of traces: 4)` or `Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (cached result)`: what was projected (as written, cut to 160 characters with `...`; the JSON line has it whole), then the figures of the paper's Figure 9 |
 | `wait(Conds)` | `WAITING FOR EXOGENOUS ACTIONS...` |
 | `exog(A)` | `exog(changePlaymode(play_on))` |
 | `sense(A, V)` | `sensed(A, V)` |
@@ -85,14 +85,16 @@ human(Out, _, send(A, Actor, _)) :- !,
     ->  format(Out, "send(~q)~n", [A])
     ;   format(Out, "send(nextSkill(~q), ~q)~n", [Actor, Skill])
     ).
-human(Out, _, project(_, _, Prob, true, _, _, _)) :- !,
-    format(Out, "Prob. Proj. Test (cached result) = ~4f~n", [Prob]).
-human(Out, _, project(_, _, Prob, false, NC, NT, Pruned)) :- !,
+human(Out, _, project(C, P, Prob, true, _, _, _)) :- !,
+    projected_text(C, P, What),
+    format(Out, "Prob. Proj. Test ~w = ~4f (cached result)~n", [What, Prob]).
+human(Out, _, project(C, P, Prob, false, NC, NT, Pruned)) :- !,
+    projected_text(C, P, What),
     (   Pruned > 0
-    ->  format(Out, "Prob. Proj. Test (# of initial configs: ~d, # of traces: ~d, pruned mass: ~g) = ~4f~n",
-               [NC, NT, Pruned, Prob])
-    ;   format(Out, "Prob. Proj. Test (# of initial configs: ~d, # of traces: ~d) = ~4f~n",
-               [NC, NT, Prob])
+    ->  format(Out, "Prob. Proj. Test ~w = ~4f (# of initial configs: ~d, # of traces: ~d, pruned mass: ~g)~n",
+               [What, Prob, NC, NT, Pruned])
+    ;   format(Out, "Prob. Proj. Test ~w = ~4f (# of initial configs: ~d, # of traces: ~d)~n",
+               [What, Prob, NC, NT])
     ).
 human(Out, _, wait(_)) :- !,
     format(Out, "WAITING FOR EXOGENOUS ACTIONS...~n", []).
@@ -107,6 +109,16 @@ human(_, _, search(_, _)) :- !.    % not a line of the paper's traces
 human(Out, _, end(error(_))) :- !, format(Out, "END(error)~n", []).
 human(Out, _, end(St)) :- !, format(Out, "END(~q)~n", [St]).
 human(Out, _, E) :- format(Out, "~q~n", [E]).
+
+%   What a projection projected, as the JSON trace writes it
+%   (`pproj(Cond,Program)`), cut to 160 characters.
+projected_text(C, P, Text) :-
+    term_text(pproj(C, P), S),
+    string_length(S, N),
+    (   N =< 160
+    ->  Text = S
+    ;   sub_string(S, 0, 157, _, S0), string_concat(S0, "...", Text)
+    ).
 
 %   The paper's skill notation: the actor (first argument) is not shown.
 skill_term(A, Actor, Skill) :-

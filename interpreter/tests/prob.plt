@@ -162,10 +162,10 @@ test(human_trace_lines) :-
                    icp_run_sim(D, [if(Test > 0.3, if(Test > 0.3, setx(1)))],
                                [human(current_output)], _)),
     split_string(Out, "\n", "", Lines),
-    assertion(Lines = ["Prob. Proj. Test (# of initial configs: 1, # of traces: 4) = 0.3800",
-                       "Prob. Proj. Test (cached result) = 0.3800",
-                       "Prob. Proj. Test (cached result) = 0.3800",
-                       "Prob. Proj. Test (cached result) = 0.3800",
+    assertion(Lines = ["Prob. Proj. Test pproj(neg(intercepted),prob_ip) = 0.3800 (# of initial configs: 1, # of traces: 4)",
+                       "Prob. Proj. Test pproj(neg(intercepted),prob_ip) = 0.3800 (cached result)",
+                       "Prob. Proj. Test pproj(neg(intercepted),prob_ip) = 0.3800 (cached result)",
+                       "Prob. Proj. Test pproj(neg(intercepted),prob_ip) = 0.3800 (cached result)",
                        "send(setx(1))", "END(done)", ""]).
 
 test(example_pass_race_domain) :-

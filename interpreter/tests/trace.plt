@@ -53,9 +53,9 @@ test(domain_hook_lines) :-
 test(figure9_human_lines) :-
     test_lines([agent(2)], Lines),
     assertion(Lines == ["send(nextSkill(2), intercept)",
-                        "Prob. Proj. Test (# of initial configs: 1, # of traces: 1) = 1.0000",
+                        "Prob. Proj. Test pproj(true,plan(2)) = 1.0000 (# of initial configs: 1, # of traces: 1)",
                         "path(ball,[10.34,0.00],...)",
-                        "Prob. Proj. Test (cached result) = 1.0000",
+                        "Prob. Proj. Test pproj(true,plan(2)) = 1.0000 (cached result)",
                         "write(PLANNED PASS.)",
                         "send(nextSkill(2), [directPass,[3,pass_NORMAL]])",
                         "END(done)", ""]).
@@ -145,5 +145,24 @@ test(cli_help) :-
     cli(['--help'], Code, Out),
     assertion(Code =:= 0),
     assertion(sub_string(Out, _, _, _, "usage: icpgolog run DOMAIN PROC")).
+
+%   The text line of a projection says what was projected, as the JSON
+%   line does: whole up to 160 characters, then cut with "...".
+test(projection_line_names_condition_and_program) :-
+    trace_sink([human(current_output)], Sink),
+    numlist(1, 40, Ns), maplist([N, a(N)]>>true, Ns, Long),
+    with_output_to(string(S),
+                   ( trace_event(Sink, 0, project(owner = 3, try_direct_pass(2, 3), 0.295, false, 1, 4, 0)),
+                     trace_event(Sink, 0, project(owner = 3, try_direct_pass(2, 3), 0.295, true, 1, 4, 0)),
+                     trace_event(Sink, 0, project(true, p, 0.5, false, 2, 8, 0.001)),
+                     trace_event(Sink, 0, project(done, Long, 1.0, true, 1, 1, 0)) )),
+    split_string(S, "\n", "", [L1, L2, L3, L4, ""]),
+    assertion(L1 == "Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (# of initial configs: 1, # of traces: 4)"),
+    assertion(L2 == "Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (cached result)"),
+    assertion(L3 == "Prob. Proj. Test pproj(true,p) = 0.5000 (# of initial configs: 2, # of traces: 8, pruned mass: 0.001)"),
+    assertion(sub_string(L4, 0, _, _, "Prob. Proj. Test pproj(done,[a(1),a(2),")),
+    assertion(sub_string(L4, _, _, 0, "... = 1.0000 (cached result)")),
+    string_length(L4, N4),
+    assertion(N4 =:= 17 + 160 + 25).
 
 :- end_tests(trace).
