@@ -18,7 +18,8 @@ Paths)` reached its goal when the game log's frames (viewer/prolog/rcg.pl,
 it before an opponent had the ball and before the next decision: the
 partner, then the ball holder, controls the ball (double pass); the
 partner controls it (direct pass); the ball crosses the goal line between
-the posts (shot); no opponent had the ball for 6 cycles and the ball holder
+the posts (shot); any other plan (a user's procedure, found by report.pl
+from its projection), the ball reaches the end of its projected path; no opponent had the ball for 6 cycles and the ball holder
 still has it then (hold: the domain projects a hold over the decision
 after it, hold_horizon; a pass decided in between ends the hold's window).
 A player controls the ball within its kickable distance; a frame in which
@@ -36,7 +37,7 @@ the scenario's end conditions have it (`controlled` is checked before
 %   plan, the cycle limit): such a plan is neither a success nor a failure.
 
 plan_outcomes([], _, _, []).
-plan_outcomes([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
+plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
     (   K == hold
     ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
         window(Frames, T0, Until, W),
@@ -45,7 +46,7 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K
         ->  S = 1 ; S = 0 )
     ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
         window(Frames, T0, Until, W),
-        (   plan_reached(K, Own, Partner, W) -> S = 1
+        (   plan_reached(K, Own, Partner, Paths, W) -> S = 1
         ;   Ps == [], \+ ( member(F, W), opp_controls(F) ) -> S = cut
         ;   S = 0
         )
@@ -54,6 +55,27 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, _)|Ps], Frames, End, [decision(K
 
 window(Frames, T0, Until, W) :-
     include({T0, Until}/[F]>>(get_dict(t, F, T), T > T0 + 1, T =< Until), Frames, W).
+
+%   The soccer domain's plans by their goals; any other plan (a user's,
+%   named after its projected program) by its projection: the ball comes
+%   within 1 m of the end of its projected path before an opponent has it
+%   (a plan without a ball path: the last player path's end, reached by
+%   that player).
+plan_reached(K, Own, Partner, _, W) :-
+    memberchk(K, [double_pass, direct_pass, goal_shot]), !,
+    plan_reached(K, Own, Partner, W).
+plan_reached(_, _, _, Paths, W) :-
+    (   member(O-Pts, Paths), atom_string(ball, O)
+    ->  Who = ball
+    ;   last(Paths, O-Pts), catch(term_string(Who, O), _, fail), integer(Who)
+    ),
+    last(Pts, [_, X, Y]),
+    member(F, W),
+    (   opp_controls(F) -> !, fail
+    ;   ( Who == ball -> frame_ball(F, AX, AY) ; frame_player(F, Who, AX, AY) ),
+        sqrt((AX-X)**2 + (AY-Y)**2) =< 1.0
+    ->  !
+    ).
 
 plan_reached(double_pass, Own, Partner, W) :-
     first_control(W, [Partner], Rest), Rest = [_|_],

@@ -13,7 +13,10 @@
       - for every plan an agent executed: the projected and the actual
         cycle and position of each ball arrival (the first pass at the
         partner, the pass back at the ball holder, the shot on the goal
-        line), and the difference;
+        line), and the difference; for a plan of a user's procedures
+        (found from the trace: a fresh projection, then an ability sent
+        under it; generic_plans/3), the same for the end of every ball
+        and player path its projection gave;
       - whether the agents chose the same plans;
       - where the game log and the replay (viewer/icp_replay) are.
 
@@ -190,11 +193,23 @@ clip(S, W, C) :-
 % plans and their arrivals
 
 %   plan(Agent, Kind, Time, Prob, Own, Partner, Paths)
-%   The projection of a plan is the last one before its PLANNED line or,
+%   The soccer domain announces its plans (PLANNED lines, choosePlan): the
+%   projection of such a plan is the last one before its PLANNED line or,
 %   where the domain ranks its candidates (notePlan(Kind, Partner, Prob)
-%   after each projection), the one noted for the chosen kind.
+%   after each projection), the one noted for the chosen kind. A trace
+%   without these announcements (a user's procedures) has its plans found
+%   from the trace itself: generic_plans/3.
 plans(trace(P, _, Events), Plans) :-
-    plans_(Events, P, none, [], [], Plans).
+    (   announces_plans(Events)
+    ->  plans_(Events, P, none, [], [], Plans)
+    ;   generic_plans(Events, P, Plans)
+    ).
+
+announces_plans(Events) :-
+    member(E, Events),
+    (   E.get(kind) == "print", plan_kind(E.text, _)
+    ;   E.get(kind) == "send", sub_string(E.action, 0, _, _, "choosePlan(")
+    ), !.
 
 plans_([], _, _, _, _, []).
 plans_([E|Es], P, Proj, Paths, Noted, Plans) :-
@@ -216,6 +231,61 @@ plans_([E|Es], P, Proj, Paths, Noted, Plans) :-
         Plans = [plan(P, PK, E.time, Prob, Own, Partner, PlanPaths)|More],
         plans_(Es, P, Proj, Paths, Noted, More)
     ;   plans_(Es, P, Proj, Paths, Noted, Plans)
+    ).
+
+%!  generic_plans(+Events, +Agent, -Plans) is det.
+%
+%   The plans of a trace whatever its procedures are called: a fresh
+%   projection (a `project` record, not cached) followed, before the next
+%   fresh projection of another program, by an ability sent to a body (an
+%   action with an actor: the agent's own or a teammate's it follows).
+%   The plan's kind is the name of the projected program
+%   (`pproj(C, user_pass(2, 3))`: `user_pass`), its probability the
+%   projection's, its paths the ones the projection reported, its Own the
+%   actor of the first ability. A projection whose test rejected the
+%   program, followed by other abilities, is counted too: the trace does
+%   not say which branch the test chose.
+generic_plans([], _, []).
+generic_plans([E|Es], P, Plans) :-
+    (   E.get(kind) == "project", E.get(cached) == false,
+        plan_program(E, Kind),
+        \+ announced_projection(Kind),
+        projection_rest(Es, E, Paths, Actor, Rest),
+        Actor \== none
+    ->  Plans = [plan(P, Kind, E.time, E.prob, Actor, none, Paths)|More],
+        generic_plans(Rest, P, More)
+    ;   generic_plans(Es, P, Plans)
+    ).
+
+%   The soccer domain's projections of the plans it announces itself
+%   (Figure 3's selection keeps the ball without a PLANNED line after
+%   rejecting them: not a plan of its own).
+announced_projection(K) :-
+    memberchk(K, [project_double_pass, project_direct_pass, project_hold,
+                  project_goal_shot, rest_double_pass, rest_direct_pass,
+                  try_double_pass, try_direct_pass]).
+
+plan_program(E, Kind) :-
+    catch(term_string(T, E.program), _, fail),
+    (   callable(T) -> functor(T, Kind, _) ; Kind = program ).
+
+%   The paths reported for projection E and the actor of the first ability
+%   sent under it (none if another program is projected first); Rest the
+%   events after that ability.
+projection_rest([], _, [], none, []).
+projection_rest([E|Es], Proj, Paths, Actor, Rest) :-
+    Kind = E.get(kind),
+    (   Kind == "path"
+    ->  Paths = [E.object-E.points|Paths1],
+        projection_rest(Es, Proj, Paths1, Actor, Rest)
+    ;   Kind == "project",
+        \+ ( E.cond == Proj.cond, E.program == Proj.program )
+    ->  Paths = [], Actor = none, Rest = [E|Es]
+    ;   Kind == "send", E.get(actor) \== null
+    ->  Paths = [], Actor0 = E.actor,
+        ( atom_number(Actor0, A) -> Actor = A ; atom_string(Actor, Actor0) ),
+        Rest = Es
+    ;   projection_rest(Es, Proj, Paths, Actor, Rest)
     ).
 
 noted_kind(Action, K) :-
@@ -278,6 +348,37 @@ plan_leg(plan(Ag, goal_shot, T0, _, _, _, Paths), Frames,
          arrival(Ag, goal_shot, T0, shot, Proj, Act)) :-
     proj_end(Paths, Proj),
     act_goal_line(Frames, T0, Act).
+
+%   Any other plan: every path the projection gave that goes more than
+%   1 m, its projected end against the first frame after the plan was
+%   chosen at which the object (the ball, a player) is within 1 m of that
+%   point.
+plan_leg(plan(Ag, K, T0, _, _, _, Paths), Frames, arrival(Ag, K, T0, Leg, Proj, Act)) :-
+    \+ memberchk(K, [double_pass, direct_pass, goal_shot, hold]),
+    member(Obj-Pts, Paths),
+    Pts = [[_, X0, Y0]|_], last(Pts, [T, X, Y]),
+    sqrt((X-X0)**2 + (Y-Y0)**2) > 1.0,     % it goes somewhere
+    Proj = at(T, X, Y),
+    path_leg(Obj, Who, Leg),
+    act_reached(Frames, Who, T0, X, Y, Act).
+
+%   The object of a path: `ball` or a player's number (opp(N) for an
+%   opponent), and the leg's name in the table.
+path_leg(Obj, Who, Leg) :-
+    (   atom_string(ball, Obj) -> Who = ball, Leg = ball
+    ;   catch(term_string(T, Obj), _, fail), ( integer(T) ; T = opp(_) )
+    ->  Who = T, format(atom(Leg), 'player ~w', [T])
+    ;   Who = none, atom_string(Leg, Obj)
+    ).
+
+act_reached(Frames, Who, T0, X, Y, Act) :-
+    (   Who \== none,
+        member(F, Frames), F.t > T0,
+        (   Who == ball -> frame_ball(F, AX, AY) ; frame_player(F, Who, AX, AY) ),
+        sqrt((AX-X)**2 + (AY-Y)**2) =< 1.0
+    ->  Act = at(F.t, AX, AY)
+    ;   Act = none
+    ).
 
 object_key(P, K) :- format(string(K), "~w", [P]).
 
@@ -344,10 +445,10 @@ print_arrivals([]) :- !,
     format("~nBALL ARRIVALS: no plan was executed~n", []).
 print_arrivals(As) :-
     format("~nBALL ARRIVALS, projected (when the plan was chosen) vs actual (game log):~n", []),
-    format("  agent plan         chosen leg         projected              actual                 error~n", []),
+    format("  agent plan         chosen leg            projected              actual                 error~n", []),
     forall(member(arrival(Ag, K, T0, Leg, P, A), As),
            ( fmt_at(P, PS), fmt_at(A, AS), error_text(P, A, ES),
-             format("  ~w~t~8|~w~t~21|~w~t~28|~w~t~39|~w~t~62|~w~t~85|~w~n",
+             format("  ~w~t~8|~w ~t~21|~w~t~28|~w ~t~42|~w~t~65|~w~t~88|~w~n",
                     [Ag, K, T0, Leg, PS, AS, ES]) )).
 
 fmt_at(none, "-") :- !.

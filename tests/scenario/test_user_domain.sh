@@ -18,23 +18,42 @@ poss(countUserPass, true).
 actor(countUserPass, none).
 causes_val(countUserPass, userPasses, userPasses + 1, true).
 
-proc(user_pass(Own, To),
-     [ print('USER PASS.'), countUserPass,
-       directPass(Own, To, pass_NORMAL), receivePass(To) ]).
+%  the plan, projected before it is played (the soccer domain's models)
+proc(user_plan(Own, To), [directPass(Own, To, pass_NORMAL), receivePass(To)]).
+proc(user_pass(Own, To), [print('USER PASS.'), countUserPass, user_plan(Own, To)]).
 
 %  overrides the soccer domain's play_soccer (soccer_agent runs it in play_on)
 proc(play_soccer,
      pi(Own, [ ?(ball_holder(Own)),
                if(neg(has_ball(Own)), intercept(Own)),
-               if(and(userPasses = 0, neg(Own = 3)), user_pass(Own, 3), keep_ball(Own)) ])).
+               if(and(userPasses = 0, neg(Own = 3)),
+                  if(pproj(has_ball(3), user_plan(Own, 3)) >= 0.5,
+                     user_pass(Own, 3), keep_ball(Own)),
+                  keep_ball(Own)) ])).
 PL
 cp "$root/sim/scenarios/direct_pass.json" "$work/my_direct_pass.json"
 # called from the folder of the files, with a relative --domain and --scenario
 cd "$work"
 run_case user_domain --scenario my_direct_pass.json --domain my_plays.pl
 cd "$root"
-expect outcome=controlled success=1
+expect outcome=controlled success=1 agree=1 plans=user_plan
 check_clean
+# the report found the user's plan from the trace: projected vs actual for
+# the ball and the receiver (synchronous, no noise: the ball arrives at
+# the projected cycle and point)
+for p in 2 3; do
+  grep -qE "^  $p +user_plan +0 +ball +7 \(-11\.70,-4\.44\) +7 \(-11\.70,-4\.44\) +0 cycles, 0\.00 m" "$dir.log" ||
+    fail "no ball arrival line of player $p's user_plan"
+  grep -qE "^  $p +user_plan +0 +player 3 +7 " "$dir.log" || fail "no arrival line of player 3's path"
+done
+grep -qE "^  cycle 0 +user_plan +1\.000 +yes" "$dir.log" || fail "no decision line for user_plan"
+swipl -g "use_module(library(http/json)), open('$dir/summary.json', read, In), json_read_dict(In, D), close(In),
+          get_dict(plans, D, Pl), atom_string(user_plan, Pl),
+          get_dict(decisions, D, [X]), get_dict(plan, X, XP), atom_string(user_plan, XP),
+          get_dict(success, X, 1), get_dict(arrivals, D, As), member(A, As),
+          get_dict(leg, A, L), atom_string(ball, L), get_dict(projected, A, PJ), get_dict(actual, A, AJ),
+          get_dict(t, PJ, T), get_dict(t, AJ, T), halt(0)" -t 'halt(1)' ||
+  fail "summary.json lacks the user's plan"
 for p in 2 3; do
   has_line "$dir/trace$p.txt" "write(USER PASS.)"
   has_line "$dir/prolog$p.err" "procedure play_soccer/0 overrides the one of $root/domain/soccer/soccer.pl:"
