@@ -86,4 +86,20 @@ test(plan_cut_off_by_the_end_of_the_run) :-
     plan_outcomes([P], Fs, 5, Ds),
     assertion(Ds == [decision(double_pass, 0, 0.8, cut)]).
 
+%   A user's plan (report.pl names it after its projected program) is
+%   judged by its projection: the ball gets within 1 m of the end of its
+%   projected path before an opponent has it.
+test(user_plan_by_its_ball_path) :-
+    double_pass_frames(clear, Fs),
+    Paths = ["ball"-[[0, 0.0, 0.0], [4, 10.0, 0.0]], "3"-[[0, 10.5, 0.0], [4, 10.5, 0.0]]],
+    plan_outcomes([plan(2, user_plan, 0, 0.9, 2, none, Paths)], Fs, 9, Ds),
+    assertion(Ds == [decision(user_plan, 0, 0.9, 1)]),
+    Far = ["ball"-[[0, 0.0, 0.0], [4, 30.0, 0.0]]],
+    plan_outcomes([plan(2, user_plan, 0, 0.9, 2, none, Far)], Fs, 9, Ds2),
+    assertion(Ds2 == [decision(user_plan, 0, 0.9, cut)]),
+    double_pass_frames(lost, Fs3),
+    Back = ["ball"-[[0, 0.0, 0.0], [9, 12.0, 5.0]]],
+    plan_outcomes([plan(2, user_plan, 0, 0.9, 2, none, Back)], Fs3, 9, Ds3),
+    assertion(Ds3 == [decision(user_plan, 0, 0.9, 0)]).
+
 :- end_tests(plan_outcomes).
