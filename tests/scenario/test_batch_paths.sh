@@ -17,7 +17,7 @@ table="$work/table.md"
 [ -f "$work/runs/off/s1/summary.json" ] || fail "the run is not under $work/runs"
 has_line "$table" "# my_shot over many seeds"
 has_line "$table" "the scenario \`$work/my_shot.json\` end to end"
-has_line "$table" "one basic agent, one ICPGolog agent running \`soccer_agent\`"
+has_line "$table" "one basic agent, one ICPGolog agent running \`soccer_agent\`), 1 seed without noise and 0 seeds with the server's noise"
 grep -qF "sim/scenarios/" "$table" && fail "the table names sim/scenarios/: $(grep -F sim/scenarios/ "$table")"
 grep -qE '^\| off \| 1 \| 1 \|' "$table" || { cat "$table"; fail "no successful run in the table"; }
 # the shipped scenario by name is named by its path in the repository
