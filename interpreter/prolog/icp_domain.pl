@@ -291,7 +291,7 @@ hook_clash(Dom, H, Clash, Earlier) :-
     callable(X), functor(X, N, A),
     (   dom_decl(Dom, action(_), N, A) ; dom_decl(Dom, fluent(_), N, A) ),
     functor(X1, N, A),
-    H =.. [P, _|Rest], H1 =.. [P, X1|Rest],
+    H =.. [P, _|Rest], length(Rest, RL), length(Fresh, RL), H1 =.. [P, X1|Fresh],
     Clash =.. [P, N/A],
     (   earlier_clause(Dom, H1, Earlier) -> true ; earlier_decl(Dom, N, A, Earlier) ).
 hook_clash(Dom, causes_val(Act, F, _, _), causes_val(N/A, FN/FA), Earlier) :-

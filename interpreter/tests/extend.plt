@@ -77,7 +77,10 @@ test(clash_kinds) :-
     findall(L-W, member(load_error(File, L, _, clash(W, _), _), Errors), LWs),
     assertion(LWs == [1-declared(action(prim), up/1), 2-declared(def, nextFloor/1),
                       3-predicate(floor/1), 4-poss(open/0),
-                      5-causes_val(open/0, currentFloor/0), 6-actor(close/0)]).
+                      5-causes_val(open/0, currentFloor/0), 6-actor(close/0)]),
+    % the earlier clause is named: poss(open, true) of the elevator
+    elevator(El), atom_concat(El, ':27', PossAt),
+    assertion(memberchk(load_error(File, 4, poss(open/0), clash(poss(open/0), PossAt), _), Errors)).
 
 test(clash_rejects_whole_file) :-
     clash("proc(fresh, open).\nprim_fluent(currentFloor).\n", Errors, _),
