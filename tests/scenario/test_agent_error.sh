@@ -3,6 +3,7 @@
 # --proc, and a user's domain file that clashes with the soccer domain. In
 # both cases run_scenario prints the agent's message itself and exits 1,
 # long before its --timeout, and leaves no process or shared memory behind.
+# An agent that ends without an error leaves the run to the server.
 #   tests/scenario/test_agent_error.sh BUILD_DIR
 source "$(dirname "$0")/lib.sh"
 base="$build/test-logs/scenario"
@@ -45,4 +46,11 @@ bash "$root/scripts/run_scenario" --build "$build" --out "$base/agent_error_miss
      --domain "$base/no_such_file.pl" >"$base/agent_error_missing.log" 2>&1
 [ $? -eq 2 ] || fail "missing domain file: exit status not 2"
 has_line "$base/agent_error_missing.log" "run_scenario: domain file $base/no_such_file.pl not found"
+# an agent that ends without an error (done after its one kick) does not end
+# the run: the server's outcome does
+run_case agent_done_early --scenario direct_pass --proc '[directPass(2, 3, pass_NORMAL)]' --lockstep-timeout 300
+expect outcome=controlled success=1
+has_line "$dir/prolog2.err" "run_agent 2: done"
+grep -q "ended with an error" "$dir.log" && fail "an agent that ended with done was taken for an error"
+check_clean
 echo "PASS: a typo, a clash and a run-time error end the run at once; a missing domain file is refused"
