@@ -27,18 +27,18 @@ run_failing() {   # run_failing NAME run_scenario-options...: sets $dir, $log, $
 }
 
 run_failing agent_error_typo --scenario direct_pass --proc triangle_agnet
-has_line "$log" "run_scenario: ICPGolog agent 2 ended with an error (exit 1):"
+has_line "$log" "run_scenario: ICPGolog agent 2 ended with an error (exit 1):"   # before the game: exit status
 has_line "$log" "undeclared action_or_procedure triangle_agnet/0"
 
 clash="$base/agent_error_clash.pl"
 printf '%% mine\nproc(my_plan, holdBall(2)).\ncont_fluent(ballPos).\n' >"$clash"
 run_failing agent_error_clash --scenario direct_pass --domain "$clash" --proc my_plan
-has_line "$log" "ended with an error (exit 1):"
+has_line "$log" "ended with an error ("
 has_line "$log" "$clash:3: in cont_fluent(ballPos/0): ballPos/0 is already declared as a continuous fluent ($root/domain/soccer/soccer.pl:"
 
 printf 'proc(my_plan, [?(prolog(atom_length(_, _))), holdBall(2)]).\n' >"$clash"
 run_failing agent_error_runtime --scenario direct_pass --domain "$clash" --proc my_plan
-has_line "$log" "ended with an error (exit 1):"
+has_line "$log" "ended with an error ("
 has_line "$log" "atom_length"
 
 # a missing domain file is refused before anything starts
