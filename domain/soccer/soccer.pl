@@ -521,16 +521,32 @@ next_pass_partner(Own, Next) :-
     ;   Next = nil
     ).
 
+%   The teammate who has the ball or, while it rolls, gets to it first (a
+%   pass on its way is the receiver's, not the kicker's whom it just
+%   left), else the one nearest to it.
 ball_holder(P) :-
     val(ballPos, Ball),
     findall(D-T, ( teammate(T), known_pos(T, TPos), vec_dist(Ball, TPos, D) ), L0),
     keysort(L0, L),
     (   member(_-P0, L), catch(val(kickable(P0), true), _, fail)
     ->  P = P0
+    ;   first_to_ball(L, P0)
+    ->  P = P0
     ;   L = [_-P0|_]
     ->  P = P0
     ),
     !.
+
+first_to_ball(ByDist, P) :-
+    catch(ll(ballPos, Ball0), _, fail),
+    ball_model(Ball0, Ball),
+    now(Now),
+    decay_at(Ball, Now + 1, _, V),
+    vec_norm(V, S),
+    S >= 0.3,
+    findall(T-P0, ( member(_-P0, ByDist), known_pos(P0, From),
+                    intercept_point(own, From, Ball, Now, T, _) ), Ts),
+    keysort(Ts, [_-P|_]).
 
 pass_kick(P, Y, Mode, V, Delay) :-
     val(ballPos, B),

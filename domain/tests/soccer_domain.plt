@@ -146,6 +146,13 @@ test(partner_plans_same_double_pass) :-
     include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),
     assertion(S2 == S3).
 
+%   A pass on its way belongs to its receiver: 3 goes for it, not 2, who
+%   is nearer (an aborted plan left the pass to nobody).
+test(rolling_pass_is_the_receivers) :-
+    online(3, pass_under_way, [], pi(O, [?(ball_holder(O)), intercept(O)]), Status, Executed, _),
+    assertion(Status == done),
+    assertion(Executed == [intercept(3)]).
+
 %   The paper's selection (Figure 3): the gate and thresholds; play_soccer
 %   ranks instead (prediction.plt, direct_pass_when_blocked).
 test(direct_pass_when_double_pass_blocked) :-

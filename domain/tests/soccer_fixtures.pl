@@ -49,6 +49,13 @@ world(near_receiver,
         player(3) = [15.0, 0.0],
         player(opp(1)) = [14.0, 4.0],
         kickable(2) = true ]).
+%   A pass from 2 on its way to 3, 1.5 m out: 2 is nearer the ball, 3
+%   gets to it first.
+world(pass_under_way,
+      [ ball_moving = [1.5, 0.0]-[1.5, 0.0],
+        player(2) = [0.0, 0.0],
+        player(3) = [15.0, 0.0],
+        player(opp(1)) = [7.0, 20.0] ]).
 %   Player 2 holds the ball, one opponent D metres in front of it.
 world(holder_faced(D),
       [ ball = [0.5, 0.0],
@@ -72,6 +79,7 @@ world_updates(Name, [playmode = play_on|Ups]) :-
     maplist(update, Facts, Ups).
 
 update(ball = P, ballPos = decay(P, [0.0, 0.0], 0, 0.94)).
+update(ball_moving = P-V, ballPos = decay(P, V, 0, 0.94)).
 update(player(X) = P, playerPos(X) = decay(P, [0.0, 0.0], 0, 0.4)).
 update(kickable(X) = B, kickable(X) = B).
 
