@@ -196,12 +196,17 @@ clip(S, W, C) :-
 %   The soccer domain announces its plans (PLANNED lines, choosePlan): the
 %   projection of such a plan is the last one before its PLANNED line or,
 %   where the domain ranks its candidates (notePlan(Kind, Partner, Prob)
-%   after each projection), the one noted for the chosen kind. A trace
-%   without these announcements (a user's procedures) has its plans found
-%   from the trace itself: generic_plans/3.
+%   after each projection), the one noted for the chosen kind. The plans
+%   of other procedures (a user's) are found from the trace itself:
+%   generic_plans/3, which leaves the projections of the announced plans
+%   alone (announced_projection/1), so a trace of the soccer domain's own
+%   procedures has the announced plans only.
 plans(trace(P, _, Events), Plans) :-
     (   announces_plans(Events)
-    ->  plans_(Events, P, none, [], [], Plans)
+    ->  plans_(Events, P, none, [], [], Announced),
+        generic_plans(Events, P, Others),
+        append(Announced, Others, All),
+        sort(3, @=<, All, Plans)
     ;   generic_plans(Events, P, Plans)
     ).
 
@@ -257,9 +262,10 @@ generic_plans([E|Es], P, Plans) :-
     ;   generic_plans(Es, P, Plans)
     ).
 
-%   The soccer domain's projections of the plans it announces itself
-%   (Figure 3's selection keeps the ball without a PLANNED line after
-%   rejecting them: not a plan of its own).
+%   The soccer domain's projections of the plans it announces itself (and
+%   of Figure 3's, which keeps the ball without a PLANNED line after
+%   rejecting them: not a plan of its own), and the monitor's projections
+%   of the rest of a running plan.
 announced_projection(K) :-
     memberchk(K, [project_double_pass, project_direct_pass, project_hold,
                   project_goal_shot, rest_double_pass, rest_direct_pass,

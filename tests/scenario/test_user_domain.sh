@@ -5,6 +5,8 @@
 # bookkeeping action), which both agents run in the direct-pass scenario:
 # Player 2 passes to Player 3 without projecting, Player 3 controls the
 # ball. The file is given relative to the folder the runner is called from.
+# The report finds the user's plan from the trace (projected vs actual, the
+# decision), alone and beside the soccer domain's own plans.
 #   tests/scenario/test_user_domain.sh BUILD_DIR
 source "$(dirname "$0")/lib.sh"
 work="$build/test-logs/scenario/user_domain_files"
@@ -63,4 +65,35 @@ for p in 2 3; do
 done
 has_line "$dir/trace2.txt" "send(nextSkill(2), [directPass,[3,pass_NORMAL]])"
 has_line "$dir/trace3.txt" "send(nextSkill(3), holdBall)"
-echo "PASS: $result"
+first=$result
+
+# the same plan first, then the soccer domain's ranked choice (rank_plans,
+# execute_best) in the double-pass scenario: the report has the user's plan
+# and the domain's announced ones, in the order they were chosen
+cat >"$work/my_mix.pl" <<'PL'
+prim_fluent(userPasses).
+initial_val(userPasses, 0).
+prim_action(countUserPass).
+poss(countUserPass, true).
+actor(countUserPass, none).
+causes_val(countUserPass, userPasses, userPasses + 1, true).
+proc(user_plan(Own, To), [directPass(Own, To, pass_NORMAL), receivePass(To)]).
+proc(user_pass(Own, To), [print('USER PASS.'), countUserPass, user_plan(Own, To)]).
+proc(play_soccer,
+     pi(Own, [ ?(ball_holder(Own)),
+               if(neg(has_ball(Own)), intercept(Own)),
+               if(and(userPasses = 0, neg(Own = 3)),
+                  if(pproj(has_ball(3), user_plan(Own, 3)) >= 0.5,
+                     user_pass(Own, 3), [rank_plans(Own), execute_best(Own)]),
+                  [rank_plans(Own), execute_best(Own)]) ])).
+PL
+run_case user_domain_mixed --scenario double_pass --domain "$work/my_mix.pl"
+expect agree=1
+grep -qE ' plans=user_plan\+[a-z_+]*(direct_pass|double_pass)' <<<"$result" ||
+  fail "the user's plan then the domain's: $result"
+grep -qE "^  2 +user_plan +0 +ball +7 " "$dir.log" || fail "no ball arrival line of the user's plan"
+grep -qE "^  2 +(direct_pass|double_pass) +[1-9][0-9]* +(pass|first_pass) " "$dir.log" ||
+  fail "no arrival line of the domain's plan after the user's"
+grep -qE "^  cycle 0 +user_plan +1\.000 +yes" "$dir.log" || fail "no decision line for user_plan"
+check_clean
+echo "PASS: $first; $result"
