@@ -3,7 +3,7 @@
 
     usage: swipl runner/run_agent.pl --unum N --blackboard NAME
                  [--trace FILE] [--json FILE] [--proc NAME]
-                 [--domain FILE]... [--quiet]
+                 [--domain FILE]... [--quiet] [--restart-grace S]
 
     The soccer domain (domain/soccer/soccer.pl) is loaded, then every
     --domain FILE in order into the same domain (icp_load_domain/3,
@@ -55,6 +55,8 @@ opts_spec(
        help('a domain file loaded after the soccer domain (repeatable)')],
       [opt(quiet), type(boolean), default(false), longflags([quiet]),
        help('do not copy the trace to standard output')],
+      [opt(restart_grace), type(term), default(0), longflags(['restart-grace']),
+       help('seconds to wait for a body that died to be restarted (icp_agent --reconnect) before the run ends with lost(body_died)')],
       [opt(help), type(boolean), default(false), longflags([help]),
        help('show this help')]
     ]).
@@ -102,7 +104,8 @@ run(U, BB, Opts, Status) :-
     human_stream(Quiet, HumanFile, Human),
     trace_sink([human(Human), json(Json), agent(U)], Sink),
     icp_context(Dom, [agent(U), sink(Sink), max_idle(60)], Ctx),
-    EnvOpts = [name(BB), agent(U), open_timeout(20), domain(Dom)],
+    option(restart_grace(Grace), Opts),
+    EnvOpts = [name(BB), agent(U), open_timeout(20), domain(Dom), restart_grace(Grace)],
     format(user_error, "run_agent ~w: ready, attaching to ~w~n", [U, BB]),
     flush_output(user_error),
     soccer_env:env_open(EnvOpts, H),

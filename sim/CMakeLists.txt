@@ -36,6 +36,7 @@ add_executable(icp_sim_tests
   tests/command_bounds_test.cpp
   tests/datagram_size_test.cpp
   tests/stray_datagram_test.cpp
+  tests/dead_client_test.cpp
   tests/see_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)

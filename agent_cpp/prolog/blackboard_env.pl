@@ -32,6 +32,9 @@ words:
   - liveness: a body that dies or exits gives `lost(body_died)` /
     `lost(body_exited)`, after `failed(Action, body_lost)` for each ability
     still running; a restarted body gives `failed(Action, body_restarted)`.
+    With `restart_grace(S)` a body that died is waited for S seconds:
+    one restarted on the segment within them (`icp_agent --reconnect`)
+    is no loss, and the controller carries on.
 
 A domain's environment (domain/soccer/soccer_env.pl) wraps this one and
 turns the world and the body's names into its fluents and actions.
@@ -71,12 +74,19 @@ blob of library(blackboard), which belongs to the opening thread.
 %       `error(ability_mismatch(Name, Problem), _)` is raised, Problem
 %       `not_in_body(Types)`, `arity(Types, BodySignatures)` or
 %       `types(Types, BodySignatures)`.
+%     - restart_grace(Seconds): when the body dies (not when it exits),
+%       wait that long for a body restarted on the same segment before
+%       reporting `lost(body_died)` (default 0: at once). The failures of
+%       what was running are reported as they happen; a restart within the
+%       grace is only a message.
 %
 %   Other options are ignored. Raises the errors of bb_open/2 (existence,
 %   permission, version mismatch).
 
-env_open(Options, bb_env(BB, Sigs, st(false))) :-
+env_open(Options, bb_env(BB, Sigs, st(false, Grace))) :-
     must_be(list, Options),
+    option(restart_grace(Grace), Options, 0),
+    must_be(nonneg, Grace),
     bb_name(Options, Name),
     option(open_timeout(T), Options, 10),
     must_be(nonneg, T),
@@ -273,7 +283,37 @@ env_wait(bb_env(BB, _, St), Timeout, Events) :-
     get_time(Now),
     Deadline is Now + max(0, Timeout1),
     wait_loop(BB, Deadline, Events0),
-    attach_snapshot(BB, St, Events0, Events).
+    arg(2, St, Grace),
+    ride_out_restart(Events0, BB, Grace, Events1),
+    attach_snapshot(BB, St, Events1, Events).
+
+%   A body that died may be restarted on its segment (by a supervisor, or
+%   the runner): within the grace its death is not the end of the run.
+ride_out_restart(Events0, BB, Grace, Events) :-
+    Grace > 0,
+    selectchk(lost(body_died), Events0, Rest),
+    !,
+    print_message(warning, blackboard_env(awaiting_restart(Grace))),
+    get_time(Now),
+    Deadline is Now + Grace,
+    (   await_restart(BB, Deadline, After)
+    ->  append(Rest, After, Events)
+    ;   append(Rest, [lost(body_died)], Events)
+    ).
+ride_out_restart(Events, _, _, Events).
+
+%   Raw events until the restart, translated; fails at the deadline.
+await_restart(BB, Deadline, Events) :-
+    get_time(Now),
+    Left is Deadline - Now,
+    Left > 0,
+    Slice is min(Left, 0.1),
+    bb_wait_event(BB, Slice, Raw),
+    (   memberchk(restarted(_), Raw)
+    ->  exclude(==(lost(body_died)), Raw, Raw1),
+        translate(Raw1, BB, Events)
+    ;   await_restart(BB, Deadline, Events)
+    ).
 
 wait_loop(BB, Deadline, Events) :-
     get_time(Now),
@@ -353,6 +393,8 @@ translate_one(_, _, E) -->
 
 prolog:message(blackboard_env(overflow(Q, N))) -->
     [ 'blackboard: ~D ~w were lost because the queue was full'-[N, Q] ].
+prolog:message(blackboard_env(awaiting_restart(S))) -->
+    [ 'blackboard: the basic agent died; waiting ~w s for it to restart'-[S] ].
 prolog:message(blackboard_env(restarted(G))) -->
     [ 'blackboard: the basic agent restarted (generation ~w)'-[G] ].
 prolog:message(blackboard_env(no_world_yet)) -->

@@ -46,9 +46,15 @@ void BasicAgent::connect() {
           ? protocol::format_command(protocol::ReconnectCmd{config_.team, config_.unum})
           : protocol::format_command(protocol::InitCmd{
                 config_.team, static_cast<double>(config_.version), config_.goalie});
+  // A reconnect is refused while the server still counts the old client
+  // of the slot as there (until it has missed 3 synchronous cycles): the
+  // server is alive and answering, so ask again for a while.
+  const auto reconnect_until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int refusals = 0;
   for (int attempt = 0; attempt < 10; ++attempt) {
     socket_.send(hello);
-    for (int waited = 0; waited < 1000; waited += 100) {
+    bool ask_again = false;
+    for (int waited = 0; waited < 1000 && !ask_again; waited += 100) {
       auto text = socket_.receive(100, true);
       if (!text) continue;
       std::string error;
@@ -67,8 +73,19 @@ void BasicAgent::connect() {
         log_.log(Logger::kInfo, "reconnected as {} {}", re->side, config_.unum);
         return;
       }
-      if (const auto* err = std::get_if<protocol::ErrorMessage>(&*m))
+      if (const auto* err = std::get_if<protocol::ErrorMessage>(&*m)) {
+        if (config_.reconnect && err->word == "reconnect" &&
+            std::chrono::steady_clock::now() < reconnect_until) {
+          if (refusals++ % 10 == 0)
+            log_.log(Logger::kInfo, "server still holds player {} for its old client; asking again",
+                     config_.unum);
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          attempt = 0;
+          ask_again = true;
+          continue;
+        }
         throw std::runtime_error("server refused " + hello + ": " + err->word);
+      }
     }
   }
   throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" +

@@ -131,6 +131,8 @@ std::string format_outcome(const Game& game, std::uint64_t seed, const std::stri
   j["protocol_errors"] = counts.protocol_errors;
   j["oversized_datagrams"] = counts.oversized_datagrams;
   j["stray_datagrams"] = counts.stray_datagrams;
+  j["dropped_clients"] = counts.dropped_clients;
+  j["reconnects"] = counts.reconnects;
   j["log"] = log_path;
   return j.dump(2) + "\n";
 }

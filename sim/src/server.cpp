@@ -177,12 +177,22 @@ void Server::on_main_port(const protocol::Datagram& d) {
     return;
   }
   if (const auto* rc = std::get_if<protocol::ReconnectCmd>(&first)) {
-    const auto slot = game_.reclaim(rc->team, rc->unum);
+    auto slot = game_.reclaim(rc->team, rc->unum);
+    if (!slot) {
+      // rcssserver's reconnect of a restarted client: its old one let the
+      // last cycle pass without (done) (or was dropped); the player stays
+      // on the field. A client that is still answering keeps its player.
+      if (Client* old = silent_client_of(rc->team, rc->unum)) {
+        slot = old->player;
+        old->player = static_cast<std::size_t>(-1);  // removed at the end of this poll
+      }
+    }
     if (!slot) {
       ++errors_;
       player_socket_.send_to(d.from, error_text("reconnect"));
       return;
     }
+    ++reconnects_;
     add_client(d.from, *slot, 15.0, true);
     return;
   }
@@ -361,6 +371,11 @@ void Server::poll_once(int timeout_ms) {
             "port " + std::to_string(c.socket.port()) + " belongs to " + c.peer.to_string());
         continue;
       }
+      if (c.lapsed) {
+        c.lapsed = false;
+        c.missed = 0;
+        info("player index " + std::to_string(c.player) + " is back: waited for again");
+      }
       if (!refuse_oversized(*d, c.socket, c.peer)) on_client(c, d->text);
     }
   }
@@ -371,9 +386,47 @@ void Server::poll_once(int timeout_ms) {
 
 bool Server::all_done() const {
   for (const auto& c : clients_) {
-    if (!c->done) return false;
+    if (!c->done && !c->lapsed) return false;
   }
   return !(trainer_ && trainer_->sync && !trainer_->done);
+}
+
+void Server::note_missed_cycle() {
+  for (const auto& c : clients_) {
+    if (c->done || c->lapsed) {
+      if (c->done) c->missed = 0;
+      continue;
+    }
+    if (++c->missed < kMissedCyclesToDrop) continue;
+    c->lapsed = true;
+    ++dropped_;
+    const PlayerState& p = game_.world().player(c->player);
+    // Said even with --quiet: a run that went on without a player is not a normal run.
+    std::cerr << "icp_server: player " << p.side << " " << p.unum << " (" << c->peer.to_string()
+              << ") missed " << c->missed << " cycles in a row: no longer waited for (cycle "
+              << game_.time() << ")" << std::endl;
+  }
+  if (trainer_ && trainer_->sync) {
+    if (trainer_->done) {
+      trainer_->missed = 0;
+    } else if (++trainer_->missed >= kMissedCyclesToDrop) {
+      ++dropped_;
+      std::cerr << "icp_server: the trainer (" << trainer_->peer.to_string() << ") missed "
+                << trainer_->missed << " cycles in a row: forgotten (cycle " << game_.time() << ")"
+                << std::endl;
+      trainer_.reset();  // the port is free for another trainer
+    }
+  }
+}
+
+Server::Client* Server::silent_client_of(const std::string& team, int unum) {
+  for (const auto& c : clients_) {
+    // Missed the last cycle: a client that answers keeps its player.
+    if (c->missed == 0 || c->player == static_cast<std::size_t>(-1)) continue;
+    const PlayerState& p = game_.world().player(c->player);
+    if (p.unum == unum && game_.team_name(p.side) == team) return c.get();
+  }
+  return nullptr;
 }
 
 void Server::send_cycle_messages() {
@@ -439,7 +492,7 @@ void Server::finish(const std::string& reason) {
   if (!outcome_path_.empty()) {
     std::ofstream out(outcome_path_, std::ios::binary);
     out << format_outcome(game_, options_.seed, log_ ? log_->path() : std::string(),
-                          OutcomeCounts{errors_, oversized_, stray_});
+                          OutcomeCounts{errors_, oversized_, stray_, dropped_, reconnects_});
   }
   if (!options_.quiet) {
     std::cout << "icp_server outcome=" << game_.outcome()->name
@@ -475,6 +528,7 @@ int Server::run(const std::atomic<bool>& stop) {
       while (!all_done() && Clock::now() < deadline && !stop) {
         poll_once(std::min(20, ms_until(deadline)));
       }
+      note_missed_cycle();
     } else {
       tick += std::chrono::milliseconds(params_.simulator_step_ms);
       while (Clock::now() < tick && !stop) poll_once(std::min(20, ms_until(tick)));

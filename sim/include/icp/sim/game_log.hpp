@@ -52,11 +52,14 @@ struct OutcomeCounts {
   long protocol_errors = 0;
   long oversized_datagrams = 0;  ///< refused for their size (also protocol errors)
   long stray_datagrams = 0;      ///< from a source not entitled to the port
+  long dropped_clients = 0;      ///< sync mode: no longer waited for after missed cycles
+  long reconnects = 0;           ///< (reconnect ...) accepted
 };
 
 /// The outcome JSON text: {"scenario","seed","outcome","cycle","score":[l,r],
 /// "ball":[x,y],"ball_vel":[vx,vy],"play_mode","players":[...],
-/// "protocol_errors","oversized_datagrams","stray_datagrams","log"}.
+/// "protocol_errors","oversized_datagrams","stray_datagrams","dropped_clients",
+/// "reconnects","log"}.
 std::string format_outcome(const Game& game, std::uint64_t seed, const std::string& log_path,
                            const OutcomeCounts& counts = {});
 

@@ -70,6 +70,15 @@ class Server {
   /// address or port than its client's, to the trainer port from another
   /// than the trainer there, a second init from a source that has a player.
   long stray_datagrams() const { return stray_; }
+  /// Sync mode: clients (and a trainer) dropped from the wait set after
+  /// kMissedCyclesToDrop consecutive cycles without their (done).
+  long dropped_clients() const { return dropped_; }
+  long reconnects() const { return reconnects_; }
+
+  /// A client that has not sent (done) for this many consecutive cycles is
+  /// no longer waited for: a dead client must not cost synch_timeout_ms a
+  /// cycle for the rest of the run.
+  static constexpr int kMissedCyclesToDrop = 3;
   std::uint64_t cycles_run() const { return cycles_; }
 
  private:
@@ -79,12 +88,15 @@ class Server {
     std::size_t player = 0;
     double version = 15.0;
     bool done = false;
+    int missed = 0;       ///< consecutive cycles that ended without its (done)
+    bool lapsed = false;  ///< dropped from the wait set; back with its next datagram
   };
   struct Trainer {
     protocol::Endpoint peer;
     bool sync = false;  ///< sent (init): waited for in sync mode
     bool done = false;
     bool ear = false;
+    int missed = 0;
   };
 
   void poll_once(int timeout_ms);
@@ -104,6 +116,12 @@ class Server {
                   bool reconnect);
   void send_cycle_messages();
   bool all_done() const;
+  /// Sync mode, at the end of a cycle's wait: counts who missed it and drops
+  /// whoever missed kMissedCyclesToDrop in a row.
+  void note_missed_cycle();
+  /// The client of player `team` `unum` if it missed the last cycle (or
+  /// was dropped), for a reconnect.
+  Client* silent_client_of(const std::string& team, int unum);
   void step_cycle();
   void finish(const std::string& reason);
   void info(const std::string& line) const;
@@ -121,6 +139,8 @@ class Server {
   long errors_ = 0;
   long oversized_ = 0;
   long stray_ = 0;
+  long dropped_ = 0;
+  long reconnects_ = 0;
   std::uint64_t cycles_ = 0;
   bool finished_ = false;
 };
