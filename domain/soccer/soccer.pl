@@ -161,6 +161,15 @@ causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
 ends_when(moveToPos(P, Pos),
           or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), kickable(P), ball_lost])).
 
+%  getOpen(P, Pos): P runs towards Pos, where a pass can reach it, while a
+%  teammate holds the ball; nobody waits for it to get there (the body
+%  runs until its next ability), so the hold's decision loop goes on.
+prim_action(getOpen(_P, _Pos)).
+poss(getOpen(_, _), true).
+causes_val(getOpen(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
+           prolog(run_delay(P, Pos, D))).
+ends_when(getOpen(_, _), true).
+
 prim_action(receivePass(_P)).
 poss(receivePass(_), true).
 causes_val(receivePass(P), playerPos(P), M,
@@ -1104,7 +1113,13 @@ proc(execute_best(Own),
        if(bestKind = direct_pass,
           [ print('PLANNED DIRECT PASS.'), setPassPartner(bestPartner),
             execute_direct_pass_monitored(Own) ],
-          [ print('PLANNED HOLD.'), keep_ball_for(Own, hold_cycles) ]))) ]).
+          [ print('PLANNED HOLD.'), support_run(Own), keep_ball_for(Own, hold_cycles) ]))) ]).
+
+%  While the ball is held, a teammate whose pass lane is crowded moves to
+%  where it is open (support_point/3); both agents compute the same point.
+proc(support_run(Own),
+     pi(P, pi(Pos, [ ?(prolog(support_point(Own, P, Pos))),
+                     if(neg(P = nil), getOpen(P, Pos)) ]))).
 
 proc(keep_ball_for(Own, N), [ if(has_ball(Own), holdBall(Own, N)), wait(N) ]).
 
@@ -1235,6 +1250,51 @@ hold_uncertainty(U) :-
 
 entropy(Ps, E) :-
     foldl([_-P, E0, E1]>>( P > 0 -> E1 is E0 - P*log(P) ; E1 = E0 ), Ps, 0.0, E).
+
+%   support_point(+Own, -P, -Pos): the teammate P of ball holder Own that
+%   gets open and where: of the points up to support_reach from P (and
+%   P's own), the one whose lane from the ball is farthest from every
+%   opponent (each opponent's distance to the lane, and a third more to
+%   the point itself, so that a lane is not bought with a point next to
+%   one), a little more forward the better; P moves only if that gains
+%   support_gain metres of clearance. P = nil when no teammate moves.
+support_point(Own, P, Pos) :-
+    val(ballPos, Ball),
+    soccer_param(support_reach, R),
+    soccer_param(support_gain, Gain),
+    findall(Gn-T-C,
+            ( teammate(T), T \== Own, known_pos(T, TP),
+              lane_clearance(Ball, TP, Here),
+              best_support(Ball, TP, R, C, There),
+              Gn is There - Here, Gn >= Gain ),
+            Gs),
+    (   sort(1, @>=, Gs, [_-P0-C0|_]) -> P = P0, Pos = C0 ; P = nil, Pos = nil ).
+
+best_support(Ball, TP, R, Best, Score) :-
+    findall(S-C,
+            ( support_candidate(TP, R, C),
+              lane_clearance(Ball, C, L),
+              C = [X, _], TP = [X0, _],
+              S is L + 0.05 * (X - X0) ),
+            SCs),
+    max_member(Score-Best, SCs).
+
+support_candidate(TP, _, TP).
+support_candidate(TP, R, C) :-
+    member(F, [0.5, 1.0]),
+    between(0, 7, K),
+    A is K * pi / 4,
+    D is F * R,
+    vec_add(TP, [D * cos(A), D * sin(A)], C0),
+    clamp_to_field(C0, C).
+
+%   How far the nearest opponent is from the lane Ball-C (and from C, a
+%   third more), at most 5 m: a lane that clear is open.
+lane_clearance(Ball, C, L) :-
+    findall(D, ( opponent(O), known_pos(O, OP),
+                 segment_dist(Ball, C, OP, D1), vec_dist(C, OP, D2),
+                 D is min(D1, D2 / 1.33) ), Ds),
+    min_list([5.0|Ds], L).
 
 %   The teammate who will be nearest Pos (the receiver of a kick there).
 receiver_at(Pos, R) :-

@@ -1,5 +1,6 @@
 :- module(soccer_abilities,
           [ body_ability/2,         % ?Action, ?Types
+            body_name/2,            % ?Action, ?Ability
             required_abilities/2    % +Dom, -Required
           ]).
 :- use_module(library(lists)).
@@ -26,6 +27,7 @@ body_ability(directPass(_, _, _), [number, atom]).
 body_ability(kickTo(_, _, _), [point, number]).
 body_ability(goalShot(_), []).
 body_ability(moveToPos(_, _), [point]).
+body_ability(getOpen(_, _), [point]).
 body_ability(receivePass(_), []).
 body_ability(intercept(_), []).
 body_ability(holdBall(_), []).
@@ -43,10 +45,18 @@ required_abilities(Dom, Required) :-
               callable(A),
               \+ bookkeeping(Dom, A),
               compound(A),
-              compound_name_arity(A, Name, Arity),
+              compound_name_arity(A, Name0, Arity),
+              ( body_name(Name0, Name) -> true ; Name = Name0 ),
               types(A, Arity, Types) ),
             Required0),
     sort(Required0, Required).
+
+%!  body_name(?Action, ?Ability) is semidet.
+%
+%   A domain action that the body runs as another of its abilities: the
+%   same motion, told apart only in how the controller waits for it.
+
+body_name(getOpen, moveToPos).
 
 bookkeeping(Dom, A) :-
     catch(Dom:actor(A, Ag), _, fail),

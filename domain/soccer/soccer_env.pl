@@ -90,6 +90,11 @@ env_execute(soccer_env(Inner, IH, _), Action0, Result) :-
 %   The action as the basic agent names its parameters.
 body_action(directPass(O, R, Mode0), directPass(O, R, Mode)) :-
     pass_mode(Mode0, Mode), !.
+body_action(A0, A) :-
+    compound(A0),
+    compound_name_arguments(A0, N0, Args),
+    body_name(N0, N), !,
+    compound_name_arguments(A, N, Args).
 body_action(A, A).
 
 pass_mode(pass_NORMAL, normal).

@@ -168,6 +168,8 @@ derived_param(hold_distance, V) :-          % holdBall: midway in the kickable a
 derived_param(kick_reliability, 0.92).      % a kick goes as projected (soccer.pl: kick_reliability/3)
 derived_param(race_bias, 0.0).              % race_win_probability/2: a tie is even
 derived_param(race_scale, 0.8).             % ... and one cycle of margin is 78 %
+derived_param(support_reach, 4.0).          % a teammate gets open within 4 m while the ball is held
+derived_param(support_gain, 1.0).           % ... if its lane gains 1 m of clearance
 derived_param(held_ball_approach, 0.4).     % m/cycle an interceptor closes in on a ball kicked
                                             % about: it turns after it, then dashes (the suite's
                                             % logs: median 0.38-0.50 from 1.2-10 m, 275 cycles)

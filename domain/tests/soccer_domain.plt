@@ -153,6 +153,21 @@ test(rolling_pass_is_the_receivers) :-
     assertion(Status == done),
     assertion(Executed == [intercept(3)]).
 
+%   While 2 holds the ball, 3, whose lane is blocked, runs to an open
+%   point within 4 m, and neither agent waits for it to get there; with
+%   the lane open (the opponent 9 m beside it) 3 stays.
+test(support_run_gets_open) :-
+    online(3, lane_blocked, [], support_run(2), Status, Executed, _),
+    assertion(Status == done),
+    Executed = [getOpen(3, [X, Y])],
+    assertion(abs(Y) > 1.0),
+    assertion(sqrt((X - 15)**2 + Y**2) =< 4.0 + 1.0e-9),
+    online(2, lane_blocked, [], support_run(2), Status2, Executed2, _),
+    assertion(Status2 == done),
+    assertion(Executed2 == []),
+    online(3, side_opponent(9.0), [], support_run(2), _, Executed3, _),
+    assertion(Executed3 == []).
+
 %   The paper's selection (Figure 3): the gate and thresholds; play_soccer
 %   ranks instead (prediction.plt, direct_pass_when_blocked).
 test(direct_pass_when_double_pass_blocked) :-

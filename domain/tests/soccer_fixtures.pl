@@ -49,6 +49,13 @@ world(near_receiver,
         player(3) = [15.0, 0.0],
         player(opp(1)) = [14.0, 4.0],
         kickable(2) = true ]).
+%   A 15 m pass along the x axis with an opponent standing in its lane.
+world(lane_blocked,
+      [ ball = [0.5, 0.0],
+        player(2) = [0.0, 0.0],
+        player(3) = [15.0, 0.0],
+        player(opp(1)) = [7.5, 0.3],
+        kickable(2) = true ]).
 %   A pass from 2 on its way to 3, 1.5 m out: 2 is nearer the ball, 3
 %   gets to it first.
 world(pass_under_way,
