@@ -59,7 +59,10 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   try {
     icp::agent::BasicAgent agent(cfg, log);
-    agent.connect();
+    if (!agent.connect(g_stop)) {
+      log.log(icp::agent::Logger::kInfo, "stopped before the game");
+      return 0;
+    }
     return agent.run(g_stop);  // the blackboard is removed when `agent` goes
   } catch (const icp::agent::bb::BlackboardError& e) {
     log.log(icp::agent::Logger::kError, "{}", e.what());

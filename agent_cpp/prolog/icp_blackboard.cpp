@@ -2,8 +2,9 @@
 // (plain C API of SWI-Prolog 9.0.4). Loaded by blackboard.pl with
 // use_foreign_library/2, entry install_icp_blackboard(); the predicates are
 // registered in module `blackboard`, which exports them.
-#include <SWI-Stream.h>
 #include <SWI-Prolog.h>
+#include <SWI-Stream.h>
+#include <pthread.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 
 #include "icp/agent/blackboard/controller_blackboard.hpp"
 #include "icp/agent/blackboard/error.hpp"
+#include "open_handles.hpp"
 
 namespace {
 
@@ -42,6 +44,7 @@ struct Handle {
   std::uint32_t body_generation = 0;
   std::uint32_t overflows_seen = 0;
   bool lost = false;
+  pthread_t owner = pthread_self();  ///< holds the controller's robust mutex
 
   void forget_running() {
     for (auto& [id, rec] : running) PL_erase(rec);
@@ -49,20 +52,43 @@ struct Handle {
   }
   void close() {
     forget_running();
+    if (!bb) return;
+    if (pthread_equal(owner, pthread_self()) == 0) {
+      // Only the owner thread can unlock its robust mutex, which stays on
+      // that thread's robust list until then: unmapping the segment now
+      // would leave the list pointing into unmapped memory (glibc walks it
+      // on the thread's next robust lock). So the mapping is kept for the
+      // life of the process, deliberately; the mutex is released
+      // (owner-dead) when the owner thread ends.
+      static_cast<void>(bb.release());
+      return;
+    }
     bb.reset();
   }
 };
 
+icp::agent::prolog::OpenHandles<Handle> open_handles;
+
 // The blob's data is the Handle itself (PL_BLOB_NOCOPY), owned by the blob
-// from bb_open/2 until the atom is garbage collected.
+// from bb_open/2 until the atom is garbage collected (in SWI-Prolog's gc
+// thread) or released at halt.
 int release_blob(atom_t a) {
   size_t len = 0;
-  auto* h = static_cast<Handle*>(PL_blob_data(a, &len, nullptr));
-  if (h != nullptr) {
-    h->close();
-    delete h;
-  }
+  auto* raw = static_cast<Handle*>(PL_blob_data(a, &len, nullptr));
+  // After halt has begun, the handle was closed by the halt hook, and
+  // Prolog's records may be gone: nothing of it is touched any more.
+  if (raw == nullptr || !open_handles.take_for_release(raw)) return TRUE;
+  const std::unique_ptr<Handle> h(raw);
+  h->close();
   return TRUE;
+}
+
+// Halt, in the thread that halts and before Prolog's teardown: every open
+// blackboard is detached (or, opened by another thread, left mapped), so
+// that nothing is closed later, in another order, by atom GC.
+int halt_hook(int /*status*/, void* /*closure*/) {
+  for (Handle* h : open_handles.take_all_for_halt()) h->close();
+  return 0;
 }
 
 int write_blob(IOSTREAM* s, atom_t a, int /*flags*/) {
@@ -93,8 +119,10 @@ int raise(term_t formal, const char* pred, const std::string& message) {
   term_t pi = PL_new_term_ref();
   const char* slash = std::strchr(pred, '/');
   const std::string pname(pred, static_cast<std::size_t>(slash - pred));
-  if (!PL_unify_term(pi, PL_FUNCTOR_CHARS, "/", 2, PL_CHARS, pname.c_str(), PL_INT, std::atoi(slash + 1)) ||
-      !PL_unify_term(ctx, PL_FUNCTOR_CHARS, "context", 2, PL_TERM, pi, PL_UTF8_CHARS, message.c_str()) ||
+  if (!PL_unify_term(pi, PL_FUNCTOR_CHARS, "/", 2, PL_CHARS, pname.c_str(), PL_INT,
+                     std::atoi(slash + 1)) ||
+      !PL_unify_term(ctx, PL_FUNCTOR_CHARS, "context", 2, PL_TERM, pi, PL_UTF8_CHARS,
+                     message.c_str()) ||
       !PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2, PL_TERM, formal, PL_TERM, ctx))
     return FALSE;
   return PL_raise_exception(ex);
@@ -113,7 +141,7 @@ int raise_blackboard_error(const BlackboardError& e, const std::string& name, co
                          PL_CHARS, "blackboard", PL_UTF8_CHARS, name.c_str());
       break;
     default: {
-      const char* kind = e.kind() == ErrorKind::kVersionMismatch ? "version_mismatch"
+      const char* kind = e.kind() == ErrorKind::kVersionMismatch  ? "version_mismatch"
                          : e.kind() == ErrorKind::kNotABlackboard ? "not_a_blackboard"
                          : e.kind() == ErrorKind::kNotReady       ? "not_ready"
                          : e.kind() == ErrorKind::kUntrusted      ? "untrusted"
@@ -173,7 +201,8 @@ struct DictBuilder {
   std::vector<atom_t> keys;
   term_t values = 0;
   std::size_t n = 0;
-  explicit DictBuilder(std::size_t capacity) : values(PL_new_term_refs(static_cast<int>(capacity))) {
+  explicit DictBuilder(std::size_t capacity)
+      : values(PL_new_term_refs(static_cast<int>(capacity))) {
     keys.reserve(capacity);
   }
   term_t add(const char* key) {
@@ -209,7 +238,8 @@ int put_world(term_t t, const WorldSnapshot& w, const PeerStatus& body) {
   }
   DictBuilder ball(3);
   term_t ball_dict = PL_new_term_ref();
-  if (!put_point(ball.add("pos"), w.ball_x, w.ball_y) || !put_point(ball.add("vel"), w.ball_vx, w.ball_vy) ||
+  if (!put_point(ball.add("pos"), w.ball_x, w.ball_y) ||
+      !put_point(ball.add("vel"), w.ball_vx, w.ball_vy) ||
       !put_bool(ball.add("valid"), w.ball_valid) || !ball.put(ball_dict))
     return FALSE;
   DictBuilder params(std::size(icp::agent::bb::kModelParamFields));
@@ -234,7 +264,9 @@ int put_world(term_t t, const WorldSnapshot& w, const PeerStatus& body) {
   std::memcpy(pm, w.playmode, icp::agent::bb::kNameLen);
   DictBuilder d(13);
   return PL_put_int64(d.add("cycle"), w.cycle) && PL_put_term(d.add("params"), params_dict) &&
-         PL_put_atom_chars(d.add("side"), w.side > 0 ? "l" : w.side < 0 ? "r" : "unknown") &&
+         PL_put_atom_chars(d.add("side"), w.side > 0   ? "l"
+                                          : w.side < 0 ? "r"
+                                                       : "unknown") &&
          PL_put_integer(d.add("unum"), w.unum) &&
          PL_put_atom_chars(d.add("playmode"), pm[0] != 0 ? pm : "unknown") &&
          PL_put_term(d.add("score"), score) && PL_put_term(d.add("ball"), ball_dict) &&
@@ -296,13 +328,15 @@ foreign_t pl_bb_open(term_t name_t, term_t bb_t) {
   h->overflows_seen = h->bb->event_overflows();
   // The blob owns the handle from here; release_blob() deletes it.
   Handle* raw = h.release();
+  open_handles.add(raw);
   return PL_unify_blob(bb_t, raw, sizeof *raw, &blackboard_blob);
 }
 
 foreign_t pl_bb_close(term_t bb_t) {
   Handle* h = nullptr;
   if (!get_handle(bb_t, h, "bb_close/1", false)) return FALSE;
-  if (h != nullptr) h->close();
+  // Closed by its owner; the Handle itself lives until its blob goes.
+  if (h != nullptr && !open_handles.halting()) h->close();
   return TRUE;
 }
 
@@ -320,13 +354,15 @@ foreign_t send_command(term_t bb_t, term_t ability_t, term_t params_t, term_t ta
   if (!get_handle(bb_t, h, pred)) return FALSE;
   char* ability = nullptr;
   if (!PL_get_chars(ability_t, &ability, CVT_ATOM | CVT_EXCEPTION)) return FALSE;
-  if (std::strlen(ability) >= icp::agent::bb::kNameLen) return PL_domain_error("ability_name", ability_t);
+  if (std::strlen(ability) >= icp::agent::bb::kNameLen)
+    return PL_domain_error("ability_name", ability_t);
   Command c;
   std::strncpy(c.ability, ability, sizeof c.ability - 1);
   term_t list = PL_copy_term_ref(params_t);
   term_t head = PL_new_term_ref();
   while (PL_get_list(list, head, list)) {
-    if (c.num_params == icp::agent::bb::kMaxParams) return PL_domain_error("at_most_6_parameters", params_t);
+    if (c.num_params == icp::agent::bb::kMaxParams)
+      return PL_domain_error("at_most_6_parameters", params_t);
     if (!get_param(head, c.params[c.num_params])) return FALSE;
     ++c.num_params;
   }
@@ -388,8 +424,8 @@ int fail_all_running(Handle& h, term_t tail, const char* reason, int& count) {
     term_t tag = PL_new_term_ref();
     term_t ev = PL_new_term_ref();
     if (!PL_recorded(rec, tag) ||
-        !PL_unify_term(ev, PL_FUNCTOR_CHARS, "failed", 3, PL_INT64, static_cast<int64_t>(id), PL_TERM,
-                       tag, PL_CHARS, reason) ||
+        !PL_unify_term(ev, PL_FUNCTOR_CHARS, "failed", 3, PL_INT64, static_cast<int64_t>(id),
+                       PL_TERM, tag, PL_CHARS, reason) ||
         !append(tail, ev))
       return FALSE;
     ++count;
@@ -407,14 +443,15 @@ int convert_event(const Event& e, Handle& h, term_t ev) {
   switch (e.kind) {
     case Event::kStarted:
       return put_tag(a, h, e.id, false) &&
-             PL_unify_term(ev, PL_FUNCTOR_CHARS, "started", 2, PL_INT64, static_cast<int64_t>(e.id), PL_TERM, a);
+             PL_unify_term(ev, PL_FUNCTOR_CHARS, "started", 2, PL_INT64, static_cast<int64_t>(e.id),
+                           PL_TERM, a);
     case Event::kDone:
-      return put_tag(a, h, e.id, true) &&
-             PL_unify_term(ev, PL_FUNCTOR_CHARS, "done", 2, PL_INT64, static_cast<int64_t>(e.id), PL_TERM, a);
+      return put_tag(a, h, e.id, true) && PL_unify_term(ev, PL_FUNCTOR_CHARS, "done", 2, PL_INT64,
+                                                        static_cast<int64_t>(e.id), PL_TERM, a);
     case Event::kFailed:
       return put_tag(a, h, e.id, true) &&
-             PL_unify_term(ev, PL_FUNCTOR_CHARS, "failed", 3, PL_INT64, static_cast<int64_t>(e.id), PL_TERM, a,
-                           PL_UTF8_CHARS, reason[0] ? reason : "unknown");
+             PL_unify_term(ev, PL_FUNCTOR_CHARS, "failed", 3, PL_INT64, static_cast<int64_t>(e.id),
+                           PL_TERM, a, PL_UTF8_CHARS, reason[0] ? reason : "unknown");
     case Event::kPlaymode:
       return PL_unify_term(ev, PL_FUNCTOR_CHARS, "playmode", 1, PL_UTF8_CHARS, text);
     case Event::kPassReceived:
@@ -424,9 +461,11 @@ int convert_event(const Event& e, Handle& h, term_t ev) {
       return put_signed_player(a, e.player) &&
              PL_unify_term(ev, PL_FUNCTOR_CHARS, "ball_kicked", 1, PL_TERM, a);
     case Event::kCycle:
-      return PL_unify_term(ev, PL_FUNCTOR_CHARS, "cycle", 1, PL_INT64, static_cast<int64_t>(e.cycle));
+      return PL_unify_term(ev, PL_FUNCTOR_CHARS, "cycle", 1, PL_INT64,
+                           static_cast<int64_t>(e.cycle));
     default:
-      return PL_unify_term(ev, PL_FUNCTOR_CHARS, "unknown_event", 1, PL_INT, static_cast<int>(e.kind));
+      return PL_unify_term(ev, PL_FUNCTOR_CHARS, "unknown_event", 1, PL_INT,
+                           static_cast<int>(e.kind));
   }
 }
 
@@ -436,7 +475,8 @@ int collect(Handle& h, term_t tail, int& count) {
   if (body.state == PeerState::kAttached && body.generation != h.body_generation) {
     if (!fail_all_running(h, tail, "body_restarted", count)) return FALSE;
     term_t ev = PL_new_term_ref();
-    if (!PL_unify_term(ev, PL_FUNCTOR_CHARS, "restarted", 1, PL_INT, static_cast<int>(body.generation)) ||
+    if (!PL_unify_term(ev, PL_FUNCTOR_CHARS, "restarted", 1, PL_INT,
+                       static_cast<int>(body.generation)) ||
         !append(tail, ev))
       return FALSE;
     ++count;
@@ -485,7 +525,8 @@ foreign_t pl_bb_wait_event(term_t bb_t, term_t timeout_t, term_t events_t) {
     int count = 0;
     if (!collect(*h, list, count)) return FALSE;
     if (count > 0) return PL_unify_nil(list);
-    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - clock::now()).count();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - clock::now()).count();
     if (left <= 0) return PL_unify_nil(list);
     if (PL_handle_signals() < 0) return FALSE;
     h->bb->wait_event(std::min<std::int64_t>(left, kSliceNs));
@@ -552,25 +593,31 @@ foreign_t pl_bb_status(term_t bb_t, term_t dict_t) {
   DictBuilder d(7);
   term_t t = PL_new_term_ref();
   return PL_put_atom_chars(d.add("body"), to_string(body.state)) &&
-         PL_put_integer(d.add("generation"), body.generation) && PL_put_integer(d.add("pid"), body.pid) &&
+         PL_put_integer(d.add("generation"), body.generation) &&
+         PL_put_integer(d.add("pid"), body.pid) &&
          PL_put_integer(d.add("controller_generation"), h->bb->generation()) &&
          PL_put_integer(d.add("running"), static_cast<long>(h->running.size())) &&
          PL_put_integer(d.add("event_overflows"), h->bb->event_overflows()) &&
-         PL_put_chars(d.add("name"), PL_ATOM | REP_UTF8, h->name.size(), h->name.c_str()) && d.put(t) && PL_unify(dict_t, t);
+         PL_put_chars(d.add("name"), PL_ATOM | REP_UTF8, h->name.size(), h->name.c_str()) &&
+         d.put(t) && PL_unify(dict_t, t);
 }
 
 }  // namespace
 
 extern "C" install_t install_icp_blackboard() {
+  PL_on_halt(halt_hook, nullptr);
   const char* m = "blackboard";
   PL_register_foreign_in_module(m, "bb_open", 2, reinterpret_cast<pl_function_t>(pl_bb_open), 0);
   PL_register_foreign_in_module(m, "bb_close", 1, reinterpret_cast<pl_function_t>(pl_bb_close), 0);
   PL_register_foreign_in_module(m, "bb_world", 2, reinterpret_cast<pl_function_t>(pl_bb_world), 0);
   PL_register_foreign_in_module(m, "bb_send", 4, reinterpret_cast<pl_function_t>(pl_bb_send4), 0);
   PL_register_foreign_in_module(m, "bb_send", 5, reinterpret_cast<pl_function_t>(pl_bb_send5), 0);
-  PL_register_foreign_in_module(m, "bb_wait_event", 3, reinterpret_cast<pl_function_t>(pl_bb_wait_event), 0);
+  PL_register_foreign_in_module(m, "bb_wait_event", 3,
+                                reinterpret_cast<pl_function_t>(pl_bb_wait_event), 0);
   PL_register_foreign_in_module(m, "bb_ready", 1, reinterpret_cast<pl_function_t>(pl_bb_ready), 0);
   PL_register_foreign_in_module(m, "bb_alive", 1, reinterpret_cast<pl_function_t>(pl_bb_alive), 0);
-  PL_register_foreign_in_module(m, "bb_status", 2, reinterpret_cast<pl_function_t>(pl_bb_status), 0);
-  PL_register_foreign_in_module(m, "bb_abilities", 2, reinterpret_cast<pl_function_t>(pl_bb_abilities), 0);
+  PL_register_foreign_in_module(m, "bb_status", 2, reinterpret_cast<pl_function_t>(pl_bb_status),
+                                0);
+  PL_register_foreign_in_module(m, "bb_abilities", 2,
+                                reinterpret_cast<pl_function_t>(pl_bb_abilities), 0);
 }

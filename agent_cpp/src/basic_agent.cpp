@@ -33,12 +33,20 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
 }
 
 void BasicAgent::connect() {
+  const std::atomic<bool> never{false};
+  connect(never);
+}
+
+bool BasicAgent::connect(const std::atomic<bool>& stop) {
+  // Every wait here checks `stop`: a body told to stop while it waits for
+  // its controller or the server must not outlive its run by seconds.
   if (config_.await_controller_s > 0) {
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration<double>(config_.await_controller_s);
     while (bb_.controller().state != bb::PeerState::kAttached &&
-           std::chrono::steady_clock::now() < deadline)
+           std::chrono::steady_clock::now() < deadline && !stop.load())
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (stop.load()) return false;
     log_.log(Logger::kInfo, "controller {}", bb::to_string(bb_.controller().state));
   }
   const std::string hello =
@@ -46,15 +54,16 @@ void BasicAgent::connect() {
           ? protocol::format_command(protocol::ReconnectCmd{config_.team, config_.unum})
           : protocol::format_command(protocol::InitCmd{
                 config_.team, static_cast<double>(config_.version), config_.goalie});
-  // A reconnect is refused while the server still counts the old client
-  // of the slot as there (until it has missed 3 synchronous cycles): the
-  // server is alive and answering, so ask again for a while.
+  // A reconnect is refused while the old client of the slot still answers
+  // (until it has let a synchronous cycle pass without (done)): the server
+  // is alive and answering, so ask again for a while.
   const auto reconnect_until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int refusals = 0;
   for (int attempt = 0; attempt < 10; ++attempt) {
+    if (stop.load()) return false;
     socket_.send(hello);
     bool ask_again = false;
-    for (int waited = 0; waited < 1000 && !ask_again; waited += 100) {
+    for (int waited = 0; waited < 1000 && !ask_again && !stop.load(); waited += 100) {
       auto text = socket_.receive(100, true);
       if (!text) continue;
       std::string error;
@@ -66,12 +75,12 @@ void BasicAgent::connect() {
           log_.log(Logger::kWarn, "server assigned uniform number {} (asked for {})", init->unum,
                    config_.unum);
         log_.log(Logger::kInfo, "connected as {} {} ({})", init->side, init->unum, init->play_mode);
-        return;
+        return true;
       }
       if (const auto* re = std::get_if<protocol::ReconnectReply>(&*m)) {
         wm_.set_identity(re->side, config_.unum);
         log_.log(Logger::kInfo, "reconnected as {} {}", re->side, config_.unum);
-        return;
+        return true;
       }
       if (const auto* err = std::get_if<protocol::ErrorMessage>(&*m)) {
         if (config_.reconnect && err->word == "reconnect" &&
@@ -88,6 +97,7 @@ void BasicAgent::connect() {
       }
     }
   }
+  if (stop.load()) return false;
   throw std::runtime_error("no answer from the soccer server at " + config_.host + ":" +
                            std::to_string(config_.port));
 }

@@ -401,6 +401,29 @@ TEST(BlackboardLiveness, ControllerSeesBodyExitCleanly) {
   EXPECT_EQ(ctl.body().state, PeerState::kAbsent);
 }
 
+// A constructor that threw after locking the body's robust mutex left it on
+// this thread's robust list with its segment unmapped: the next robust lock
+// or unlock of the thread walked into unmapped memory (SIGSEGV; the whole
+// test binary crashed in one process, ctest's one process per test hid it).
+// The same goes for a controller that skipped its unlock (issue 17 item 5).
+TEST(BlackboardLiveness, AFailedOpenLeavesNoRobustLockBehind) {
+  std::vector<AbilityDecl> many(kMaxAbilities + 1);
+  EXPECT_THROW(BodyBlackboard b(unique_name("lockleak"), many), BlackboardError);
+  const auto name = unique_name("lockleak2");
+  {
+    BodyBlackboard first(name);
+    EXPECT_THROW(BodyBlackboard again(name, many), BlackboardError);  // takes over, then fails
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto n = unique_name("afterleak");
+    auto body = std::make_unique<BodyBlackboard>(n);
+    ControllerBlackboard ctl(n);
+    EXPECT_EQ(ctl.body().state, PeerState::kAttached);
+    body.reset();
+    EXPECT_EQ(ctl.body().state, PeerState::kAbsent);
+  }
+}
+
 TEST(BlackboardLiveness, BodySeesControllerKilledAndNewOne) {
   const auto name = unique_name("ctlkill");
   BodyBlackboard body(name);

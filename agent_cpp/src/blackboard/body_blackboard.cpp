@@ -51,6 +51,7 @@ BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityD
     try {
       write_abilities(seg_->abilities, abilities);
     } catch (...) {
+      release_lock();
       shm_.unlink();
       throw;
     }
@@ -88,7 +89,12 @@ BodyBlackboard::BodyBlackboard(const std::string& name, std::span<const AbilityD
   seg_->live.body_pid.store(static_cast<std::int32_t>(getpid()));
   seg_->commands.clear();
   seg_->world.repair();
-  write_abilities(seg_->abilities, abilities);
+  try {
+    write_abilities(seg_->abilities, abilities);
+  } catch (...) {
+    release_lock();
+    throw;
+  }
   seg_->live.body_generation.fetch_add(1);
   seg_->live.body_state.store(static_cast<std::uint32_t>(BodyState::kRunning));
   remember_own_indices();
@@ -99,6 +105,15 @@ void BodyBlackboard::remember_own_indices() {
   command_tail_ = seg_->commands.popped();
   event_head_ = seg_->events.pushed();
   ability_count_ = seg_->abilities.count.load(std::memory_order_relaxed);
+}
+
+void BodyBlackboard::release_lock() {
+  // A constructor that throws runs no destructor, and the segment is
+  // unmapped with it: a robust mutex left locked stays on this thread's
+  // robust list, which glibc then walks into unmapped memory (SIGSEGV at
+  // the thread's next robust lock or unlock).
+  if (locked_) pthread_mutex_unlock(&seg_->live.body_mutex);
+  locked_ = false;
 }
 
 BodyBlackboard::~BodyBlackboard() {

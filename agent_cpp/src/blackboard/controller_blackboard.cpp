@@ -44,9 +44,11 @@ ControllerBlackboard::ControllerBlackboard(const std::string& name) {
 
 ControllerBlackboard::~ControllerBlackboard() {
   if (seg_ == nullptr) return;
-  // A newer controller (e.g. opened by the same thread over a leaked handle) owns it now.
-  if (seg_->live.controller_generation.load() != generation_) return;
-  seg_->live.controller_pid.store(0);
+  // A newer controller (e.g. opened by the same thread over a leaked handle) owns it now:
+  // its pid stays. The mutex is unlocked whatever the generation, if this thread holds it
+  // (an error-checking mutex refuses anyone else): the segment is unmapped next, and a
+  // robust mutex left locked would keep this thread's robust list pointing into it.
+  if (seg_->live.controller_generation.load() == generation_) seg_->live.controller_pid.store(0);
   pthread_mutex_unlock(&seg_->live.controller_mutex);
 }
 

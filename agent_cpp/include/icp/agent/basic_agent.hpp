@@ -50,6 +50,10 @@ class BasicAgent {
 
   /// Sends init and waits for the server's answer; throws std::runtime_error.
   void connect();
+  /// The same, given up as soon as `stop` is set (a SIGTERM while waiting
+  /// for the controller or the server): false then, and nothing was sent
+  /// but the init.
+  bool connect(const std::atomic<bool>& stop);
   /// Runs until `stop` is set or the server falls silent; returns an exit
   /// code (0, or 3 when the server went silent before the referee's time_over).
   /// A corrupt blackboard stops the running ability, says (bye) to the server

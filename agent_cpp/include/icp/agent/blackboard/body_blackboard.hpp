@@ -62,6 +62,8 @@ class BodyBlackboard {
   Segment& segment() const { return *seg_; }
 
  private:
+  /// Unlocks the body's mutex if this body holds it (a constructor failing).
+  void release_lock();
   /// Records the indices this body owns, as it leaves them.
   void remember_own_indices();
 
