@@ -16,7 +16,11 @@ table="$work/table.md"
 [ -f "$table" ] || { cat "$work.log"; fail "no table at $table"; }
 [ -f "$work/runs/off/s1/summary.json" ] || fail "the run is not under $work/runs"
 has_line "$table" "# my_shot over many seeds"
-has_line "$table" "the scenario \`$work/my_shot.json\` end to end"
+# (a file inside the repository is named from its root, as make test's
+# build/ is; one outside it by its absolute path)
+shown="$work/my_shot.json"
+case "$shown" in "$root"/*) shown=${shown#"$root"/} ;; esac
+has_line "$table" "the scenario \`$shown\` end to end"
 has_line "$table" "one basic agent, one ICPGolog agent running \`soccer_agent\`), 1 seed without noise and 0 seeds with the server's noise"
 grep -qF "sim/scenarios/" "$table" && fail "the table names sim/scenarios/: $(grep -F sim/scenarios/ "$table")"
 grep -qE '^\| off \| 1 \| 1 \|' "$table" || { cat "$table"; fail "no successful run in the table"; }
