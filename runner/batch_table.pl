@@ -15,6 +15,7 @@
     run (the ball holder's projection, i.e. the first agent's).
 */
 :- use_module(library(optparse)).
+:- use_module(repeated_option).
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -26,7 +27,7 @@
 :- initialization(main, main).
 
 main(Argv0) :-
-    domain_args(Argv0, Argv, Domains),
+    repeated_option('--domain', Argv0, Argv, Domains),
     Spec = [ [opt(dir), type(atom), default('out/batch'), longflags([dir])],
              [opt(scenario_file), type(atom), default(''), longflags(['scenario-file'])],
              [opt(root), type(atom), default(''), longflags([root])],
@@ -64,14 +65,6 @@ main(Argv0) :-
     forall(member(Noise, [off, on]), arrival_rows(Dir, Noise)),
     nl,
     halt(0).
-
-%   optparse keeps the last of a repeated option: the --domain files are
-%   taken out of the arguments first, in order.
-domain_args([], [], []).
-domain_args(['--domain', F|As], Bs, [F|Fs]) :- !, domain_args(As, Bs, Fs).
-domain_args([A|As], Bs, [F|Fs]) :-
-    atom_concat('--domain=', F, A), !, domain_args(As, Bs, Fs).
-domain_args([A|As], [A|Bs], Fs) :- domain_args(As, Bs, Fs).
 
 %   The scenario as the text names it: its file, relative to the root when
 %   it is under it (sim/scenarios/double_pass.json).

@@ -23,6 +23,7 @@
     bad command line.
 */
 :- use_module(library(optparse)).
+:- use_module(repeated_option).
 :- use_module(library(option)).
 
 :- prolog_load_context(directory, Dir),
@@ -63,7 +64,7 @@ opts_spec(
 
 main(Argv0) :-
     opts_spec(Spec),
-    domain_args(Argv0, Argv, Domains),
+    repeated_option('--domain', Argv0, Argv, Domains),
     catch(opt_parse(Spec, Argv, Opts0, _), E, (print_message(error, E), halt(2))),
     Opts = [domains(Domains)|Opts0],
     (   option(help(true), Opts)
@@ -80,14 +81,6 @@ main(Argv0) :-
     catch(run(U, BB, Opts, Status), E2, (print_message(error, E2), halt(1))),
     format(user_error, "run_agent ~w: ~q~n", [U, Status]),
     (   Status = error(_) -> halt(1) ; halt(0) ).
-
-%   optparse keeps the last of a repeated option: the --domain files are
-%   taken out of the arguments first, in order.
-domain_args([], [], []).
-domain_args(['--domain', F|As], Bs, [F|Fs]) :- !, domain_args(As, Bs, Fs).
-domain_args([A|As], Bs, [F|Fs]) :-
-    atom_concat('--domain=', F, A), !, domain_args(As, Bs, Fs).
-domain_args([A|As], [A|Bs], Fs) :- domain_args(As, Bs, Fs).
 
 run(U, BB, Opts, Status) :-
     icp_root(Root),
