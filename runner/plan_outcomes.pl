@@ -40,7 +40,7 @@ plan_outcomes([], _, _, []).
 plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
     (   K == hold
     ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
-        window(Frames, T0, Until, W),
+        hold_window(Frames, T0, Until, W),
         (   \+ ( member(F, W), opp_controls(F) ),
             ( Cut == true -> true ; last(W, FL) -> controls(FL, Own) ; true )
         ->  S = 1 ; S = 0 )
@@ -55,6 +55,12 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decisi
 
 window(Frames, T0, Until, W) :-
     include({T0, Until}/[F]>>(get_dict(t, F, T), T > T0 + 1, T =< Until), Frames, W).
+
+%   A hold has no kick to wait for: its window starts the cycle after the
+%   decision (an opponent that takes the ball then, ending the run, took
+%   it from the hold).
+hold_window(Frames, T0, Until, W) :-
+    include({T0, Until}/[F]>>(get_dict(t, F, T), T > T0, T =< Until), Frames, W).
 
 %   The soccer domain's plans by their goals; any other plan (a user's,
 %   named after its projected program) by its projection: the ball comes

@@ -77,6 +77,15 @@ test(hold_lost) :-
     plan_outcomes([P], Fs, 8, Ds),
     assertion(Ds == [decision(hold, 0, 0.6, 0)]).
 
+%   A hold decided the cycle before an opponent takes the ball (and the
+%   run ends intercepted) was lost, not kept by an empty window.
+test(hold_lost_the_next_cycle) :-
+    frame(0, [0.5, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[1.5, 0.0]], F0),
+    frame(1, [0.9, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[1.2, 0.0]], F1),
+    plan(hold, 0, 0.0, P),
+    plan_outcomes([P], [F0, F1], 1, Ds),
+    assertion(Ds == [decision(hold, 0, 0.0, 0)]).
+
 %   The run ends (its own goal reached, or the cycle limit) with the plan
 %   half done and the ball still ours: neither reached nor failed.
 test(plan_cut_off_by_the_end_of_the_run) :-
