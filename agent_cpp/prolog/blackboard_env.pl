@@ -52,6 +52,7 @@ blob of library(blackboard), which belongs to the opening thread.
 :- use_module(library(lists)).
 :- use_module(library(option)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
 :- use_module(blackboard).
 
 %!  env_open(+Options, -Handle) is det.
@@ -331,8 +332,11 @@ wait_loop(BB, Deadline, Events) :-
 %   snapshot stands in for them.
 attach_snapshot(BB, St, Events0, Events) :-
     (   arg(1, St, false)
-    ->  (   snapshot_events(BB, Snap)
+    ->  (   snapshot_events(BB, Snap0)
         ->  nb_setarg(1, St, true),
+            % the body's own event of the same play mode may be in this
+            % batch too: the mode is reported once
+            exclude({Events0}/[E]>>( E = exog(playmode(_)), memberchk(E, Events0) ), Snap0, Snap),
             append(Snap, Events0, Events)
         ;   memberchk(time(_), Events0)
         ->  nb_setarg(1, St, true),

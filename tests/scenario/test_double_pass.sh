@@ -12,6 +12,10 @@ for p in 2 3; do
   has_line "$dir/trace$p.txt" "send(nextSkill(2), [directPass,[3,pass_NORMAL]])"
   has_line "$dir/trace$p.txt" "send(nextSkill(3), receivePass)"
   has_line "$dir/trace$p.txt" "send(setTrySucceeded(true))"
+  # the play mode at attach is reported once (the snapshot and the body's
+  # own event of it came in the same batch)
+  n=$(grep -c '^exog(changePlaymode(play_on))$' "$dir/trace$p.txt")
+  [ "$n" -eq 1 ] || fail "player $p's trace reports play_on $n times"
 done
 # the same plan, step by step: the six skills of the double pass both agents
 # attribute to each player (what they decide after the outcome, while the
