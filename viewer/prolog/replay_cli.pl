@@ -62,7 +62,9 @@ report(E) :-
     print_message(error, E).
 
 run(Argv) :-
-    (   ( Argv == [] ; memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    (   Argv == []
+    ->  throw(usage('no game log given'))
+    ;   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
     ->  help
     ;   Argv = [snapshot|Rest]
     ->  snapshot_cmd(Rest)

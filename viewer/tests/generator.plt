@@ -235,6 +235,14 @@ test(run_directory_without_a_log) :-
     assertion(S == exit(1)),
     assertion(sub_string(Err, _, _, _, "game_log")).
 
+%   Without arguments: a usage error on standard error, exit 2, as the
+%   docs say (it printed the help and exited 0).
+test(no_arguments_is_a_usage_error) :-
+    run([], S, Out, Err),
+    assertion(S == exit(2)),
+    assertion(Out == ""),
+    assertion(sub_string(Err, _, _, _, "no game log given")).
+
 test(no_output_is_a_usage_error) :-
     with_fixture([_, Rcg, _]>>(
         run([Rcg], S, _, Err),
