@@ -12,6 +12,7 @@
 
 #include "icp/sim/server.hpp"
 #include "icp/sim/world_check.hpp"
+#include "server_thread.hpp"
 #include "udp_test_client.hpp"
 
 namespace icp::sim {
@@ -20,21 +21,13 @@ namespace {
 using test_support::Client;
 
 TEST(CommandBounds, HugeMovesOfAPlayerAndTheTrainerAreRefusedAndTheWorldStaysFinite) {
-  ServerOptions opt;
-  opt.player_port = 0;
-  opt.trainer_port = 0;
-  opt.sync = true;
-  opt.quiet = true;
-  opt.wait_clients = 1;
-  opt.connect_timeout_ms = 5000;
   protocol::ServerParams sp;
   sp.noise = false;
   const char* json = R"({"name": "t", "play_mode": "before_kick_off", "ball": {"pos": [0, 0]},
     "teams": {"left": {"name": null, "players": [{"unum": 4, "control": "external", "pos": [-5, 0]}]},
               "right": {"name": "Bots", "players": [{"unum": 1, "control": "bot", "pos": [40, 0]}]}}})";
-  Server server(opt, sp, parse_scenario(json, "t"));
-  std::atomic<bool> stop{false};
-  std::thread loop([&] { server.run(stop); });
+  test_support::ServerThread run(test_support::test_options(1, 5000), sp, json);
+  Server& server = run.server();
 
   Client c;
   c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
@@ -62,8 +55,7 @@ TEST(CommandBounds, HugeMovesOfAPlayerAndTheTrainerAreRefusedAndTheWorldStaysFin
   const auto look = t.receive_starting("(ok look");
   ASSERT_TRUE(look);
   EXPECT_NE(look->find("((p \"Ours\" 4) -10 3 "), std::string::npos) << *look;
-  stop = true;
-  loop.join();
+  run.stop();
   EXPECT_EQ(non_finite_state(server.game().world()), std::nullopt);
   EXPECT_EQ(server.game().outcome()->name, "interrupted");
   EXPECT_EQ(server.protocol_errors(), 3);

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "icp/sim/server.hpp"
+#include "server_thread.hpp"
 #include "udp_test_client.hpp"
 
 namespace icp::sim {
@@ -33,25 +34,11 @@ std::pair<int, std::string> drain(Client& c) {
 
 class DatagramSize : public ::testing::Test {
  protected:
-  void SetUp() override {
-    opt.player_port = 0;
-    opt.trainer_port = 0;
-    opt.quiet = true;
-    opt.wait_clients = 1;
-    opt.connect_timeout_ms = 10000;
-    const char* json = R"({"name": "t", "play_mode": "before_kick_off", "ball": {"pos": [0, 0]},
+  static constexpr const char* kJson =
+      R"({"name": "t", "play_mode": "before_kick_off", "ball": {"pos": [0, 0]},
       "teams": {"left": {"name": null, "players": [{"unum": 4, "control": "external", "pos": [-5, 0]}]}}})";
-    server = std::make_unique<Server>(opt, protocol::ServerParams{}, parse_scenario(json, "t"));
-    loop = std::thread([this] { server->run(stop); });
-  }
-  void TearDown() override {
-    stop = true;
-    loop.join();
-  }
-  ServerOptions opt;
-  std::unique_ptr<Server> server;
-  std::atomic<bool> stop{false};
-  std::thread loop;
+  test_support::ServerThread server{test_support::test_options(1, 10000, false),
+                                    protocol::ServerParams{}, kJson};
 };
 
 TEST_F(DatagramSize, AValidMessageOver8192BytesIsRefusedWholeAndCounted) {

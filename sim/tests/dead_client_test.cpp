@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "icp/sim/server.hpp"
+#include "server_thread.hpp"
 #include "udp_test_client.hpp"
 
 namespace icp::sim {
@@ -21,27 +22,17 @@ constexpr int kSynchTimeoutMs = 300;
 
 class DeadClient : public ::testing::Test {
  protected:
-  void SetUp() override {
-    opt.player_port = 0;
-    opt.trainer_port = 0;
-    opt.sync = true;
-    opt.quiet = true;
-    opt.wait_clients = 2;
-    opt.connect_timeout_ms = 10000;
+  static protocol::ServerParams params() {
     protocol::ServerParams sp;
     sp.noise = false;
     sp.synch_timeout_ms = kSynchTimeoutMs;
-    const char* json = R"({"name": "t", "play_mode": "before_kick_off", "ball": {"pos": [0, 0]},
+    return sp;
+  }
+  static constexpr const char* kJson =
+      R"({"name": "t", "play_mode": "before_kick_off", "ball": {"pos": [0, 0]},
       "teams": {"left": {"name": "Ours", "players": [
         {"unum": 4, "control": "external", "pos": [-5, 0]},
         {"unum": 5, "control": "external", "pos": [-9, 0]}]}}})";
-    server = std::make_unique<Server>(opt, sp, parse_scenario(json, "t"));
-    loop = std::thread([this] { server->run(stop); });
-  }
-  void TearDown() override {
-    stop = true;
-    loop.join();
-  }
   Client join(const std::string& hello, const std::string& answer) {
     Client c;
     c.server = protocol::make_endpoint("127.0.0.1", server->player_port());
@@ -64,10 +55,7 @@ class DeadClient : public ::testing::Test {
   static double ms(Clock::duration d) {
     return std::chrono::duration<double, std::milli>(d).count();
   }
-  ServerOptions opt;
-  std::unique_ptr<Server> server;
-  std::atomic<bool> stop{false};
-  std::thread loop;
+  test_support::ServerThread server{test_support::test_options(2, 10000), params(), kJson};
 };
 
 TEST_F(DeadClient, IsDroppedAfterThreeMissedCyclesAndTheGameGoesOnAtFullSpeed) {

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "icp/sim/server.hpp"
+#include "server_thread.hpp"
 #include "udp_test_client.hpp"
 
 namespace icp::sim {
@@ -16,12 +17,6 @@ using test_support::Client;
 class StrayDatagrams : public ::testing::Test {
  protected:
   void start(int wait_clients) {
-    opt.player_port = 0;
-    opt.trainer_port = 0;
-    opt.sync = true;
-    opt.quiet = true;
-    opt.wait_clients = wait_clients;
-    opt.connect_timeout_ms = 10000;
     protocol::ServerParams sp;
     sp.noise = false;
     sp.synch_timeout_ms = 20000;    // a cycle that advances did so because all were done
@@ -30,16 +25,12 @@ class StrayDatagrams : public ::testing::Test {
       "teams": {"left": {"name": null, "players": [
         {"unum": 4, "control": "external", "pos": [-5, 0]},
         {"unum": 5, "control": "external", "pos": [-9, 0]}]}}})";
-    server = std::make_unique<Server>(opt, sp, parse_scenario(json, "t"));
-    loop = std::thread([this] { server->run(stop); });
-  }
-  void TearDown() override {
-    stop = true;
-    if (loop.joinable()) loop.join();
+    server = std::make_unique<test_support::ServerThread>(
+        test_support::test_options(wait_clients, 10000), sp, json);
   }
   Client to_player_port() {
     Client c;
-    c.server = protocol::make_endpoint("127.0.0.1", server->player_port());
+    c.server = protocol::make_endpoint("127.0.0.1", (*server)->player_port());
     return c;
   }
   /// The cycle of the trainer's next `(ok look T ...)`.
@@ -62,16 +53,13 @@ class StrayDatagrams : public ::testing::Test {
     return static_cast<int>(std::count_if(
         ms.begin(), ms.end(), [&](const std::string& m) { return m.rfind(prefix, 0) == 0; }));
   }
-  ServerOptions opt;
-  std::unique_ptr<Server> server;
-  std::atomic<bool> stop{false};
-  std::thread loop;
+  std::unique_ptr<test_support::ServerThread> server;
 };
 
 TEST_F(StrayDatagrams, ALookFromAnotherPortDoesNotReplaceTheTrainer) {
   start(0);
   Client trainer;
-  trainer.server = protocol::make_endpoint("127.0.0.1", server->trainer_port());
+  trainer.server = protocol::make_endpoint("127.0.0.1", (*server)->trainer_port());
   trainer.send("(init (version 15))");
   ASSERT_EQ(trainer.receive_starting("(init"), "(init ok)");
   ASSERT_TRUE(trainer.receive_starting("(think)"));  // from now on it is waited for
@@ -94,8 +82,8 @@ TEST_F(StrayDatagrams, ALookFromAnotherPortDoesNotReplaceTheTrainer) {
   trainer.send("(done)");
   ASSERT_TRUE(trainer.receive_starting("(think)"));
   EXPECT_EQ(look_time(trainer), t0 + 1);
-  EXPECT_EQ(server->stray_datagrams(), 2);
-  EXPECT_EQ(server->protocol_errors(), 0);
+  EXPECT_EQ((*server)->stray_datagrams(), 2);
+  EXPECT_EQ((*server)->protocol_errors(), 0);
 
   // After its (bye) the port is free for the next trainer.
   trainer.send("(bye)");
@@ -127,7 +115,7 @@ TEST_F(StrayDatagrams, ADatagramFromAnotherSourceToAPlayersPortIsRefused) {
   const auto stray_got = drain(stray);
   EXPECT_TRUE(stray_got.empty()) << stray_got.front();
   EXPECT_EQ(count_prefix(drain(player), "(fullstate"), 0);
-  EXPECT_EQ(server->stray_datagrams(), 1);
+  EXPECT_EQ((*server)->stray_datagrams(), 1);
 
   // Player 4's own (done): the next cycle comes to it, not to the stray,
   // and player 4 was not moved.
@@ -143,14 +131,14 @@ TEST_F(StrayDatagrams, OneSourcePortCannotClaimTwoPlayerSlots) {
   Client player = to_player_port();
   player.send("(init Ours (version 15))");
   ASSERT_EQ(player.receive(), "(init l 4 before_kick_off)");
-  player.server = protocol::make_endpoint("127.0.0.1", server->player_port());
+  player.server = protocol::make_endpoint("127.0.0.1", (*server)->player_port());
   player.send("(init Ours (version 15))");
   EXPECT_EQ(player.receive_starting("(error"), "(error already_connected)");
-  player.server = protocol::make_endpoint("127.0.0.1", server->player_port());
+  player.server = protocol::make_endpoint("127.0.0.1", (*server)->player_port());
   player.send("(reconnect Ours 5)");
   EXPECT_EQ(player.receive_starting("(error"), "(error already_connected)");
-  EXPECT_EQ(server->game().claimed_slot_count(), 1u);
-  EXPECT_EQ(server->stray_datagrams(), 2);
+  EXPECT_EQ((*server)->game().claimed_slot_count(), 1u);
+  EXPECT_EQ((*server)->stray_datagrams(), 2);
   // The second slot is still there for a second client.
   Client other = to_player_port();
   other.send("(init Ours (version 15))");

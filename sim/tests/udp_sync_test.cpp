@@ -8,6 +8,7 @@
 #include "icp/protocol/number_format.hpp"
 #include "icp/protocol/sexp.hpp"
 #include "icp/sim/server.hpp"
+#include "server_thread.hpp"
 #include "udp_test_client.hpp"
 
 namespace icp::sim {
@@ -115,21 +116,13 @@ namespace icp::sim {
 namespace {
 
 TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
-  ServerOptions opt;
-  opt.player_port = 0;
-  opt.trainer_port = 0;
-  opt.sync = true;
-  opt.quiet = true;
-  opt.wait_clients = 1;
-  opt.connect_timeout_ms = 5000;
   protocol::ServerParams sp;
   sp.noise = false;
   const char* json = R"({"name": "t", "play_mode": "play_on", "ball": {"pos": [0, 0]},
     "teams": {"left": {"name": "Ours", "players": [{"unum": 4, "control": "external", "pos": [-5, 0]}]},
               "right": {"name": "Bots", "players": [{"unum": 1, "control": "bot", "pos": [40, 0]}]}}})";
-  Server server(opt, sp, parse_scenario(json, "t"));
-  std::atomic<bool> stop{false};
-  std::thread loop([&] { server.run(stop); });
+  test_support::ServerThread run(test_support::test_options(1, 5000), sp, json);
+  Server& server = run.server();
 
   Client c;
   c.server = protocol::make_endpoint("127.0.0.1", server.player_port());
@@ -167,8 +160,7 @@ TEST(UdpErrors, BadInputIsAnsweredAndCountedAndTheTrainerControlsTheGame) {
   }
   EXPECT_TRUE(error_seen);
   EXPECT_EQ(server.protocol_errors(), 4);
-  stop = true;
-  loop.join();
+  run.stop();
   EXPECT_EQ(server.game().outcome()->name, "interrupted");
   EXPECT_EQ(server.game().play_mode(), protocol::PlayMode::KickInR);
 }
