@@ -40,12 +40,12 @@ plan_outcomes([], _, _, []).
 plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decision(K, T0, Pr, S)|Ds]) :-
     (   K == hold
     ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
-        hold_window(Frames, T0, Until, W),
+        window(Frames, T0, 0, Until, W),
         (   \+ ( member(F, W), opp_controls(F) ),
             ( Cut == true -> true ; last(W, FL) -> controls(FL, Own) ; true )
         ->  S = 1 ; S = 0 )
     ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
-        window(Frames, T0, Until, W),
+        window(Frames, T0, 1, Until, W),
         (   plan_reached(K, Own, Partner, Paths, W) -> S = 1
         ;   Ps == [], \+ ( member(F, W), opp_controls(F) ) -> S = cut
         ;   S = 0
@@ -53,14 +53,12 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decisi
     ),
     plan_outcomes(Ps, Frames, End, Ds).
 
-window(Frames, T0, Until, W) :-
-    include({T0, Until}/[F]>>(get_dict(t, F, T), T > T0 + 1, T =< Until), Frames, W).
-
-%   A hold has no kick to wait for: its window starts the cycle after the
-%   decision (an opponent that takes the ball then, ending the run, took
-%   it from the hold).
-hold_window(Frames, T0, Until, W) :-
-    include({T0, Until}/[F]>>(get_dict(t, F, T), T > T0, T =< Until), Frames, W).
+%   The frames after T0 + Lag up to Until. A pass's kick leaves the foot a
+%   cycle after the decision (Lag 1); a hold has no kick to wait for (Lag
+%   0: an opponent that takes the ball the next cycle, ending the run,
+%   took it from the hold).
+window(Frames, T0, Lag, Until, W) :-
+    include({T0, Lag, Until}/[F]>>(get_dict(t, F, T), T > T0 + Lag, T =< Until), Frames, W).
 
 %   The soccer domain's plans by their goals; any other plan (a user's,
 %   named after its projected program) by its projection: the ball comes
