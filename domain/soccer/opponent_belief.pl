@@ -218,7 +218,7 @@ ours_hold(obs(_, _, Ps), BVel) :-
 %   Where an interceptor running at Scale of full speed first reaches the
 %   ball (the ball itself when it is slow and one of ours holds it; a ball
 %   kept kicked about slows it, turning after it, but it still closes in:
-%   soccer.pl, creep_model/4).
+%   soccer.pl, creep_model/5).
 intercept_target(Obs, Pos, BPos, BVel, Scale, T) :-
     (   ours_hold(Obs, BVel)
     ->  T = BPos

@@ -945,11 +945,15 @@ proc(opponent_as(O, B),
 
 %  A close race for a rolling ball forks: with probability P the server's
 %  noise lets the opponent win it (soccer_models:race_win_probability/2).
+%  An interceptor closing in on a held ball forks too: with probability C
+%  it runs at it fast (soccer_models: held_ball_approach_fast), else slowly.
 proc(opponent_moves(O),
-     pi(TO, pi(TR, pi(P,
+     pi(TO, pi(TR, pi(P, pi(C,
         [ ?(prolog(race_prob(O, TO, TR, P))),
-          if(P < 0, oppMove(O, nominal, TO, TR),
-             prob(P, oppMove(O, early, TO, TR), oppMove(O, late, TO, TR))) ])))).
+          ?(prolog(creep_prob(O, C))),
+          if(P >= 0, prob(P, oppMove(O, early, TO, TR), oppMove(O, late, TO, TR)),
+          if(C >= 0, prob(C, oppMove(O, fast, TO, TR), oppMove(O, slow, TO, TR)),
+             oppMove(O, nominal, TO, TR))) ]))))).
 
 %  The candidate plans, projected against the opponents in play.
 %  A kick goes where it is meant to with the probability of
@@ -1010,6 +1014,10 @@ proc(project_hold(Own),
                waitFor(or(now >= timer + hold_horizon, ball_lost)),
                setPlanDone ],
              opponents_play) ]).
+
+%  The goal of a hold: the ball still ours at the horizon, and no opponent
+%  so near it that the decision then could not kick it away (free_radius).
+def(free_to_act(P), and(keeps_ball(P), prolog(ball_free))).
 
 def(hold_cycles, 3).
 def(hold_horizon, 6).
@@ -1101,7 +1109,7 @@ proc(rank_plans(Own),
              [ notePlan(direct_pass, passPartner,
                         pproj(keeps_ball(passPartner), project_direct_pass(Own, passPartner))),
                search_next_Passpartner(Own) ]),
-       notePlan(hold, nil, pproj(keeps_ball(Own), project_hold(Own))) ]).
+       notePlan(hold, nil, pproj(free_to_act(Own), project_hold(Own))) ]).
 
 proc(execute_best(Own),
      [ choosePlan(bestKind, bestValue),
@@ -1449,7 +1457,7 @@ opp_move(O, Variant, TOpp, TRec, Model) :-
     ;   intercepting(B)
     ->  val(ballPos, BP),
         (   B \== press, held_ball(BP)
-        ->  creep_model(P0, BP, Now, Model)    % slowed by the ball kicked about
+        ->  creep_model(P0, BP, Now, Variant, Model)    % slowed by the ball kicked about
         ;   (   B == press, ours_at_ball(BP)
             ->  press_point(BP, Target)
             ;   Target = BP
@@ -1477,11 +1485,28 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         Model = run_by(P0, Target, Start, TArr)
     ).
 
+%   creep_prob(+O, -C): the probability that interceptor O runs fast at
+%   the ball one of ours holds (-1 when O is not closing in on a held ball).
+creep_prob(O, C) :-
+    (   val(oppBehaviour(O), B), intercepting(B), B \== press,
+        now(Now), \+ rolling_ball(Now, _, _),
+        val(ballPos, BP), held_ball(BP)
+    ->  soccer_param(held_ball_fast_share, C)
+    ;   C = -1
+    ).
+
+%   No opponent within free_radius of the ball.
+ball_free :-
+    val(ballPos, B),
+    soccer_param(free_radius, R),
+    \+ ( opponent(O), known_pos(O, OP), vec_dist(B, OP, D), D < R ).
+
 %   An interceptor re-aiming at a ball kicked about turns after it every
-%   few cycles and closes in at held_ball_approach, not at full speed.
-%   It stops at the edge of its reach, which it gets to at TArr.
-creep_model(P0, BP, Now, run_by(P0, Target, Now, TArr)) :-
-    soccer_param(held_ball_approach, V),
+%   few cycles and closes in at held_ball_approach (fast or slow, the
+%   side of creep_prob/2 projected), not at full speed. It stops at the
+%   edge of its reach, which it gets to at TArr.
+creep_model(P0, BP, Now, Variant, run_by(P0, Target, Now, TArr)) :-
+    creep_rate(Variant, V),
     soccer_param(kickable_distance, R),
     vec_sub(P0, BP, Away),
     vec_norm(Away, D),
@@ -1490,6 +1515,10 @@ creep_model(P0, BP, Now, run_by(P0, Target, Now, TArr)) :-
         TArr is Now + max(1, ceiling((D - Edge) / V))
     ;   Target = P0, TArr is Now + 1
     ).
+
+creep_rate(fast, V) :- !, soccer_param(held_ball_approach_fast, V).
+creep_rate(slow, V) :- !, soccer_param(held_ball_approach_slow, V).
+creep_rate(_, V) :- soccer_param(held_ball_approach, V).
 
 %   One of ours holds the ball with holdBall/2, whose ball the body kicks
 %   about every cycle; an interceptor re-aiming at it turns after it

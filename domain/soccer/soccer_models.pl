@@ -173,6 +173,12 @@ derived_param(support_gain, 1.0).           % ... if its lane gains 1 m of clear
 derived_param(held_ball_approach, 0.4).     % m/cycle an interceptor closes in on a ball kicked
                                             % about: it turns after it, then dashes (the suite's
                                             % logs: median 0.38-0.50 from 1.2-10 m, 275 cycles)
+derived_param(held_ball_approach_fast, 0.65). % ... its runs over a hold's 6 cycles: a quarter of
+derived_param(held_ball_approach_slow, 0.32). % them at 0.58-0.69 (a ball held still), the rest
+derived_param(held_ball_fast_share, 0.25).  % slower (deciles 0.12-0.44; 75 runs from 2.5-8 m)
+derived_param(free_radius, 2.5).            % a hold leaves the ball holder free to act: no
+                                            % opponent within 2.5 m of the ball (nearer, it is
+                                            % at the ball before a pass's kick has left)
 
 %!  opp_goal(-Point) is det.
 %

@@ -172,15 +172,21 @@ test(double_pass_under_prior) :-
     assertion(abs(P - R*R*4/6) < 1.0e-6).
 
 %   An interceptor closes in on a hold at held_ball_approach (it turns
-%   after the ball the body kicks about): 2 m off the ball it is there
-%   within the hold's horizon, 5 m off it is not (a stalled one never
-%   was); the belief's intercept target is the held ball either way.
+%   after the ball the body kicks about), fast in a quarter of the runs
+%   (held_ball_fast_share): 2 m off the ball it is there within the
+%   hold's horizon, 5 m off it is not, but on a fast run it ends within
+%   free_radius of the ball, so the hold leaves the ball holder free to
+%   act in three quarters; 8 m off, always (a stalled one never was);
+%   in Figure 8, 4 m off, its fast runs take the ball.
+%   The belief's intercept target is the held ball either way.
 test(interceptor_slowed_by_a_hold) :-
-    forall(member(D-P, [2.0-0.0, 5.0-1.0]),
+    forall(member(D-P-F, [2.0-0.0-0.0, 5.0-1.0-0.75, 8.0-1.0-1.0]),
            ( proj(holder_faced(D), [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P1, _),
-             assertion(P1 =:= P) )),
+             assertion(P1 =:= P),
+             proj(holder_faced(D), [opp(1)-[intercept-1.0]], free_to_act(2), project_hold(2), F1, _),
+             assertion(abs(F1 - F) < 1.0e-9) )),
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P8, _),
-    assertion(P8 =:= 1.0),
+    assertion(abs(P8 - 0.75) < 1.0e-9),           % 4 m off: its fast runs get there
     start_obs(obs(C, ball(B, _), Ps)),
     behaviour_target(intercept, obs(C, ball(B, [0.1, 0.05]), Ps), opp(1), T1),
     assertion(T1 == B),
