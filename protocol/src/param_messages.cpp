@@ -40,8 +40,6 @@ std::string format_server_param(const ServerParams& p, bool sync_mode) {
   add(out, "send_step", 150.0);
   add(out, "sense_body_step", 100.0);
   add(out, "player_speed_max_min", p.player_speed_max);
-  add(out, "offside_active_area_size", 2.5);
-  add(out, "use_offside", 0.0);
   add(out, "hear_max", 1.0);
   add(out, "hear_inc", 1.0);
   add(out, "hear_decay", 1.0);
@@ -99,7 +97,7 @@ std::string format_player_type(const ServerParams& p) {
   add(out, "effort_max", p.effort_max);
   add(out, "effort_min", p.effort_min);
   add(out, "kick_power_rate", p.kick_power_rate);
-  add(out, "foul_detect_probability", 0.5);
+  add(out, "foul_detect_probability", p.foul_detect_probability);
   add(out, "catchable_area_l_stretch", 1.0);
   out += ')';
   return out;

@@ -44,6 +44,25 @@ TEST(ParamMessages, AreWellFormedAndCarryTheValuesInForce) {
   EXPECT_FALSE(set_server_param(changed, "no_such_param", 1));
 }
 
+TEST(ServerParams, TheRulesParametersHaveRcssserversDefaultsAndNames) {
+  // serverparam.cpp of rcssserver 19: every rule on, a foul seen half the time.
+  const ServerParams sp;
+  const std::string spm = format_server_param(sp, true);
+  for (const char* item : {"(use_offside 1)", "(offside_active_area_size 2.5)",
+                           "(offside_kick_margin 9.15)", "(back_passes 1)",
+                           "(free_kick_faults 1)", "(foul_detect_probability 0.5)",
+                           "(red_card_probability 0)", "(foul_exponent 10)", "(foul_cycles 5)",
+                           "(catch_ban_cycle 5)", "(tackle_power_rate 0.027)"}) {
+    EXPECT_NE(spm.find(item), std::string::npos) << item;
+  }
+  EXPECT_EQ(spm.find("(use_offside", spm.find("(use_offside") + 1), std::string::npos);
+  ServerParams off;
+  ASSERT_TRUE(set_server_param(off, "use_offside", 0));
+  ASSERT_TRUE(set_server_param(off, "foul_detect_probability", 1));
+  EXPECT_FALSE(off.use_offside);
+  EXPECT_DOUBLE_EQ(off.foul_detect_probability, 1.0);
+}
+
 TEST(ServerParams, AReceiverTakesTheAnnouncedValues) {
   const auto m = read_sexp(
       "(server_param (ball_decay 0.9) (kickable_margin 0.8) (goal_width 14.02) (unknown 3) "

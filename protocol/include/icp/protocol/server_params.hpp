@@ -73,6 +73,10 @@ struct ServerParams {
   double max_tackle_power = 100.0;
   double max_back_tackle_power = 0.0;
   double tackle_rand_factor = 2.0;
+  double foul_exponent = 10.0;         ///< tackle_exponent of a foul tackle (tackle ... on)
+  int foul_cycles = 5;                 ///< a fouled player is frozen this long
+  double foul_detect_probability = 0.5;  ///< the referee sees a foul with this probability
+  double red_card_probability = 0.0;   ///< a seen foul is a red (intentional) or yellow card
 
   // goalie
   double catchable_area_l = 1.2;
@@ -80,6 +84,7 @@ struct ServerParams {
   double catch_probability = 1.0;
   int catch_ban_cycle = 5;
   int goalie_max_moves = 2;
+  bool back_passes = true;  ///< a goalie catching a teammate's kick is a back pass
 
   // field
   double pitch_length = 105.0;
@@ -103,6 +108,10 @@ struct ServerParams {
   int synch_offset_ms = 60;
   int synch_timeout_ms = 1250;  ///< sync mode: wait this long for (done) at most
   int drop_ball_time = 100;     ///< cycles a restart may last before a drop ball
+  bool use_offside = true;
+  double offside_active_area_size = 2.5;  ///< a failed kick this near the ball is offside
+  double offside_kick_margin = 9.15;      ///< offside players are kept this far behind the line
+  bool free_kick_faults = true;  ///< a restart's kicker dribbling on is a free_kick_fault
   int after_goal_cycles = 50;   ///< cycles in goal_l/goal_r before the kick-off
   double say_msg_size = 10.0;
   double audio_cut_dist = 50.0;
