@@ -6,7 +6,7 @@
 namespace icp::protocol {
 namespace {
 
-constexpr std::array<std::pair<PlayMode, std::string_view>, 18> kNames{{
+constexpr std::array<std::pair<PlayMode, std::string_view>, 30> kNames{{
     {PlayMode::Null, ""},
     {PlayMode::BeforeKickOff, "before_kick_off"},
     {PlayMode::TimeOver, "time_over"},
@@ -24,7 +24,19 @@ constexpr std::array<std::pair<PlayMode, std::string_view>, 18> kNames{{
     {PlayMode::GoalL, "goal_l"},
     {PlayMode::GoalR, "goal_r"},
     {PlayMode::DropBall, "drop_ball"},
+    {PlayMode::OffsideL, "offside_l"},
+    {PlayMode::OffsideR, "offside_r"},
     {PlayMode::FirstHalfOver, "first_half_over"},
+    {PlayMode::FoulChargeL, "foul_charge_l"},
+    {PlayMode::FoulChargeR, "foul_charge_r"},
+    {PlayMode::BackPassL, "back_pass_l"},
+    {PlayMode::BackPassR, "back_pass_r"},
+    {PlayMode::FreeKickFaultL, "free_kick_fault_l"},
+    {PlayMode::FreeKickFaultR, "free_kick_fault_r"},
+    {PlayMode::CatchFaultL, "catch_fault_l"},
+    {PlayMode::CatchFaultR, "catch_fault_r"},
+    {PlayMode::IndFreeKickL, "indirect_free_kick_l"},
+    {PlayMode::IndFreeKickR, "indirect_free_kick_r"},
 }};
 
 }  // namespace
@@ -52,6 +64,7 @@ char play_mode_side(PlayMode mode) {
     case PlayMode::CornerKickL:
     case PlayMode::GoalKickL:
     case PlayMode::GoalL:
+    case PlayMode::IndFreeKickL:
       return 'l';
     case PlayMode::KickOffR:
     case PlayMode::KickInR:
@@ -59,6 +72,7 @@ char play_mode_side(PlayMode mode) {
     case PlayMode::CornerKickR:
     case PlayMode::GoalKickR:
     case PlayMode::GoalR:
+    case PlayMode::IndFreeKickR:
       return 'r';
     default:
       return 0;
@@ -81,9 +95,30 @@ bool is_restart(PlayMode mode) {
     case PlayMode::CornerKickR:
     case PlayMode::GoalKickL:
     case PlayMode::GoalKickR:
+    case PlayMode::IndFreeKickL:
+    case PlayMode::IndFreeKickR:
       return true;
     default:
       return false;
+  }
+}
+
+char offence_side(PlayMode mode) {
+  switch (mode) {
+    case PlayMode::OffsideL:
+    case PlayMode::FoulChargeL:
+    case PlayMode::BackPassL:
+    case PlayMode::FreeKickFaultL:
+    case PlayMode::CatchFaultL:
+      return 'l';
+    case PlayMode::OffsideR:
+    case PlayMode::FoulChargeR:
+    case PlayMode::BackPassR:
+    case PlayMode::FreeKickFaultR:
+    case PlayMode::CatchFaultR:
+      return 'r';
+    default:
+      return 0;
   }
 }
 

@@ -25,7 +25,19 @@ enum class PlayMode : int {
   GoalL = 14,
   GoalR = 15,
   DropBall = 16,
+  OffsideL = 17,  ///< the left team was offside (free kick right after the pause)
+  OffsideR = 18,
   FirstHalfOver = 21,
+  FoulChargeL = 24,  ///< a left player fouled (free kick right after the pause)
+  FoulChargeR = 25,
+  BackPassL = 32,  ///< the left goalie caught a teammate's kick
+  BackPassR = 33,
+  FreeKickFaultL = 34,  ///< the left restart's kicker touched the ball again
+  FreeKickFaultR = 35,
+  CatchFaultL = 36,  ///< the left goalie caught outside its penalty area
+  CatchFaultR = 37,
+  IndFreeKickL = 38,  ///< indirect free kick: no goal before another player touches
+  IndFreeKickR = 39,
 };
 
 /// The name rcssserver uses (`kick_off_l`, `goal_r`, ...).
@@ -42,8 +54,14 @@ char play_mode_side(PlayMode mode);
 /// play mode as players see it).
 std::string_view goalie_catch_ball_name(char side);
 
-/// True for the restarts (kick-off, kick-in, corner, goal kick, free kick)
-/// that end with the first kick of the side that has it.
+/// True for the restarts (kick-off, kick-in, corner, goal kick, free kick,
+/// indirect free kick) that end with the first kick of the side that has it.
 bool is_restart(PlayMode mode);
+
+/// rcssserver's pauses after an infringement (offside, foul_charge,
+/// back_pass, free_kick_fault, catch_fault): nobody kicks, and after a wait
+/// the other side gets its free kick. Returns the side that offended ('l' or
+/// 'r'), 0 for any other mode.
+char offence_side(PlayMode mode);
 
 }  // namespace icp::protocol
