@@ -17,7 +17,8 @@ Paths)` reached its goal when the game log's frames (viewer/prolog/rcg.pl,
 `frame{t, ball:[X,Y|_], players:[[Side, Unum, _, _, X, Y|_], ...]}`) show
 it before an opponent had the ball and before the next decision: the
 partner, then the ball holder, controls the ball (double pass); the
-partner controls it (direct pass); the ball crosses the goal line between
+partner controls it (direct pass); the ball holder has it again when the
+next decision is made (dribble); the ball crosses the goal line between
 the posts (shot); any other plan (a user's procedure, found by report.pl
 from its projection), the ball reaches the end of its projected path; no opponent had the ball for 6 cycles and the ball holder
 still has it then, free to act: no opponent within 2.5 m of the ball
@@ -68,7 +69,7 @@ window(Frames, T0, Lag, Until, W) :-
 %   (a plan without a ball path: the last player path's end, reached by
 %   that player).
 plan_reached(K, Own, Partner, _, W) :-
-    memberchk(K, [double_pass, direct_pass, goal_shot]), !,
+    memberchk(K, [double_pass, direct_pass, goal_shot, dribble]), !,
     plan_reached(K, Own, Partner, W).
 plan_reached(_, _, _, Paths, W) :-
     (   member(O-Pts, Paths), atom_string(ball, O)
@@ -88,6 +89,9 @@ plan_reached(double_pass, Own, Partner, W) :-
     first_control(Rest, [Own], _).
 plan_reached(direct_pass, _, Partner, W) :-
     first_control(W, [Partner], _).
+plan_reached(dribble, Own, _, W) :-
+    \+ ( member(F, W), opp_controls(F) ),
+    last(W, FL), controls(FL, Own).
 plan_reached(goal_shot, _, _, W) :-
     member(F, W),
     (   opp_controls(F) -> !, fail

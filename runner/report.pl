@@ -267,7 +267,7 @@ generic_plans([E|Es], P, Plans) :-
 %   rejecting them: not a plan of its own), and the monitor's projections
 %   of the rest of a running plan.
 announced_projection(K) :-
-    memberchk(K, [project_double_pass, project_direct_pass, project_hold,
+    memberchk(K, [project_double_pass, project_direct_pass, project_hold, project_dribble,
                   project_goal_shot, rest_double_pass, rest_direct_pass,
                   try_double_pass, try_direct_pass]).
 
@@ -303,6 +303,7 @@ plan_kind("PLANNED DOUBLE PASS.", double_pass).
 plan_kind("PLANNED DIRECT PASS.", direct_pass).
 plan_kind("PLANNED GOAL SHOT.", goal_shot).
 plan_kind("PLANNED HOLD.", hold).
+plan_kind("PLANNED DRIBBLE.", dribble).
 
 %   The domain's choosePlan(Plan, Prob) names the projected probability of
 %   the plan it chose (ranked choice); older traces have only pproj events.
@@ -320,6 +321,7 @@ plan_actors(Es, Kind, Own, Partner) :-
     ;   A = goalShot(Own), Kind == goal_shot, Partner = none
     ;   A = holdBall(Own, _), Kind == hold, Partner = none
     ;   A = holdBall(Own), Kind == hold, Partner = none
+    ;   A = kickTo(Own, _, _), Kind == dribble, Partner = none
     ),
     !.
 plan_actors(_, _, none, none).

@@ -658,7 +658,8 @@ closest_opp_to_pass(T, Opp) :-
 known_dest(P, Pos) :-
     known_pos(P, Pos0),
     (   catch(ll(playerPos(P), M), _, fail),
-        ( M = run(_, Target, _, _) ; M = dash(_, _, Target, _, _) ; M = run_by(_, Target, _, _) )
+        ( M = run(_, Target, _, _) ; M = dash(_, _, Target, _, _) ; M = run_by(_, Target, _, _)
+        ; M = creep(_, Target, _, _) )
     ->  Pos = Target
     ;   Pos = Pos0
     ).
@@ -689,6 +690,7 @@ model_value(M, T, V) :- M = decay(_, _, _, _), !, decay_at(M, T, V, _).
 model_value(M, T, V) :- M = run(_, _, _, _), !, run_at(M, T, V).
 model_value(M, T, V) :- M = dash(_, _, _, _, _), !, dash_at(M, T, V).
 model_value(M, T, V) :- M = run_by(_, _, _, _), !, run_by_at(M, T, V).
+model_value(M, T, V) :- M = creep(_, _, _, _), !, creep_at(M, T, V).
 model_value(constant(V), _, V).
 
 %   The opponent's dash to Target: at once if it already moves that way,
@@ -908,6 +910,12 @@ ll_value(run_by(P0, Target, T0, TArr), T, Pos) :-
     run_by_at(run_by(P0, Target, T0, TArr), T, Pos).
 ll_steps(run_by(_, _, T0, _), T0, 1).
 
+%  creep(P0, Target, T0, TArr): from P0 at T0 to Target at TArr, in equal
+%  steps every cycle from T0 on (an interceptor closing in on a held ball).
+ll_value(creep(P0, Target, T0, TArr), T, Pos) :-
+    creep_at(creep(P0, Target, T0, TArr), T, Pos).
+ll_steps(creep(_, _, T0, _), T0, 1).
+
 def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< R) :-
     soccer_param(kickable_distance, R).
 
@@ -1003,6 +1011,49 @@ proc(project_direct_pass(Own, Partner),
                        receivePass(Partner),
                        setPlanDone ]),
              opponents_play) ]).
+
+%  A dribble: the ball holder kicks the ball ahead of itself towards
+%  dribbleTarget, slow enough to run onto it (dribble_end_speed), and
+%  intercepts it again as soon as it is out of reach (the body's kickTo is
+%  done when the kick is made, not when the ball is far); it is the
+%  receiver of its own kick.
+prim_fluent(dribbleTarget).
+initial_val(dribbleTarget, nil).
+prim_action(setDribbleTarget(_T)).
+poss(setDribbleTarget(_), true).
+causes_val(setDribbleTarget(T), dribbleTarget, T, true).
+actor(setDribbleTarget(_), none).
+%  In projection, the dribble's kick: the body's kickTo (the same ball),
+%  over as soon as the ball is out of the kicker's reach.
+prim_action(dribbleKick(_P, _Pos, _EndSpeed)).
+poss(dribbleKick(P, _, _), isBallKickable(P)).
+causes_val(dribbleKick(P, Pos, End), ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((kick_to(P, Pos, End, V, D), soccer_param(ball_decay, Dec)))).
+causes_val(dribbleKick(P, _, _), kickable(P), false, true).
+causes_val(dribbleKick(P, _, _), ballOwner(P), false, true).
+causes_val(dribbleKick(P, _, _), lastKicker, P, true).
+causes_val(dribbleKick(P, _, _), passTarget, P, true).
+causes_val(dribbleKick(_, _, _), playPhase, playPhase + 1, true).
+ends_when(dribbleKick(P, _, _), dist(ballPos, playerPos(P)) > dribble_release).
+actor(dribbleKick(_, _, _), none).
+%  Once the ball has left its kicker, the kicker may have it again.
+prim_action(clearLastKicker).
+poss(clearLastKicker, true).
+causes_val(clearLastKicker, lastKicker, nil, true).
+actor(clearLastKicker, none).
+
+proc(project_dribble(Own),
+     [ startProjection(dribble, Own, nil),
+       pconc(abortIf(kickMissed = true,
+                     [ kick_executes(Own, dribbleTarget),
+                       dribbleKick(Own, dribbleTarget, dribble_end_speed),
+                       clearLastKicker,
+                       intercept(Own),
+                       setPlanDone ]),
+             opponents_play) ]).
+
+def(dribble_end_speed, V) :- soccer_param(dribble_end_speed, V).
+def(dribble_release, V) :- soccer_param(kickable_distance, K), V is K + 0.1.
 
 %  Keeping the ball through the hold (hold_cycles) and the decision after
 %  it (hold_horizon): a hold is worth it only if the ball is still safe
@@ -1109,7 +1160,20 @@ proc(rank_plans(Own),
              [ notePlan(direct_pass, passPartner,
                         pproj(keeps_ball(passPartner), project_direct_pass(Own, passPartner))),
                search_next_Passpartner(Own) ]),
-       notePlan(hold, nil, pproj(free_to_act(Own), project_hold(Own))) ]).
+       notePlan(hold, nil, pproj(free_to_act(Own), project_hold(Own))),
+       rank_dribbles(Own) ]).
+
+%  The dribbles towards the (at most two) most open directions
+%  (dribble_targets/3).
+proc(rank_dribbles(Own),
+     pi(T1, pi(T2,
+        [ ?(prolog(dribble_targets(Own, T1, T2))),
+          if(neg(T1 = nil),
+             [ setDribbleTarget(T1),
+               notePlan(dribble, dribbleTarget, pproj(keeps_ball(Own), project_dribble(Own))) ]),
+          if(neg(T2 = nil),
+             [ setDribbleTarget(T2),
+               notePlan(dribble, dribbleTarget, pproj(keeps_ball(Own), project_dribble(Own))) ]) ]))).
 
 proc(execute_best(Own),
      [ choosePlan(bestKind, bestValue),
@@ -1121,7 +1185,10 @@ proc(execute_best(Own),
        if(bestKind = direct_pass,
           [ print('PLANNED DIRECT PASS.'), setPassPartner(bestPartner),
             execute_direct_pass_monitored(Own) ],
-          [ print('PLANNED HOLD.'), support_run(Own), keep_ball_for(Own, hold_cycles) ]))) ]).
+       if(bestKind = dribble,
+          [ print('PLANNED DRIBBLE.'), setDribbleTarget(bestPartner),
+            kickTo(Own, dribbleTarget, dribble_end_speed), intercept(Own) ],
+          [ print('PLANNED HOLD.'), support_run(Own), keep_ball_for(Own, hold_cycles) ])))) ]).
 
 %  While the ball is held, a teammate whose pass lane is crowded moves to
 %  where it is open (support_point/3); both agents compute the same point.
@@ -1221,8 +1288,10 @@ proc(execute_direct_pass_monitored(Own),
 %   to what a direct pass gets); a direct pass 0.6; keeping the ball 0.45
 %   to 0.55 (more the less is known of the nearest opponent: a wait to see
 %   what it does is worth it while the passes are uncertain) less 0.1 for
-%   every hold in a row before (so a stalemate ends). A pass or shot projected below 0.1
-%   is never chosen. Ties go to the candidate projected first.
+%   every hold in a row before (so a stalemate ends); a dribble 0.4 (a
+%   way out when the ball can be neither passed nor held, worth less than
+%   a safe pass or a fresh hold). A pass, shot or dribble projected below
+%   0.1 is never chosen. Ties go to the candidate projected first.
 better_plan(K, V) :-
     number(V),
     ( K == hold -> true ; V >= 0.1 ),          % never a pass that is sure to fail
@@ -1239,6 +1308,7 @@ plan_value(goal_shot, 1.0).
 plan_value(double_pass, V) :-
     (   ball_holder(Own), opponent_ahead(Own) -> V = 1.0 ; V = 0.55 ).
 plan_value(direct_pass, 0.6).
+plan_value(dribble, 0.4).
 plan_value(hold, V) :-
     val(holdsInRow, H),
     hold_uncertainty(U),
@@ -1258,6 +1328,35 @@ hold_uncertainty(U) :-
 
 entropy(Ps, E) :-
     foldl([_-P, E0, E1]>>( P > 0 -> E1 is E0 - P*log(P) ; E1 = E0 ), Ps, 0.0, E).
+
+%   dribble_targets(+Own, -T1, -T2): the points dribble_length ahead of
+%   the ball in the two of eight directions (forward first, then turning
+%   away from it by 45 degrees at a time) whose way (from 2 m on: every
+%   way starts at the ball) is the farthest from every opponent, at least
+%   dribble_clearance; nil where there are fewer.
+%   Points off the field (1 m inside its lines) are left out.
+dribble_targets(Own, T1, T2) :-
+    val(ballPos, [BX, BY]),
+    known_pos(Own, _),
+    soccer_param(dribble_length, L),
+    soccer_param(dribble_clearance, C),
+    soccer_param(pitch_half_length, HL), soccer_param(pitch_half_width, HW),
+    findall(NegD-I-[X, Y],
+            ( nth0(I, [0, 45, -45, 90, -90, 135, -135, 180], A),
+              X is BX + L * cos(A * pi / 180), Y is BY + L * sin(A * pi / 180),
+              abs(X) =< HL - 1.0, abs(Y) =< HW - 1.0,
+              X1 is BX + 2.0 * cos(A * pi / 180), Y1 is BY + 2.0 * sin(A * pi / 180),
+              way_clearance([X1, Y1], [X, Y], D), D >= C,
+              NegD is -D ),
+            Ts0),
+    keysort(Ts0, Ts),
+    (   Ts = [_-_-P1|Rest] -> T1 = P1 ; T1 = nil, Rest = [] ),
+    (   Rest = [_-_-P2|_] -> T2 = P2 ; T2 = nil ).
+
+%   How far the nearest opponent is from the way from A to B.
+way_clearance(A, B, D) :-
+    findall(D0, ( opponent(O), known_pos(O, OP), segment_dist(A, B, OP, D0) ), Ds),
+    (   Ds == [] -> D = 1000.0 ; min_list(Ds, D) ).
 
 %   support_point(+Own, -P, -Pos): the teammate P of ball holder Own that
 %   gets open and where: of the points up to support_reach from P (and
@@ -1327,6 +1426,9 @@ plan_ways(Kind, Own, Partner, Ways) :-
     val(ballPos, B),
     (   Kind == hold
     ->  Ways = [B-B]
+    ;   Kind == dribble
+    ->  val(dribbleTarget, T),
+        Ways = [B-T]
     ;   rest_pos(Partner, PP),
         (   Kind == double_pass, val(freePos, F), is_list(F)
         ->  known_pos(Own, OP),
@@ -1505,7 +1607,7 @@ ball_free :-
 %   few cycles and closes in at held_ball_approach (fast or slow, the
 %   side of creep_prob/2 projected), not at full speed. It stops at the
 %   edge of its reach, which it gets to at TArr.
-creep_model(P0, BP, Now, Variant, run_by(P0, Target, Now, TArr)) :-
+creep_model(P0, BP, Now, Variant, creep(P0, Target, Now, TArr)) :-
     creep_rate(Variant, V),
     soccer_param(kickable_distance, R),
     vec_sub(P0, BP, Away),
@@ -1515,6 +1617,13 @@ creep_model(P0, BP, Now, Variant, run_by(P0, Target, Now, TArr)) :-
         TArr is Now + max(1, ceiling((D - Edge) / V))
     ;   Target = P0, TArr is Now + 1
     ).
+
+creep_at(creep(P0, Target, T0, TArr), T, Pos) :-
+    K is max(0, floor(T - T0 + 1.0e-9)),
+    F is min(1.0, K / max(1, TArr - T0)),
+    vec_sub(Target, P0, V),
+    vec_scale(F, V, D),
+    vec_add(P0, D, Pos).
 
 creep_rate(fast, V) :- !, soccer_param(held_ball_approach_fast, V).
 creep_rate(slow, V) :- !, soccer_param(held_ball_approach_slow, V).

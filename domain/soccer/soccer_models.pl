@@ -176,6 +176,10 @@ derived_param(held_ball_approach, 0.4).     % m/cycle an interceptor closes in o
 derived_param(held_ball_approach_fast, 0.65). % ... its runs over a hold's 6 cycles: a quarter of
 derived_param(held_ball_approach_slow, 0.32). % them at 0.58-0.69 (a ball held still), the rest
 derived_param(held_ball_fast_share, 0.25).  % slower (deciles 0.12-0.44; 75 runs from 2.5-8 m)
+derived_param(dribble_length, 7.0).         % a dribble's kick aims 7 m ahead of the ball,
+derived_param(dribble_end_speed, 0.3).      % to arrive slowly (the holder runs onto it
+                                            % after about 3 m, as the body's dribble does),
+derived_param(dribble_clearance, 2.0).      % on a way 2 m clear of every opponent
 derived_param(free_radius, 2.5).            % a hold leaves the ball holder free to act: no
                                             % opponent within 2.5 m of the ball (nearer, it is
                                             % at the ball before a pass's kick has left)

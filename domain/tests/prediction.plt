@@ -281,6 +281,23 @@ test(hold_when_every_pass_fails) :-
     assertion(Executed = [holdBall(2, 3)|_]),
     assertion(has_line(Lines, "PLANNED HOLD.")).
 
+%   Three interceptors: 5.5 m in front of the ball holder, 4 m beside it
+%   and on the way to the partner. Neither a pass nor a hold keeps the
+%   ball (the one beside is there within the hold's horizon); a dribble
+%   away from them does (dribble_targets/3).
+test(dribble_when_trapped) :-
+    online(2, figure8, [at(0, set(oppBelief(opp(1)), [intercept-1.0])),
+                        at(0, set(playerPos(opp(1)), decay([-22.1, -2.33], [0.0, 0.0], 0, 0.4))),
+                        at(0, set(oppBelief(opp(2)), [intercept-1.0])),
+                        at(0, set(playerPos(opp(2)), decay([-27.6, 1.67], [0.0, 0.0], 0, 0.4))),
+                        at(0, set(oppBelief(opp(3)), [intercept-1.0])),
+                        at(0, set(playerPos(opp(3)), decay([-24.0, -9.0], [0.0, 0.0], 0, 0.4)))],
+           play_soccer, _, Executed, Lines),
+    assertion(has_line(Lines, "PLANNED DRIBBLE.")),
+    Executed = [kickTo(2, [X, _], End), intercept(2)|_],
+    assertion(End =:= 0.3),
+    assertion(X < -27.6).                       % away from them: back
+
 %   The opponent turns out to mark the partner while it holds the ball: the
 %   monitor's next projection of the rest falls below 0.3 and the double
 %   pass is abandoned before the pass back.

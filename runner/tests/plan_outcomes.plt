@@ -88,6 +88,25 @@ test(hold_kept_but_pressed) :-
     plan_outcomes([P], Fs, 8, Ds),
     assertion(Ds == [decision(hold, 0, 0.6, 0)]).
 
+%   A dribble: the ball kicked ahead and run onto; reached when the ball
+%   holder has it again at the next decision, failed when an opponent
+%   had it on the way.
+dribble_frames(Case, Fs) :-
+    findall(F, ( between(0, 6, T),
+                 BX is min(3.0, 0.6 * T), PX is min(2.6, 0.45 * T),
+                 (   Case == lost, T =:= 3 -> O = [1.9, 0.5] ; O = [8.0, 4.0] ),
+                 frame(T, [BX, 0.0, 0, 0], ["l"-2-[PX, 0.0], "r"-5-O], F) ), Fs).
+
+test(dribble_reached) :-
+    dribble_frames(clear, Fs), plan(dribble, 0, 0.8, P1), plan(hold, 6, 0.9, P2),
+    plan_outcomes([P1, P2], Fs, 6, [D|_]),
+    assertion(D == decision(dribble, 0, 0.8, 1)).
+
+test(dribble_lost) :-
+    dribble_frames(lost, Fs), plan(dribble, 0, 0.8, P1), plan(hold, 6, 0.9, P2),
+    plan_outcomes([P1, P2], Fs, 6, [D|_]),
+    assertion(D == decision(dribble, 0, 0.8, 0)).
+
 %   A hold decided the cycle before an opponent takes the ball (and the
 %   run ends intercepted) was lost, not kept by an empty window.
 test(hold_lost_the_next_cycle) :-
