@@ -1164,14 +1164,15 @@ proc(rank_plans(Own),
        rank_dribbles(Own) ]).
 
 %  The dribbles towards the (at most two) most open directions
-%  (dribble_targets/3).
+%  (dribble_targets/3), projected only when one could beat the best so
+%  far (dribble_may_win: a dribble is worth at most plan_value(dribble)).
 proc(rank_dribbles(Own),
      pi(T1, pi(T2,
         [ ?(prolog(dribble_targets(Own, T1, T2))),
-          if(neg(T1 = nil),
+          if(and(neg(T1 = nil), prolog(dribble_may_win)),
              [ setDribbleTarget(T1),
                notePlan(dribble, dribbleTarget, pproj(keeps_ball(Own), project_dribble(Own))) ]),
-          if(neg(T2 = nil),
+          if(and(neg(T2 = nil), prolog(dribble_may_win)),
              [ setDribbleTarget(T2),
                notePlan(dribble, dribbleTarget, pproj(keeps_ball(Own), project_dribble(Own))) ]) ]))).
 
@@ -1302,6 +1303,14 @@ better_plan(K, V) :-
     ->  true
     ;   plan_value(BK, VB),
         V * VK > BV * VB + 1.0e-9
+    ).
+
+dribble_may_win :-
+    val(bestValue, BV),
+    (   BV < 0
+    ->  true
+    ;   val(bestKind, BK), plan_value(BK, VB), plan_value(dribble, VD),
+        BV * VB < VD
     ).
 
 plan_value(goal_shot, 1.0).
