@@ -194,11 +194,16 @@ std::variant<TrainerCommand, Failure> trainer_command(const SExp& form) {
       nums.push_back(v);
     }
     if (obj.is_form("ball") && obj.items.size() == 1) {
-      if (nums.size() != 2 && nums.size() != 4) return bad("expects (move (ball) X Y [VX VY])");
-      TrainerMoveBallCmd c{nums[0], nums[1], {}, {}};
-      if (nums.size() == 4) {
-        c.vx = nums[2];
-        c.vy = nums[3];
+      // rcssserver's coach parser takes 2, 3 or 5 numbers; 4 (our old `X Y VX VY`) is
+      // its illegal_command_form, refused here too so a script runs alike on both servers.
+      if (nums.size() != 2 && nums.size() != 3 && nums.size() != 5) {
+        return bad("expects (move (ball) X Y [DIR [VX VY]])");
+      }
+      TrainerMoveBallCmd c{nums[0], nums[1], {}, {}, {}};
+      if (nums.size() >= 3) c.dir = nums[2];
+      if (nums.size() == 5) {
+        c.vx = nums[3];
+        c.vy = nums[4];
       }
       return c;
     }

@@ -53,6 +53,8 @@ struct TrainerPrinter {
   }
   std::string operator()(const TrainerMoveBallCmd& c) const {
     std::string s = "(move (ball) " + num(c.x) + " " + num(c.y);
+    // rcssserver's form: a velocity comes after a direction (0 when none was given).
+    if (c.dir || (c.vx && c.vy)) append(s, c.dir.value_or(0.0));
     if (c.vx && c.vy) {
       append(s, *c.vx);
       append(s, *c.vy);

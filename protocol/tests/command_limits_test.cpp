@@ -56,14 +56,14 @@ TEST(CommandLimits, TheRangesAreTheServersParameters) {
 }
 
 TEST(CommandLimits, TrainerPositionsAndVelocitiesAreBounded) {
-  for (const char* ok : {"(move (ball) 0 0)", "(move (ball) -57.5 39 3 0)",
-                         "(move (ball) 0 0 -2.1 2.1)", "(move (player T 3) 57.5 -39 180 0.7 -0.7)",
+  for (const char* ok : {"(move (ball) 0 0)", "(move (ball) -57.5 39 0 3 0)",
+                         "(move (ball) 0 0 90 -2.1 2.1)", "(move (player T 3) 57.5 -39 180 0.7 -0.7)",
                          "(move (player T 3) 1 2 -180)", "(look)", "(change_mode play_on)"}) {
     EXPECT_EQ(trainer(ok), std::nullopt) << ok;
   }
-  EXPECT_EQ(trainer("(move (ball) 0 0 1e300 -1e300)"), "move: speed 1.41421e+300 outside 0..3");
+  EXPECT_EQ(trainer("(move (ball) 0 0 0 1e300 -1e300)"), "move: speed 1.41421e+300 outside 0..3");
   EXPECT_EQ(trainer("(move (ball) 58 0)"), "move: x 58 outside -57.5..57.5");
-  EXPECT_EQ(trainer("(move (ball) 0 0 3 0.1)"), "move: speed 3.00167 outside 0..3");
+  EXPECT_EQ(trainer("(move (ball) 0 0 0 3 0.1)"), "move: speed 3.00167 outside 0..3");
   EXPECT_EQ(trainer("(move (player T 3) 0 -40)"), "move: y -40 outside -39..39");
   EXPECT_EQ(trainer("(move (player T 3) 0 0 270)"), "move: body 270 outside -180..180");
   EXPECT_EQ(trainer("(move (player T 3) 0 0 0 1.05 0.1)"), "move: speed 1.05475 outside 0..1.05");

@@ -13,8 +13,9 @@ namespace {
 TEST(TrainerCommands, EveryCommandRoundTrips) {
   const std::vector<TrainerCommand> all = {
       TrainerInitCmd{15.0},
-      TrainerMoveBallCmd{1.5, -2.0, {}, {}},
-      TrainerMoveBallCmd{1.5, -2.0, 0.5, 0.25},
+      TrainerMoveBallCmd{1.5, -2.0, {}, {}, {}},
+      TrainerMoveBallCmd{1.5, -2.0, 30.0, {}, {}},
+      TrainerMoveBallCmd{1.5, -2.0, 0.0, 0.5, 0.25},
       TrainerMovePlayerCmd{"ICP", 2, -30.0, -3.0, {}, {}, {}},
       TrainerMovePlayerCmd{"ICP", 2, -30.0, -3.0, 90.0, {}, {}},
       TrainerMovePlayerCmd{"ICP", 2, -30.0, -3.0, 90.0, 0.5, -0.5},
@@ -40,6 +41,25 @@ TEST(TrainerCommands, EveryCommandRoundTrips) {
   EXPECT_EQ(parse_trainer_message("(change_mode fly)").error, "illegal_mode");
   EXPECT_EQ(parse_trainer_message("(move (goal) 1 2)").error, "illegal_object_form");
   EXPECT_EQ(parse_trainer_message("(start now)").error, "illegal_command_form");
+}
+
+// rcssserver's coach parser (Coach::parse_move) takes X Y [DIR [VX VY]] for the
+// ball and refuses 4 numbers; a trainer script must mean the same on both servers.
+TEST(TrainerCommands, BallMoveTakesRcssserversForm) {
+  const auto with_velocity = parse_trainer_message("(move (ball) 1 2 45 0.5 0.25)");
+  ASSERT_TRUE(with_velocity.ok()) << with_velocity.detail;
+  EXPECT_EQ(with_velocity.commands.at(0),
+            TrainerCommand{(TrainerMoveBallCmd{1.0, 2.0, 45.0, 0.5, 0.25})});
+  const auto with_dir = parse_trainer_message("(move (ball) 1 2 45)");
+  ASSERT_TRUE(with_dir.ok()) << with_dir.detail;
+  EXPECT_EQ(with_dir.commands.at(0), TrainerCommand{(TrainerMoveBallCmd{1.0, 2.0, 45.0, {}, {}})});
+  // Our old velocity form X Y VX VY is rcssserver's illegal_command_form.
+  EXPECT_EQ(parse_trainer_message("(move (ball) 1 2 0.5 0.25)").error, "illegal_command_form");
+  EXPECT_EQ(parse_trainer_message("(move (ball) 1 2 0 0.5 0.25 7)").error,
+            "illegal_command_form");
+  // What our tools print is rcssserver's form.
+  EXPECT_EQ(format_command(TrainerCommand{TrainerMoveBallCmd{1.0, 2.0, {}, 0.5, 0.25}}),
+            "(move (ball) 1 2 0 0.5 0.25)");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // No command moves the world outside its ranges, and a world that is no
 // longer finite ends the run (issue 17 item 1): the numbers of the issue,
 // `(move 1e308 -1)` before the kick-off and the trainer's
-// `(move (ball) 0 0 1e300 -1e300)`, are refused and the world stays finite.
+// `(move (ball) 0 0 0 1e300 -1e300)`, are refused and the world stays finite.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -42,9 +42,9 @@ TEST(CommandBounds, HugeMovesOfAPlayerAndTheTrainerAreRefusedAndTheWorldStaysFin
 
   Client t;
   t.server = protocol::make_endpoint("127.0.0.1", server.trainer_port());
-  t.send("(move (ball) 0 0 1e300 -1e300)");
+  t.send("(move (ball) 0 0 0 1e300 -1e300)");
   EXPECT_EQ(t.receive(), "(error illegal_command_form)");
-  t.send("(move (player Ours 4) 0 -1e39 0 0 0)(move (ball) 1 2 0.5 0)");
+  t.send("(move (player Ours 4) 0 -1e39 0 0 0)(move (ball) 1 2 0 0.5 0)");
   EXPECT_EQ(t.receive(), "(error illegal_command_form)");
   EXPECT_EQ(t.receive(), "(ok move)");
   c.send("(done)");

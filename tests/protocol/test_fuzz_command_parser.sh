@@ -33,9 +33,9 @@ fi
 i=0
 for s in '(init ICPGolog (version 15))' '(init Opp (version 19) (goalie))' '(dash 100 -45)(turn_neck 10)(done)' \
          '(kick 80 30)' '(move -10 5)' '(say "pass")' '(catch -20)' '(change_view wide high)' \
-         '(reconnect ICP 3)' '(move (player ICP 2) -30 -3 90 0 0)' '(move (ball) 0 0 1 1)' \
+         '(reconnect ICP 3)' '(move (player ICP 2) -30 -3 90 0 0)' '(move (ball) 0 0 0 1 1)' \
          '(change_mode kick_in_r)' '(look)' '(turn 30)(fly)' '(move 1e308 -1)' \
-         '(move (ball) 0 0 1e300 -1e300)'; do
+         '(move (ball) 0 0 0 1e300 -1e300)'; do
   printf '%s' "$s" > "$out/corpus/seed$i"
   i=$((i + 1))
 done

@@ -14,8 +14,11 @@ struct TrainerInitCmd {
   double version = 3.0;
   bool operator==(const TrainerInitCmd&) const = default;
 };
+/// rcssserver's `(move (ball) X Y [DIR [VX VY]])`: DIR is read and ignored
+/// (a ball has no direction), as rcssserver does.
 struct TrainerMoveBallCmd {
   double x = 0.0, y = 0.0;
+  std::optional<double> dir;
   std::optional<double> vx, vy;
   bool operator==(const TrainerMoveBallCmd&) const = default;
 };
