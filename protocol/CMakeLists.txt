@@ -9,6 +9,7 @@ add_library(icp_protocol STATIC
   src/command_parser.cpp
   src/command_printer.cpp
   src/command_limits.cpp
+  src/ignored_command_reply.cpp
   src/server_message_parser.cpp
   src/server_message_printer.cpp
   src/observation_parser.cpp

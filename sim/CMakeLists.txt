@@ -38,6 +38,7 @@ add_executable(icp_sim_tests
   tests/stray_datagram_test.cpp
   tests/dead_client_test.cpp
   tests/see_test.cpp
+  tests/rcssserver_replies_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

@@ -145,12 +145,27 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
   }
   if (name == "sense_body") return SenseBodyCmd{};
   if (name == "score") return ScoreCmd{};
-  static const char* const kIgnored[] = {"attentionto", "pointto", "ear",          "synch_see",
-                                         "compression", "clang",   "gaussian_see", "change_focus"};
-  for (const char* ign : kIgnored) {
-    if (name == ign) return IgnoredCmd{name};
+  if (name == "clang") {
+    // rcssserver's grammar: (clang (ver MIN MAX)), answered (ok clang (ver MIN MAX)).
+    const SExp* ver = form.at(1);
+    double lo = 0.0, hi = 0.0;
+    if (!arity(form, 1, 1) || !ver->is_form("ver") || ver->items.size() != 3 ||
+        !number_at(*ver, 1, lo) || !number_at(*ver, 2, hi)) {
+      return bad("expects (clang (ver MIN MAX))");
+    }
+    return IgnoredCmd{name, {to_string(*ver)}};
   }
-  return Failure{kUnknown, "unknown command '" + name + "'"};
+  static const char* const kIgnored[] = {"attentionto", "pointto",      "ear",         "synch_see",
+                                         "compression", "gaussian_see", "change_focus"};
+  for (const char* ign : kIgnored) {
+    if (name != ign) continue;
+    IgnoredCmd c{name, {}};
+    for (std::size_t i = 1; i < form.items.size(); ++i) c.args.push_back(to_string(form.items[i]));
+    return c;
+  }
+  // rcssserver's player parser (a bison grammar) has no unknown_command: a
+  // command it does not know is a parse error, illegal_command_form.
+  return Failure{kIllegal, "unknown command '" + name + "'"};
 }
 
 bool on_off(const SExp& form, bool& out) {

@@ -44,7 +44,11 @@ struct PlayerPrinter {
   }
   std::string operator()(const SenseBodyCmd&) const { return "(sense_body)"; }
   std::string operator()(const ScoreCmd&) const { return "(score)"; }
-  std::string operator()(const IgnoredCmd& c) const { return "(" + c.name + ")"; }
+  std::string operator()(const IgnoredCmd& c) const {
+    std::string s = "(" + c.name;
+    for (const std::string& a : c.args) s += " " + a;
+    return s + ")";
+  }
 };
 
 struct TrainerPrinter {

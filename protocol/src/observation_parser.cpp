@@ -73,14 +73,16 @@ std::optional<ServerMessage> parse_see(const SExp& s, std::string* error) {
   return m;
 }
 
-namespace {
-
+// (ok look T OBJ...) has its objects from index 3, (see_global T OBJ...) from 2.
 std::optional<ServerMessage> parse_look(const SExp& s, std::string* error) {
-  const SExp* t = s.at(2);
+  const bool see_global = s.is_form("see_global");
+  const std::size_t first = see_global ? 2 : 3;
+  const SExp* t = s.at(first - 1);
   if (!t || !t->number()) return fail(error, "look without a time");
   LookReply m;
+  m.see_global = see_global;
   m.time = static_cast<int>(*t->number());
-  for (std::size_t i = 3; i < s.items.size(); ++i) {
+  for (std::size_t i = first; i < s.items.size(); ++i) {
     const SExp& item = s.items[i];
     if (!item.is_list() || item.items.empty() || !item.items[0].is_list()) {
       return fail(error, "look object is not ((NAME ...) X Y ...)");
@@ -116,8 +118,6 @@ std::optional<ServerMessage> parse_look(const SExp& s, std::string* error) {
   }
   return m;
 }
-
-}  // namespace
 
 std::optional<ServerMessage> parse_ok(const SExp& s, std::string* error) {
   const SExp* what = s.at(1);

@@ -13,6 +13,9 @@ namespace icp::protocol::detail {
 /// `s` is a `(see ...)` form.
 std::optional<ServerMessage> parse_see(const SExp& s, std::string* error);
 
+/// `s` is an `(ok look ...)` or a `(see_global ...)` form: LookReply.
+std::optional<ServerMessage> parse_look(const SExp& s, std::string* error);
+
 /// `s` is an `(ok ...)` form: OkReply, OkSwitchReply or LookReply.
 std::optional<ServerMessage> parse_ok(const SExp& s, std::string* error);
 

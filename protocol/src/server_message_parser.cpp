@@ -198,6 +198,7 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
   }
   if (head == "see") return detail::parse_see(*s, error);
   if (head == "ok") return detail::parse_ok(*s, error);
+  if (head == "see_global") return detail::parse_look(*s, error);
   if (head == "error") return ErrorMessage{s->at(1) ? s->items[1].text : std::string()};
   return OtherMessage{head};
 }

@@ -98,7 +98,8 @@ struct ServerMessagePrinter {
                        m.on ? "on" : "off");
   }
   std::string operator()(const LookReply& m) const {
-    std::string s = fmt::format("(ok look {} ((g l) {} {}) ((g r) {} {}) ((b) {} {} {} {})", m.time,
+    std::string s = fmt::format("({} {} ((g l) {} {}) ((g r) {} {}) ((b) {} {} {} {})",
+                                m.see_global ? "see_global" : "ok look", m.time,
                                 num(m.goal_l.x()), num(m.goal_l.y()), num(m.goal_r.x()),
                                 num(m.goal_r.y()), num(m.ball_pos.x()), num(m.ball_pos.y()),
                                 num(m.ball_vel.x()), num(m.ball_vel.y()));

@@ -31,7 +31,8 @@ TEST(PlayerCommands, EveryCommandRoundTrips) {
                                           ChangeViewCmd{"narrow", ""},
                                           SenseBodyCmd{},
                                           ScoreCmd{},
-                                          IgnoredCmd{"synch_see"}};
+                                          IgnoredCmd{"synch_see", {}},
+                                          IgnoredCmd{"clang", {"(ver 7 8)"}}};
   // Every alternative is in the list: a new command fails here until it is.
   std::set<std::size_t> alternatives;
   for (const PlayerCommand& c : all) alternatives.insert(c.index());
@@ -84,7 +85,8 @@ TEST(PlayerCommands, BadInputGivesRcssserverErrors) {
       {"(change_view huge)", "illegal_command_form"},
       {"(tackle)", "illegal_command_form"},
       {"(tackle 10 maybe)", "illegal_command_form"},
-      {"(fly 10)", "unknown_command"},
+      {"(fly 10)", "illegal_command_form"},
+      {"(clang 7 8)", "illegal_command_form"},
   };
   for (const auto& [text, word] : cases) {
     const auto p = parse_player_message(text);
@@ -93,7 +95,7 @@ TEST(PlayerCommands, BadInputGivesRcssserverErrors) {
   }
   // The good commands of a datagram survive a bad one.
   const auto mixed = parse_player_message("(turn 5)(fly)(done)");
-  EXPECT_EQ(mixed.error, "unknown_command");
+  EXPECT_EQ(mixed.error, "illegal_command_form");
   EXPECT_EQ(mixed.commands, (std::vector<PlayerCommand>{TurnCmd{5.0}, DoneCmd{}}));
   // Deep nesting is refused, not recursed into.
   EXPECT_EQ(parse_player_message(std::string(100, '(') + std::string(100, ')')).error,

@@ -101,7 +101,9 @@ std::string format_score(const Game& game, char side) {
   return protocol::format_server_message(m);
 }
 
-std::string format_look(const Game& game) {
+namespace {
+
+protocol::LookReply look_reply(const Game& game) {
   const World& w = game.world();
   const double hl = game.params().half_length();
   protocol::LookReply look;
@@ -116,6 +118,18 @@ std::string format_look(const Game& game) {
     look.players.push_back({team.empty() ? std::string("null") : team, p.unum, p.goalie, p.pos,
                             p.vel, p.body, p.neck});
   }
+  return look;
+}
+
+}  // namespace
+
+std::string format_look(const Game& game) {
+  return protocol::format_server_message(look_reply(game));
+}
+
+std::string format_see_global(const Game& game) {
+  protocol::LookReply look = look_reply(game);
+  look.see_global = true;
   return protocol::format_server_message(look);
 }
 

@@ -12,6 +12,7 @@
 
 #include "icp/protocol/command_limits.hpp"
 #include "icp/protocol/command_parser.hpp"
+#include "icp/protocol/ignored_command_reply.hpp"
 #include "icp/protocol/overloaded.hpp"
 #include "icp/protocol/param_messages.hpp"
 #include "icp/protocol/server_message_printer.hpp"
@@ -236,7 +237,11 @@ void Server::on_client(Client& c, const std::string& text) {
                      c.socket.send_to(c.peer,
                                       format_score(game_, game_.world().player(c.player).side));
                    },
-                   [](const protocol::IgnoredCmd&) {},
+                   [&](const protocol::IgnoredCmd& cmd) {
+                     // rcssserver answers some of these ((ok synch_see), ...).
+                     const std::string reply = protocol::rcssserver_reply(cmd);
+                     if (!reply.empty()) c.socket.send_to(c.peer, reply);
+                   },
                    [&](const protocol::DashCmd& cmd) { play(cmd); },
                    [&](const protocol::TurnCmd& cmd) { play(cmd); },
                    [&](const protocol::KickCmd& cmd) { play(cmd); },
@@ -260,7 +265,7 @@ void Server::on_trainer(const protocol::Datagram& d) {
                  "the trainer port is taken by " + trainer_->peer.to_string());
     return;
   }
-  if (!trainer_) trainer_ = Trainer{d.from, false, false, false};
+  if (!trainer_) trainer_ = Trainer{d.from};
   Trainer& t = *trainer_;
   const auto parsed = protocol::parse_trainer_message(d.text);
   if (!parsed.ok()) {
@@ -328,6 +333,7 @@ void Server::on_trainer(const protocol::Datagram& d) {
               return switched(protocol::OkSwitchReply::Sense::Ear, ear.on);
             },
             [&](const protocol::TrainerEyeCmd& eye) -> std::string {
+              t.eye = eye.on;
               return switched(protocol::OkSwitchReply::Sense::Eye, eye.on);
             },
         },
@@ -462,6 +468,7 @@ void Server::send_cycle_messages() {
         trainer_socket_.send_to(trainer_->peer, referee_text(t, call.message));
       }
     }
+    if (trainer_->eye) trainer_socket_.send_to(trainer_->peer, format_see_global(game_));
     if (options_.sync && trainer_->sync && !game_.outcome())
       trainer_socket_.send_to(trainer_->peer, protocol::format_server_message(protocol::Think{}));
     trainer_->done = false;

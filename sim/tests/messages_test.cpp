@@ -125,5 +125,20 @@ TEST(ServerMessages, TrainerLookIsATypedProtocolMessage) {
   EXPECT_EQ(protocol::format_server_message(*m), text);
 }
 
+// rcssserver's see_global (serializercoachstdv7.cpp): the objects of a look
+// after `(see_global T`.
+TEST(ServerMessages, SeeGlobalIsTheLookUnderItsOwnHead) {
+  auto gp = small_game();
+  const std::string look = format_look(*gp);
+  const std::string see = format_see_global(*gp);
+  ASSERT_EQ(see.rfind("(see_global 0 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 1.5 -2.25 0.5 0)", 0), 0u)
+      << see;
+  EXPECT_EQ(see.substr(std::string("(see_global").size()),
+            look.substr(std::string("(ok look").size()));
+  const auto m = protocol::parse_server_message(see);
+  ASSERT_TRUE(m) << see;
+  EXPECT_EQ(protocol::format_server_message(*m), see);
+}
+
 }  // namespace
 }  // namespace icp::sim

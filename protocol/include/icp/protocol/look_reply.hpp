@@ -6,7 +6,8 @@
 
 /// rcssserver's answer to the trainer's (look): `(ok look TIME ((g l) X Y)
 /// ((g r) X Y) ((b) X Y VX VY) ((p "TEAM" UNUM [goalie]) X Y VX VY BODY NECK)
-/// ...)` as a value, in global coordinates.
+/// ...)` as a value, in global coordinates. The same objects are rcssserver's
+/// `(see_global TIME ...)`, sent every cycle to a trainer with `(eye on)`.
 namespace icp::protocol {
 
 struct LookPlayer {
@@ -21,6 +22,7 @@ struct LookPlayer {
 };
 
 struct LookReply {
+  bool see_global = false;  ///< `(see_global T ...)` rather than `(ok look T ...)`
   int time = 0;
   Eigen::Vector2d goal_l{-52.5, 0.0};
   Eigen::Vector2d goal_r{52.5, 0.0};

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 #include <variant>
 
 /// The commands a player sends, as values (rcssserver player protocol,
@@ -79,6 +80,7 @@ struct ScoreCmd {
 /// (attentionto, pointto, ear, synch_see, compression, clang, ...).
 struct IgnoredCmd {
   std::string name;
+  std::vector<std::string> args;  ///< the arguments as written (clang's `(ver 7 8)`)
   bool operator==(const IgnoredCmd&) const = default;
 };
 

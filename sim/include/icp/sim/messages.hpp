@@ -23,6 +23,9 @@ std::string format_score(const Game& game, char side);
 /// Trainer's `(ok look TIME ((g l) x y) ((g r) x y) ((b) x y vx vy) ((p "TEAM" UNUM [goalie]) ...)
 /// ...)`
 std::string format_look(const Game& game);
+/// rcssserver's `(see_global TIME ...)`: the objects of a look, sent every cycle to a
+/// trainer that said `(eye on)`.
+std::string format_see_global(const Game& game);
 /// The rcssserver play mode string as players see it (goalie_catch_ball_l
 /// while a goalie holds the ball).
 std::string play_mode_string(const Game& game);

@@ -96,6 +96,7 @@ class Server {
     bool sync = false;  ///< sent (init): waited for in sync mode
     bool done = false;
     bool ear = false;
+    bool eye = false;  ///< (eye on): see_global every cycle
     int missed = 0;
   };
 
