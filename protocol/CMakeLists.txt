@@ -6,6 +6,7 @@ add_library(icp_protocol STATIC
   src/play_mode.cpp
   src/param_table.cpp
   src/param_messages.cpp
+  src/rcssserver_param_lists.cpp
   src/command_parser.cpp
   src/command_printer.cpp
   src/command_limits.cpp

@@ -1,14 +1,18 @@
 #include "icp/protocol/param_messages.hpp"
 
+#include <cmath>
+#include <optional>
+#include <type_traits>
 #include <string_view>
 
 #include "icp/protocol/number_format.hpp"
 #include "icp/protocol/param_table.hpp"
+#include "icp/protocol/rcssserver_param_lists.hpp"
 
 namespace icp::protocol {
 namespace {
 
-void add(std::string& out, std::string_view name, const std::string& value) {
+void add(std::string& out, std::string_view name, std::string_view value) {
   out += '(';
   out += name;
   out += ' ';
@@ -19,72 +23,71 @@ void add(std::string& out, std::string_view name, double value) {
   add(out, name, format_number(value));
 }
 
+/// An integer as rcssserver's streams print an int (never in exponent form).
+std::string integer(double v) { return std::to_string(static_cast<long long>(std::llround(v))); }
+
+/// This server's value of rcssserver's parameter `name`, when it has one:
+/// a parameter it models (param_table) or one it fixes by design.
+std::optional<std::string> our_server_value(const ServerParams& p, bool sync_mode,
+                                            std::string_view name) {
+  for (const ParamEntry& e : server_param_table()) {
+    if (!e.announced || e.name != name) continue;
+    return std::visit(
+        [&](auto member) -> std::string {
+          using T = std::remove_cvref_t<decltype(p.*member)>;
+          if constexpr (std::is_same_v<T, double>) {
+            return format_number(p.*member);
+          } else {
+            return integer(static_cast<double>(p.*member));
+          }
+        },
+        e.member);
+  }
+  if (name == "half_time") return integer(p.half_time_cycles * p.simulator_step_ms / 1000.0);
+  if (name == "synch_mode") return sync_mode ? "1" : "0";
+  // Every player gets the full state, whichever side (SIM.md).
+  if (name == "fullstate_l" || name == "fullstate_r") return "1";
+  // Not played here (SIM.md, "Not covered"): said so rather than rcssserver's 1.
+  if (name == "penalty_shoot_outs") return "0";
+  return std::nullopt;
+}
+
 }  // namespace
 
-std::string format_server_param(const ServerParams& p, bool sync_mode) {
+std::string format_server_param(const ServerParams& p, bool sync_mode, double version) {
   std::string out = "(server_param ";
-  for (const ParamEntry& e : server_param_table()) {
-    if (!e.announced) continue;
-    std::visit([&](auto member) { add(out, e.name, static_cast<double>(p.*member)); }, e.member);
+  for (const RcssParamDefault& d : rcssserver_server_params()) {
+    if (d.version > version) continue;
+    const auto ours = our_server_value(p, sync_mode, d.name);
+    add(out, d.name, ours ? std::string_view(*ours) : d.value);
   }
-  add(out, "half_time", p.half_time_cycles * p.simulator_step_ms / 1000.0);
-  add(out, "synch_mode", sync_mode ? 1.0 : 0.0);
-  add(out, "fullstate_l", 1.0);
-  add(out, "fullstate_r", 1.0);
-  add(out, "visible_angle", 90.0);
-  add(out, "visible_distance", 3.0);
-  add(out, "quantize_step", 0.1);
-  add(out, "quantize_step_l", 0.01);
-  add(out, "slowness_on_top_for_left_team", 1.0);
-  add(out, "slowness_on_top_for_right_team", 1.0);
-  add(out, "send_step", 150.0);
-  add(out, "sense_body_step", 100.0);
-  add(out, "player_speed_max_min", p.player_speed_max);
-  add(out, "hear_max", 1.0);
-  add(out, "hear_inc", 1.0);
-  add(out, "hear_decay", 1.0);
-  add(out, "pen_taken_wait", 150.0);
-  add(out, "penalty_shoot_outs", 0.0);
-  add(out, "port", 6000.0);
-  add(out, "coach_port", 6001.0);
-  add(out, "olcoach_port", 6002.0);
   out += ')';
   return out;
 }
 
 std::string format_player_param(const PlayerParams& p) {
+  const auto ours = [&](std::string_view name) -> std::optional<std::string> {
+    if (name == "player_types") return integer(p.player_types);
+    if (name == "subs_max") return integer(p.subs_max);
+    if (name == "pt_max") return integer(p.pt_max);
+    if (name == "random_seed") return integer(p.random_seed);
+    if (name == "allow_mult_default_type") return integer(p.allow_mult_default_type);
+    return std::nullopt;
+  };
   std::string out = "(player_param ";
-  add(out, "allow_mult_default_type", p.allow_mult_default_type);
-  add(out, "dash_power_rate_delta_max", p.dash_power_rate_delta_max);
-  add(out, "dash_power_rate_delta_min", p.dash_power_rate_delta_min);
-  add(out, "effort_max_delta_factor", p.effort_max_delta_factor);
-  add(out, "effort_min_delta_factor", p.effort_min_delta_factor);
-  add(out, "extra_stamina_delta_max", p.extra_stamina_delta_max);
-  add(out, "extra_stamina_delta_min", p.extra_stamina_delta_min);
-  add(out, "inertia_moment_delta_factor", p.inertia_moment_delta_factor);
-  add(out, "kick_rand_delta_factor", p.kick_rand_delta_factor);
-  add(out, "kickable_margin_delta_max", p.kickable_margin_delta_max);
-  add(out, "kickable_margin_delta_min", p.kickable_margin_delta_min);
-  add(out, "new_dash_power_rate_delta_max", p.new_dash_power_rate_delta_max);
-  add(out, "new_dash_power_rate_delta_min", p.new_dash_power_rate_delta_min);
-  add(out, "new_stamina_inc_max_delta_factor", p.new_stamina_inc_max_delta_factor);
-  add(out, "player_decay_delta_max", p.player_decay_delta_max);
-  add(out, "player_decay_delta_min", p.player_decay_delta_min);
-  add(out, "player_size_delta_factor", p.player_size_delta_factor);
-  add(out, "player_speed_max_delta_max", p.player_speed_max_delta_max);
-  add(out, "player_speed_max_delta_min", p.player_speed_max_delta_min);
-  add(out, "player_types", p.player_types);
-  add(out, "pt_max", p.pt_max);
-  add(out, "random_seed", p.random_seed);
-  add(out, "stamina_inc_max_delta_factor", p.stamina_inc_max_delta_factor);
-  add(out, "subs_max", p.subs_max);
+  for (const RcssParamDefault& d : rcssserver_player_params()) {
+    const auto v = ours(d.name);
+    add(out, d.name, v ? std::string_view(*v) : d.value);
+  }
   out += ')';
   return out;
 }
 
-std::string format_player_type(const ServerParams& p) {
+std::string format_player_type(const ServerParams& p, double version) {
+  // rcssserver's HeteroPlayer::printParamsSExp, field by field and version by
+  // version; the default type is built from the server parameters.
   std::string out = "(player_type ";
-  add(out, "id", 0.0);
+  add(out, "id", "0");
   add(out, "player_speed_max", p.player_speed_max);
   add(out, "stamina_inc_max", p.stamina_inc_max);
   add(out, "player_decay", p.player_decay);
@@ -96,9 +99,33 @@ std::string format_player_type(const ServerParams& p) {
   add(out, "extra_stamina", p.extra_stamina);
   add(out, "effort_max", p.effort_max);
   add(out, "effort_min", p.effort_min);
-  add(out, "kick_power_rate", p.kick_power_rate);
-  add(out, "foul_detect_probability", p.foul_detect_probability);
-  add(out, "catchable_area_l_stretch", 1.0);
+  if (version >= 14) {
+    add(out, "kick_power_rate", p.kick_power_rate);
+    add(out, "foul_detect_probability", p.foul_detect_probability);
+    add(out, "catchable_area_l_stretch", 1.0);
+  }
+  if (version >= 18) {
+    // The observation lengths of rcssserver 18's visual sensor: the field's
+    // diagonal is the longest.
+    const double diagonal = std::hypot(2.0 * p.half_length(), 2.0 * p.half_width());
+    add(out, "unum_far_length", 20.0);
+    add(out, "unum_too_far_length", 40.0);
+    add(out, "team_far_length", diagonal);
+    add(out, "team_too_far_length", diagonal);
+    add(out, "player_max_observation_length", diagonal);
+    add(out, "ball_vel_far_length", 20.0);
+    add(out, "ball_vel_too_far_length", 40.0);
+    add(out, "ball_max_observation_length", diagonal);
+    add(out, "flag_chg_far_length", 20.0);
+    add(out, "flag_chg_too_far_length", 40.0);
+    add(out, "flag_max_observation_length", diagonal);
+  }
+  if (version >= 19) {
+    add(out, "dist_noise_rate", 0.0125);
+    add(out, "focus_dist_noise_rate", 0.0125);
+    add(out, "land_dist_noise_rate", 0.00125);
+    add(out, "land_focus_dist_noise_rate", 0.00125);
+  }
   out += ')';
   return out;
 }

@@ -51,7 +51,6 @@ const std::vector<ParamEntry>& server_param_table() {
       {"effort_inc_thr", &S::effort_inc_thr},
       {"effort_inc", &S::effort_inc},
       {"effort_min", &S::effort_min},
-      {"effort_max", &S::effort_max},
       {"tackle_dist", &S::tackle_dist},
       {"tackle_back_dist", &S::tackle_back_dist},
       {"tackle_width", &S::tackle_width},
@@ -72,7 +71,7 @@ const std::vector<ParamEntry>& server_param_table() {
       {"goalie_max_moves", &S::goalie_max_moves},
       {"back_passes", &S::back_passes},
       {"goal_width", &S::goal_width},
-      {"corner_kick_margin", &S::corner_kick_margin},
+      {"ckick_margin", &S::corner_kick_margin},
       {"nr_normal_halfs", &S::nr_normal_halfs},
       {"simulator_step", &S::simulator_step_ms},
       {"synch_offset", &S::synch_offset_ms},
@@ -92,6 +91,10 @@ const std::vector<ParamEntry>& server_param_table() {
       {"goal_post_radius", &S::goal_post_radius, false},
       {"physics_steps_per_cycle", &S::physics_steps_per_cycle, false},
       {"noise", &S::noise, false},
+      // not rcssserver server parameters: effort_max is a player type's field;
+      // corner_kick_margin is this server's old name of ckick_margin
+      {"effort_max", &S::effort_max, false},
+      {"corner_kick_margin", &S::corner_kick_margin, false},
   };
   return table;
 }

@@ -101,8 +101,11 @@ void Server::info(const std::string& line) const {
   if (!options_.quiet) std::cerr << "icp_server: " << line << "\n";
 }
 
-void Server::add_client(const protocol::Endpoint& peer, std::size_t player, double version,
+void Server::add_client(const protocol::Endpoint& peer, std::size_t player, double asked,
                         bool reconnect) {
+  // The message forms spoken: the client's version, from v15 (what older
+  // clients get too) up to rcssserver 19's.
+  const double version = std::clamp(asked, 15.0, 19.0);
   // done = true: a client joining mid-cycle got no (think) for it yet, so the
   // cycle does not wait for it; it is waited for from the next cycle on.
   auto c = std::make_unique<Client>(
@@ -116,9 +119,9 @@ void Server::add_client(const protocol::Endpoint& peer, std::size_t player, doub
         peer, protocol::format_server_message(protocol::InitReply{
                   p.side, p.unum, std::string(protocol::play_mode_name(game_.play_mode()))}));
   }
-  c->socket.send_to(peer, protocol::format_server_param(params_, options_.sync));
+  c->socket.send_to(peer, protocol::format_server_param(params_, options_.sync, version));
   c->socket.send_to(peer, protocol::format_player_param(protocol::PlayerParams{}));
-  c->socket.send_to(peer, protocol::format_player_type(params_));
+  c->socket.send_to(peer, protocol::format_player_type(params_, version));
   info("player " + std::string(1, p.side) + " " + std::to_string(p.unum) + " (team " +
        game_.team_name(p.side) + ") connected from " + peer.to_string() + " on port " +
        std::to_string(c->socket.port()));

@@ -45,7 +45,7 @@ struct ServerParams {
   double side_dash_rate = 0.4;
   double back_dash_rate = 0.7;
   double max_dash_power = 100.0;
-  double min_dash_power = -100.0;
+  double min_dash_power = -100.0;  ///< rcssserver 19: 0 (a back dash is DIR 180 there)
   double max_dash_angle = 180.0;
   double min_dash_angle = -180.0;
   double dash_angle_step = 1.0;
@@ -130,31 +130,13 @@ struct ServerParams {
   double kickable_distance() const { return player_size + ball_size + kickable_margin; }
 };
 
-/// rcssserver's player_param: the ranges of heterogeneous player types. Only
-/// the default type 0 is used here (player_types 1); the values are announced.
+/// rcssserver's player_param: the player parameters this server fixes; the heterogeneous players'
+/// deltas (which do not apply with one player type) are sent at rcssserver
+/// 19's defaults (param_messages.cpp).
 struct PlayerParams {
-  int player_types = 1;
+  int player_types = 1;  ///< only the default type (SIM.md, "Not covered")
   int subs_max = 3;
   int pt_max = 1;
-  double player_speed_max_delta_min = 0.0;
-  double player_speed_max_delta_max = 0.0;
-  double stamina_inc_max_delta_factor = -6000.0;
-  double player_decay_delta_min = -0.1;
-  double player_decay_delta_max = 0.1;
-  double inertia_moment_delta_factor = 25.0;
-  double dash_power_rate_delta_min = -0.0012;
-  double dash_power_rate_delta_max = 0.0008;
-  double player_size_delta_factor = -100.0;
-  double kickable_margin_delta_min = -0.1;
-  double kickable_margin_delta_max = 0.1;
-  double kick_rand_delta_factor = 1.0;
-  double extra_stamina_delta_min = 0.0;
-  double extra_stamina_delta_max = 50.0;
-  double effort_max_delta_factor = -0.004;
-  double effort_min_delta_factor = -0.004;
-  double new_dash_power_rate_delta_min = -0.0012;
-  double new_dash_power_rate_delta_max = 0.0008;
-  double new_stamina_inc_max_delta_factor = -6000.0;
   int random_seed = -1;
   int allow_mult_default_type = 0;
 };

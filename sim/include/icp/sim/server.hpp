@@ -86,7 +86,7 @@ class Server {
     protocol::UdpSocket socket;
     protocol::Endpoint peer;
     std::size_t player = 0;
-    double version = 15.0;
+    double version = 15.0;  ///< the protocol spoken with it, 15..19
     bool done = false;
     int missed = 0;       ///< consecutive cycles that ended without its (done)
     bool lapsed = false;  ///< dropped from the wait set; back with its next datagram
