@@ -321,7 +321,7 @@ plan_actors(Es, Kind, Own, Partner) :-
     ;   A = goalShot(Own), Kind == goal_shot, Partner = none
     ;   A = holdBall(Own, _), Kind == hold, Partner = none
     ;   A = holdBall(Own), Kind == hold, Partner = none
-    ;   A = kickTo(Own, _, _), Kind == dribble, Partner = none
+    ;   A = dribbleKick(Own, _, _), Kind == dribble, Partner = none
     ),
     !.
 plan_actors(_, _, none, none).

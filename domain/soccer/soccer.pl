@@ -178,8 +178,8 @@ ends_when(receivePass(P), or([ball_near_player(P), kickable(P), ball_far(P)])).
 
 prim_action(intercept(_P)).
 poss(intercept(_), true).
-causes_val(intercept(P), playerPos(P), run(playerPos(P), Pos, 1, now),
-           prolog(own_intercept_point(P, Pos))).
+causes_val(intercept(P), playerPos(P), run(playerPos(P), Pos, D, now),
+           prolog((own_intercept_point(P, Pos), run_delay(P, Pos, D)))).  % a cycle more to turn
 ends_when(intercept(P), or([kickable(P), dist(ballPos, playerPos(P)) =< 1.0, ball_lost])).
 
 prim_action(holdBall(_P)).
@@ -1042,8 +1042,10 @@ prim_action(setDribbleTarget(_T)).
 poss(setDribbleTarget(_), true).
 causes_val(setDribbleTarget(T), dribbleTarget, T, true).
 actor(setDribbleTarget(_), none).
-%  In projection, the dribble's kick: the body's kickTo (the same ball),
-%  over as soon as the ball is out of the kicker's reach.
+%  The dribble's kick: the body's kickTo (soccer_abilities:body_name/2),
+%  over as soon as the ball is out of the kicker's reach, so that the
+%  kicker runs after it at once (a kickTo is over when the ball is 2 m
+%  away: a ball dribbled backwards was lost while the kicker waited).
 prim_action(dribbleKick(_P, _Pos, _EndSpeed)).
 poss(dribbleKick(P, _, _), isBallKickable(P)).
 causes_val(dribbleKick(P, Pos, End), ballPos, decay(ballPos, V, now + D, Dec),
@@ -1054,7 +1056,6 @@ causes_val(dribbleKick(P, _, _), lastKicker, P, true).
 causes_val(dribbleKick(P, _, _), passTarget, P, true).
 causes_val(dribbleKick(_, _, _), playPhase, playPhase + 1, true).
 ends_when(dribbleKick(P, _, _), dist(ballPos, playerPos(P)) > dribble_release).
-actor(dribbleKick(_, _, _), none).
 %  Once the ball has left its kicker, the kicker may have it again.
 prim_action(clearLastKicker).
 poss(clearLastKicker, true).
@@ -1207,7 +1208,7 @@ proc(execute_best(Own),
             execute_direct_pass_monitored(Own) ],
        if(bestKind = dribble,
           [ print('PLANNED DRIBBLE.'), setDribbleTarget(bestPartner),
-            kickTo(Own, dribbleTarget, dribble_end_speed), intercept(Own) ],
+            dribbleKick(Own, dribbleTarget, dribble_end_speed), intercept(Own) ],
           [ print('PLANNED HOLD.'), support_run(Own), keep_ball_for(Own, hold_cycles) ])))) ]).
 
 %  While the ball is held, a teammate whose pass lane is crowded moves to
@@ -1286,11 +1287,16 @@ proc(monitor_plan(Own, Kind),
 def(rest_success(Own, double_pass), pproj(keeps_ball(Own), rest_double_pass(Own))).
 def(rest_success(Own, direct_pass), pproj(keeps_ball(passPartner), rest_direct_pass(Own))).
 
+%  Pass and go: once the ball is on its way the passer runs into the free
+%  space behind the opponent nearest it (the double pass's free position),
+%  not waited for, so that the receiver can decide to pass it back there.
 proc(execute_direct_pass_monitored(Own),
      [ startPlan(30),
        pconc(monitor_plan(Own, direct_pass),
              abortIf(planAborted = true,
                      [ directPass(Own, passPartner, pass_NORMAL),
+                       look_for_free_space(Own, passPartner),
+                       getOpen(Own, freePos),
                        receivePass(passPartner),
                        setPassFinished,
                        setTrySucceeded(true),

@@ -25,6 +25,7 @@ mismatch stops the agent before the game, naming the ability.
 %   arguments of these types (`number`, `point`, `atom`).
 body_ability(directPass(_, _, _), [number, atom]).
 body_ability(kickTo(_, _, _), [point, number]).
+body_ability(dribbleKick(_, _, _), [point, number]).
 body_ability(goalShot(_), []).
 body_ability(moveToPos(_, _), [point]).
 body_ability(getOpen(_, _), [point]).
@@ -57,6 +58,7 @@ required_abilities(Dom, Required) :-
 %   same motion, told apart only in how the controller waits for it.
 
 body_name(getOpen, moveToPos).
+body_name(dribbleKick, kickTo).
 
 bookkeeping(Dom, A) :-
     catch(Dom:actor(A, Ag), _, fail),

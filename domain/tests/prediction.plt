@@ -269,12 +269,14 @@ test(double_pass_against_known_presser) :-
     assertion(has_line(Lines, "PLANNED DOUBLE PASS.")).
 
 %   Against an opponent that goes for the ball the double pass is
-%   worthless; the direct pass to the free partner is certain.
+%   worthless; the direct pass to the free partner is certain. The passer
+%   then goes: it runs into the space behind the opponent (ahead of it).
 test(direct_pass_against_known_interceptor) :-
     online(2, figure8, [at(0, set(oppBelief(opp(1)), [intercept-1.0]))], play_soccer,
            Status, Executed, Lines),
     assertion(Status == done),
-    assertion(Executed == [directPass(2, 3, pass_NORMAL)]),
+    Executed = [directPass(2, 3, pass_NORMAL), getOpen(2, [X, _])],
+    assertion(X > -24.5),                       % past the opponent, at x = -24.5
     assertion(has_line(Lines, "PLANNED DIRECT PASS.")).
 
 %   Not knowing the opponents, with the double pass blocked (under the
@@ -309,7 +311,7 @@ test(dribble_when_trapped) :-
                         at(0, set(playerPos(opp(3)), decay([-24.0, -9.0], [0.0, 0.0], 0, 0.4)))],
            play_soccer, _, Executed, Lines),
     assertion(has_line(Lines, "PLANNED DRIBBLE.")),
-    Executed = [kickTo(2, [X, _], End), intercept(2)|_],
+    Executed = [dribbleKick(2, [X, _], End), intercept(2)|_],
     assertion(End =:= 0.3),
     assertion(X < -27.6).                       % away from them: back
 
