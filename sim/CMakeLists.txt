@@ -5,6 +5,7 @@ add_library(icp_sim
   src/player_actions.cpp
   src/world.cpp
   src/world_check.cpp
+  src/field_areas.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp

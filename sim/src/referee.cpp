@@ -3,19 +3,23 @@
 #include <cmath>
 
 #include "icp/protocol/angle.hpp"
+#include "icp/sim/field_areas.hpp"
 
 namespace icp::sim {
 namespace {
 
+using protocol::PlayMode;
+
 double sign(double v) { return v < 0.0 ? -1.0 : 1.0; }
 
-bool is_kick_off(protocol::PlayMode m) {
-  return m == protocol::PlayMode::KickOffL || m == protocol::PlayMode::KickOffR;
-}
+bool is_kick_off(PlayMode m) { return m == PlayMode::KickOffL || m == PlayMode::KickOffR; }
+bool is_goal_kick(PlayMode m) { return m == PlayMode::GoalKickL || m == PlayMode::GoalKickR; }
+char other(char side) { return side == 'l' ? 'r' : 'l'; }
+PlayMode sided(char side, PlayMode left, PlayMode right) { return side == 'l' ? left : right; }
 
 }  // namespace
 
-Referee::Referee(const protocol::ServerParams& params, protocol::PlayMode start)
+Referee::Referee(const protocol::ServerParams& params, PlayMode start)
     : params_(params), mode_(start) {}
 
 bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
@@ -25,12 +29,19 @@ bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
          std::fabs(p.y()) <= params_.penalty_area_width / 2.0;
 }
 
-void Referee::call(protocol::PlayMode mode, int time, std::string message) {
+void Referee::call(PlayMode mode, int time, std::string message) {
   goal_kick_taken_ = false;
   mode_ = mode;
   mode_since_ = time;
   if (message.empty()) message = std::string(protocol::play_mode_name(mode));
   calls_.push_back({time, mode, std::move(message)});
+}
+
+void Referee::restart_at(World& world, PlayMode mode, const Eigen::Vector2d& pos, int time,
+                         std::string message) {
+  world.place_ball(pos, {0.0, 0.0});
+  catcher_.reset();
+  call(mode, time, std::move(message));
 }
 
 std::vector<RefereeCall> Referee::take_calls() {
@@ -39,11 +50,11 @@ std::vector<RefereeCall> Referee::take_calls() {
   return out;
 }
 
-void Referee::change_mode(World& world, protocol::PlayMode mode, int time) {
+void Referee::change_mode(World& world, PlayMode mode, int time) {
   catcher_.reset();
   call(mode, time);
   if (is_kick_off(mode)) reset_for_kick_off(world);
-  if (mode == protocol::PlayMode::DropBall || mode == protocol::PlayMode::PlayOn) {
+  if (mode == PlayMode::DropBall || mode == PlayMode::PlayOn) {
     world.place_ball(world.ball().pos, world.ball().vel);
   }
   clear_opponents(world);
@@ -52,12 +63,12 @@ void Referee::change_mode(World& world, protocol::PlayMode mode, int time) {
 
 bool Referee::may_kick(const World& world, std::size_t i) const {
   switch (mode_) {
-    case protocol::PlayMode::BeforeKickOff:
-    case protocol::PlayMode::GoalL:
-    case protocol::PlayMode::GoalR:
-    case protocol::PlayMode::TimeOver:
-    case protocol::PlayMode::FirstHalfOver:
-    case protocol::PlayMode::Null:
+    case PlayMode::BeforeKickOff:
+    case PlayMode::GoalL:
+    case PlayMode::GoalR:
+    case PlayMode::TimeOver:
+    case PlayMode::FirstHalfOver:
+    case PlayMode::Null:
       return false;
     default:
       break;
@@ -70,8 +81,7 @@ bool Referee::may_kick(const World& world, std::size_t i) const {
 }
 
 bool Referee::may_move(const World& world, std::size_t i) const {
-  if (mode_ == protocol::PlayMode::BeforeKickOff || mode_ == protocol::PlayMode::GoalL ||
-      mode_ == protocol::PlayMode::GoalR) {
+  if (mode_ == PlayMode::BeforeKickOff || mode_ == PlayMode::GoalL || mode_ == PlayMode::GoalR) {
     return true;
   }
   if (catcher_ && *catcher_ == i) {
@@ -83,23 +93,20 @@ bool Referee::may_move(const World& world, std::size_t i) const {
 void Referee::on_kick(World& world, std::size_t i, int time) {
   (void)world;
   (void)i;
-  if (mode_ == protocol::PlayMode::GoalKickL || mode_ == protocol::PlayMode::GoalKickR) {
+  if (is_goal_kick(mode_)) {
     // rcssserver: play goes on once the ball has left the penalty area.
     goal_kick_taken_ = true;
-    return;
-  }
-  if (protocol::is_restart(mode_) || mode_ == protocol::PlayMode::DropBall) {
+  } else if (protocol::is_restart(mode_) || mode_ == PlayMode::DropBall) {
     catcher_.reset();
-    call(protocol::PlayMode::PlayOn, time);
+    call(PlayMode::PlayOn, time);
   }
 }
 
 void Referee::on_catch(World& world, std::size_t i, int time) {
   const PlayerState& g = world.player(i);
   world.place_ball(world.ball().pos, {0.0, 0.0});
-  const protocol::PlayMode fk =
-      g.side == 'l' ? protocol::PlayMode::FreeKickL : protocol::PlayMode::FreeKickR;
-  call(fk, time, std::string(protocol::goalie_catch_ball_name(g.side)));
+  call(sided(g.side, PlayMode::FreeKickL, PlayMode::FreeKickR), time,
+       std::string(protocol::goalie_catch_ball_name(g.side)));
   catcher_ = i;
   world.player(i).goalie_moves = 0;
 }
@@ -118,38 +125,84 @@ void Referee::reset_for_kick_off(World& world) {
 void Referee::clear_opponents(World& world) {
   const char side = protocol::play_mode_side(mode_);
   if (!protocol::is_restart(mode_) || side == 0) return;
-  const Eigen::Vector2d ball = world.ball().pos;
-  const double r = params_.kick_off_clear_distance;
-  if (mode_ == protocol::PlayMode::GoalKickL || mode_ == protocol::PlayMode::GoalKickR) {
+  if (is_goal_kick(mode_)) {
+    // rcssserver's placePlayersForGoalkick: opponents to the nearest edge of
+    // the penalty area grown by their size, never behind the goal line.
+    const double hl = params_.half_length();
+    const double s = params_.player_size;
+    const double dir = side == 'l' ? -1.0 : 1.0;
+    const double inner = hl - params_.penalty_area_length - s;  // |x| of the front edge
+    const double outer = hl + s;
+    const double half_w = params_.penalty_area_width / 2.0 + s;
     for (std::size_t i = 0; i < world.player_count(); ++i) {
       const PlayerState& p = world.player(i);
-      if (!p.enabled || p.side == side || !in_penalty_area(side, p.pos)) continue;
-      const double edge =
-          (side == 'l' ? -1.0 : 1.0) * (params_.half_length() - params_.penalty_area_length - 0.5);
-      world.place_player(i, {edge, p.pos.y()}, Eigen::Vector2d{0.0, 0.0});
+      const double ax = p.pos.x() * dir;
+      if (!p.enabled || p.side == side || ax < inner || ax > outer ||
+          std::fabs(p.pos.y()) > half_w) {
+        continue;
+      }
+      const double to_v = std::min(ax - inner, outer - ax);
+      const double to_h = half_w - std::fabs(p.pos.y());
+      Eigen::Vector2d to = p.pos;
+      if (to_v < to_h) {
+        to.x() = dir * (ax - inner < outer - ax ? inner : outer);
+      } else {
+        to.y() = sign(p.pos.y()) * half_w;
+      }
+      if (to.x() * dir >= hl) to.x() = dir * (hl - params_.penalty_area_length - s);
+      world.place_player(i, to, Eigen::Vector2d{0.0, 0.0});
     }
   }
+  clear_players_from_ball(world, other(side));
+}
+
+void Referee::clear_players_from_ball(World& world, char side) {
+  const Eigen::Vector2d ball = world.ball().pos;
+  const double clear = params_.kick_off_clear_distance;
+  const double hl = params_.half_length();
+  const double lim_x = hl + params_.pitch_margin - params_.player_size;
+  const double lim_y = params_.half_width() + params_.pitch_margin - params_.player_size;
   for (std::size_t i = 0; i < world.player_count(); ++i) {
     const PlayerState& p = world.player(i);
-    if (!p.enabled || p.side == side) continue;
+    if (!p.enabled || (side != 0 && p.side != side)) continue;
+    const double r = clear + params_.player_size;
     Eigen::Vector2d d = p.pos - ball;
     const double dist = d.norm();
-    if (dist >= r) continue;
-    if (dist < 1e-6) d = Eigen::Vector2d(-p.side_sign() * -1.0, 0.0);
+    if (dist > r) continue;
+    if (dist < 1e-6) d = Eigen::Vector2d(-p.side_sign(), 0.0);
     d.normalize();
-    Eigen::Vector2d target = ball + d * (r + 0.01);
+    Eigen::Vector2d target = ball + d * (r + 1e-5);
     if (is_kick_off(mode_)) {
       // Stay in the own half: x of the own side's sign.
       const double own = -p.side_sign();
       if (target.x() * own < 0.0) target.x() = -target.x();
     }
-    const double lim_x = params_.half_length() + params_.pitch_margin - params_.player_size;
-    const double lim_y = params_.half_width() + params_.pitch_margin - params_.player_size;
     if (std::fabs(target.x()) > lim_x || std::fabs(target.y()) > lim_y) {
-      target = ball - d * (r + 0.01);
+      target = ball - d * (r + 1e-5);
     }
     world.place_player(i, target, Eigen::Vector2d{0.0, 0.0});
   }
+}
+
+bool Referee::check_goal(World& world, int time, const Eigen::Vector2d& prev) {
+  const BallState& b = world.ball();
+  const double hl = params_.half_length();
+  const double rs = params_.ball_size;
+  // rcssserver's crossGoalLine: the ball went from the field over the line
+  // x = +-(half length + ball radius) between the posts.
+  if (std::fabs(b.pos.x()) <= hl + rs || std::fabs(prev.x()) > hl + rs) return false;
+  if (b.pos.x() == prev.x()) return false;
+  const double line = sign(b.pos.x()) * (hl + rs);
+  const double y = prev.y() + (b.pos.y() - prev.y()) * (line - prev.x()) / (b.pos.x() - prev.x());
+  if (std::fabs(y) > params_.goal_width / 2.0 + params_.goal_post_radius) return false;
+  const char attacker = b.pos.x() > 0.0 ? 'l' : 'r';
+  const int idx = attacker == 'l' ? 0 : 1;
+  ++score_[idx];
+  call(sided(attacker, PlayMode::GoalL, PlayMode::GoalR), time,
+       std::string(attacker == 'l' ? "goal_l_" : "goal_r_") + std::to_string(score_[idx]));
+  world.place_ball(b.pos, {0.0, 0.0});
+  world.clear_last_toucher();
+  return true;
 }
 
 void Referee::check_ball(World& world, int time) {
@@ -158,92 +211,73 @@ void Referee::check_ball(World& world, int time) {
   const double hw = params_.half_width();
   const double rs = params_.ball_size;
   const Eigen::Vector2d prev = have_prev_ball_ ? prev_ball_ : b.pos - b.vel / params_.ball_decay;
+  if (check_goal(world, time, prev)) return;
   const auto toucher = world.last_toucher();
   const char toucher_side = toucher ? world.player(*toucher).side : 0;
 
   if (std::fabs(b.pos.x()) > hl + rs) {
-    const double line = sign(b.pos.x()) * hl;
-    double y_cross = b.pos.y();
-    const double dx = b.pos.x() - prev.x();
-    if (std::fabs(dx) > 1e-9 && std::fabs(prev.x()) <= hl + rs) {
-      const double t = (line - prev.x()) / dx;
-      if (t >= 0.0 && t <= 1.0) y_cross = prev.y() + t * (b.pos.y() - prev.y());
-    }
     const char defender = b.pos.x() > 0.0 ? 'r' : 'l';
-    const char attacker = defender == 'r' ? 'l' : 'r';
-    if (std::fabs(y_cross) < params_.goal_width / 2.0) {
-      const int idx = attacker == 'l' ? 0 : 1;
-      ++score_[idx];
-      call(attacker == 'l' ? protocol::PlayMode::GoalL : protocol::PlayMode::GoalR, time,
-           std::string(attacker == 'l' ? "goal_l_" : "goal_r_") + std::to_string(score_[idx]));
-      world.place_ball(b.pos, {0.0, 0.0});
-      world.clear_last_toucher();
-      return;
-    }
+    const char attacker = other(defender);
     const double ys = sign(b.pos.y());
     if (toucher_side == defender) {
-      call(attacker == 'l' ? protocol::PlayMode::CornerKickL : protocol::PlayMode::CornerKickR,
-           time);
-      world.place_ball({sign(b.pos.x()) * (hl - params_.corner_kick_margin),
-                        ys * (hw - params_.corner_kick_margin)});
+      restart_at(world, sided(attacker, PlayMode::CornerKickL, PlayMode::CornerKickR),
+                 {sign(b.pos.x()) * (hl - params_.corner_kick_margin),
+                  ys * (hw - params_.corner_kick_margin)},
+                 time);
     } else {
-      call(defender == 'l' ? protocol::PlayMode::GoalKickL : protocol::PlayMode::GoalKickR, time);
-      world.place_ball(
-          {sign(b.pos.x()) * (hl - params_.goal_area_length), ys * params_.goal_area_width / 2.0});
+      restart_at(world, sided(defender, PlayMode::GoalKickL, PlayMode::GoalKickR),
+                 {sign(b.pos.x()) * (hl - params_.goal_area_length), ys * params_.goal_area_width / 2.0},
+                 time);
     }
     world.clear_last_toucher();
     clear_opponents(world);
     return;
   }
   if (std::fabs(b.pos.y()) > hw + rs) {
-    const double line = sign(b.pos.y()) * hw;
-    double x_cross = b.pos.x();
-    const double dy = b.pos.y() - prev.y();
-    if (std::fabs(dy) > 1e-9) {
-      const double t = (line - prev.y()) / dy;
-      if (t >= 0.0 && t <= 1.0) x_cross = prev.x() + t * (b.pos.x() - prev.x());
+    // rcssserver's awardKickIn: where the ball is, back on the pitch.
+    const Eigen::Vector2d at = field::truncate_to_pitch(params_, b.pos);
+    if (toucher_side == 0) {
+      // Nobody touched it: rcssserver drops the ball there.
+      restart_at(world, PlayMode::DropBall, field::move_out_of_penalty(params_, 0, at), time);
+      call(PlayMode::PlayOn, time);
+      return;
     }
-    x_cross = std::clamp(x_cross, -hl, hl);
-    const char taker = toucher_side == 'l' ? 'r' : 'l';
-    call(taker == 'l' ? protocol::PlayMode::KickInL : protocol::PlayMode::KickInR, time);
-    world.place_ball({x_cross, line});
+    restart_at(world, sided(other(toucher_side), PlayMode::KickInL, PlayMode::KickInR), at, time);
     world.clear_last_toucher();
     clear_opponents(world);
   }
 }
 
 void Referee::judge(World& world, int time) {
-  if (params_.half_time_cycles > 0 && mode_ != protocol::PlayMode::TimeOver) {
+  if (params_.half_time_cycles > 0 && mode_ != PlayMode::TimeOver) {
     const int end = params_.half_time_cycles * params_.nr_normal_halfs;
     if (time >= end) {
-      call(protocol::PlayMode::TimeOver, time);
+      call(PlayMode::TimeOver, time);
       return;
     }
     if (time > 0 && time % params_.half_time_cycles == 0) {
-      call(protocol::PlayMode::FirstHalfOver, time);
+      call(PlayMode::FirstHalfOver, time);
       world.place_ball({0.0, 0.0});
       return;
     }
   }
   switch (mode_) {
-    case protocol::PlayMode::GoalL:
-    case protocol::PlayMode::GoalR:
+    case PlayMode::GoalL:
+    case PlayMode::GoalR:
       if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world,
-                    mode_ == protocol::PlayMode::GoalL ? protocol::PlayMode::KickOffR
-                                                       : protocol::PlayMode::KickOffL,
+        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL,
                     time);
       }
       break;
-    case protocol::PlayMode::FirstHalfOver:
+    case PlayMode::FirstHalfOver:
       if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, protocol::PlayMode::KickOffR, time);
+        change_mode(world, PlayMode::KickOffR, time);
       }
       break;
-    case protocol::PlayMode::DropBall:
-      change_mode(world, protocol::PlayMode::PlayOn, time);
+    case PlayMode::DropBall:
+      change_mode(world, PlayMode::PlayOn, time);
       break;
-    case protocol::PlayMode::PlayOn:
+    case PlayMode::PlayOn:
       check_ball(world, time);
       break;
     default:
@@ -256,7 +290,7 @@ void Referee::judge(World& world, int time) {
         } else if (goal_kick_taken_) {
           const char side = protocol::play_mode_side(mode_);
           if (!in_penalty_area(side, world.ball().pos)) {
-            call(protocol::PlayMode::PlayOn, time);
+            call(PlayMode::PlayOn, time);
             check_ball(world, time);
             break;
           }
@@ -266,7 +300,7 @@ void Referee::judge(World& world, int time) {
         clear_opponents(world);
         if (params_.drop_ball_time > 0 && time - mode_since_ >= params_.drop_ball_time) {
           catcher_.reset();
-          call(protocol::PlayMode::DropBall, time);
+          call(PlayMode::DropBall, time);
         }
       }
       break;

@@ -101,13 +101,33 @@ TEST(Referee, LeftKickOverTheTouchLineGivesKickInRightWhereItCrossed) {
   EXPECT_NEAR(f.game.world().ball().vel.norm(), 0.0, 1e-12);
 }
 
-TEST(Referee, DiagonalBallOutIsPlacedAtTheCrossingPoint) {
+TEST(Referee, ABallNobodyTouchedOutOverTheTouchLineIsDroppedWhereItIs) {
+  // rcssserver's TouchRef: no last toucher, so no kick-in but a drop ball on
+  // the pitch where the ball is (x = 1 after its cycle, not the crossing at
+  // 0.5), and play goes on in the same cycle.
   Fixture f(scenario(0.0, 33.0, 1.0, 2.0, -20.0, 0.0));
-  // Last touched by nobody: the kick-in goes to the left team.
-  for (int k = 0; k < 2; ++k) f.game.step();
-  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);
+  std::vector<RefereeCall> calls;
+  for (int k = 0; k < 2; ++k) {
+    f.game.step();
+    for (auto& c : f.game.take_calls()) calls.push_back(c);
+  }
+  EXPECT_EQ(modes(calls), (std::vector<protocol::PlayMode>{protocol::PlayMode::DropBall,
+                                                           protocol::PlayMode::PlayOn}));
+  EXPECT_EQ(calls[0].time, calls[1].time);
   EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
-  EXPECT_NEAR(f.game.world().ball().pos.x(), 0.5, 1e-6);
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 1.0, 1e-6);
+}
+
+TEST(Referee, AKickInIsTakenWhereTheBallIsBackOnTheTouchLine) {
+  // rcssserver's awardKickIn(truncateToPitch(ball)): the left 9 played the
+  // ball from (0, 33.5) at (1, 1) a cycle; it is out at (1, 34.5), so the
+  // right team's kick-in is at (1, 34), not where it crossed (0.5, 34).
+  Fixture f(scenario(0.0, 33.5, 0.0, 0.0, -3.0, 30.0));
+  f.game.world().push_ball(f.striker, Eigen::Vector2d(1.0, 1.0));
+  f.game.step();
+  EXPECT_EQ(f.game.play_mode(), protocol::PlayMode::KickInR);
+  EXPECT_NEAR(f.game.world().ball().pos.x(), 1.0, 1e-6);
+  EXPECT_NEAR(f.game.world().ball().pos.y(), 34.0, 1e-9);
 }
 
 TEST(Referee, AttackerOverTheGoalLineGivesGoalKick) {
@@ -124,8 +144,11 @@ TEST(Referee, GoalKickClearsTheAreaAndPlayGoesOnWhenTheBallLeavesIt) {
   f.game.submit(f.striker, protocol::KickCmd{50.0, 0.0});
   for (int k = 0; k < 3; ++k) f.game.step();
   ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::GoalKickR);
-  // The attacker was in the penalty area: moved out of it.
-  EXPECT_LE(f.game.world().player(f.striker).pos.x(), 52.5 - 16.5);
+  // The attacker was in the penalty area at (50.6, 20): rcssserver's
+  // placePlayersForGoalkick moves it to the nearest edge of the area grown by
+  // its size, here the side edge y = 20.16 + 0.3.
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.x(), 50.6, 1e-6);
+  EXPECT_NEAR(f.game.world().player(f.striker).pos.y(), 40.32 / 2.0 + 0.3, 1e-6);
   // The right bot takes the goal kick: it clears towards the left goal.
   const Eigen::Vector2d ball = f.game.world().ball().pos;
   ASSERT_TRUE(f.game.trainer_move_player('r', 4, ball + Eigen::Vector2d(0.5, 0.0), 180.0, {}));
@@ -155,6 +178,7 @@ TEST(Referee, OpponentsAreKeptNineFifteenAwayAtARestart) {
   // Right 4 stands 2 m from where the ball goes out; after the kick-in for
   // the left team it must be at least 9.15 m from the ball.
   Fixture f(scenario(0.0, 33.5, 0.0, 1.0, -20.0, 0.0, 1.0, 32.0));
+  f.game.world().push_ball(*f.game.find_player('r', 4), Eigen::Vector2d::Zero());  // touched last
   f.game.step();
   f.game.step();
   ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);
@@ -168,6 +192,7 @@ TEST(Referee, OpponentsAreKeptNineFifteenAwayAtARestart) {
 
 TEST(Referee, TheSideWithTheRestartKicksAndPlayGoesOn) {
   Fixture f(scenario(0.0, 33.5, 0.0, 1.0, 0.0, 30.0));
+  f.game.world().push_ball(*f.game.find_player('r', 4), Eigen::Vector2d::Zero());  // touched last
   f.game.step();
   f.game.step();
   ASSERT_EQ(f.game.play_mode(), protocol::PlayMode::KickInL);

@@ -8,17 +8,18 @@
 #include "icp/protocol/play_mode.hpp"
 #include "icp/sim/world.hpp"
 
-/// The referee: play modes, goals, ball out over touch and goal lines,
-/// restarts with the ball placed where they belong, opponents kept
-/// kick_off_clear_distance (9.15 m) from the ball at restarts, halves and the
-/// score. It acts on the world after each cycle's motion.
+/// The referee, after rcssserver's (referee.cpp): play modes, goals, the ball
+/// out over touch and goal lines, restarts with the ball placed where
+/// rcssserver places it, opponents kept kick_off_clear_distance from the
+/// ball, halves and the score. It acts on the events of a cycle (kicks,
+/// tackles, catches) and on the world after each cycle's motion.
 namespace icp::sim {
 
 /// A change of play mode, as announced by `(hear T referee MSG)`.
 struct RefereeCall {
   int time = 0;
   protocol::PlayMode mode = protocol::PlayMode::PlayOn;
-  std::string message;  ///< what players hear: the mode name, or goal_l_N / goal_r_N
+  std::string message;  ///< the mode name, goal_l_N, goalie_catch_ball_l, ...
 };
 
 class Referee {
@@ -56,9 +57,13 @@ class Referee {
 
  private:
   void call(protocol::PlayMode mode, int time, std::string message = {});
+  void restart_at(World& world, protocol::PlayMode mode, const Eigen::Vector2d& pos, int time,
+                  std::string message = {});
   void clear_opponents(World& world);
+  void clear_players_from_ball(World& world, char side);
   void reset_for_kick_off(World& world);
   void check_ball(World& world, int time);
+  bool check_goal(World& world, int time, const Eigen::Vector2d& prev);
   bool in_penalty_area(char side, const Eigen::Vector2d& p) const;
 
   protocol::ServerParams params_;
