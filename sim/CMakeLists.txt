@@ -6,6 +6,7 @@ add_library(icp_sim
   src/world.cpp
   src/world_check.cpp
   src/field_areas.cpp
+  src/offside_rule.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp
@@ -40,6 +41,7 @@ add_executable(icp_sim_tests
   tests/dead_client_test.cpp
   tests/see_test.cpp
   tests/rcssserver_replies_test.cpp
+  tests/offside_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

@@ -208,15 +208,18 @@ void Game::execute(std::size_t i, Pending& pending) {
               ++p.counts.turn;
             },
             [&](const protocol::KickCmd& k) {
-              if (referee_.may_kick(world_, i) && is_kickable(params_, p, world_.ball())) {
-                world_.push_ball(
-                    i, kick_acceleration(params_, p, world_.ball(), k.power, k.dir, &world_.rng()));
+              const bool allowed = referee_.may_kick(world_, i);
+              if (allowed && is_kickable(params_, p, world_.ball())) {
+                const Eigen::Vector2d a =
+                    kick_acceleration(params_, p, world_.ball(), k.power, k.dir, &world_.rng());
+                world_.push_ball(i, a);
                 p.flags |= kStateKick;
                 ++p.counts.kick;
                 kick_history_.push_back({time_, p.side, p.unum});
-                referee_.on_kick(world_, i, time_);
+                referee_.on_kick(world_, i, time_, a.norm());
               } else {
                 p.flags |= kStateKickFault;
+                if (allowed) referee_.on_failed_kick(world_, i, time_);
               }
             },
             [&](const protocol::MoveCmd& m) {
@@ -239,13 +242,15 @@ void Game::execute(std::size_t i, Pending& pending) {
                   (params_.noise ? world_.rng().uniform(0.0, 1.0) < 1.0 - fail : fail <= 0.5);
               if (success && referee_.may_kick(world_, i)) {
                 p.flags |= kStateTackle;
-                world_.push_ball(
-                    i, tackle_acceleration(params_, p, b, tk.power_or_angle, fail, &world_.rng()));
+                const Eigen::Vector2d a =
+                    tackle_acceleration(params_, p, b, tk.power_or_angle, fail, &world_.rng());
+                world_.push_ball(i, a);
                 kick_history_.push_back({time_, p.side, p.unum});
-                referee_.on_kick(world_, i, time_);
                 if (tk.foul) p.tackle_cycles = 0;
+                referee_.on_kick(world_, i, time_, a.norm());
               } else {
                 p.flags |= kStateTackle | kStateTackleFault;
+                referee_.on_failed_kick(world_, i, time_);
               }
             },
             [&](const protocol::CatchCmd& ca) {
@@ -311,6 +316,7 @@ void Game::step() {
   for (std::size_t i = 0; i < slots_.size(); ++i) execute(i, pending_[i]);
 
   world_.step();
+  referee_.on_touches(world_, time_);
   for (std::size_t i = 0; i < world_.player_count(); ++i) {
     PlayerState& p = world_.player(i);
     if (!p.enabled) continue;

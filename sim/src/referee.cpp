@@ -20,7 +20,7 @@ PlayMode sided(char side, PlayMode left, PlayMode right) { return side == 'l' ? 
 }  // namespace
 
 Referee::Referee(const protocol::ServerParams& params, PlayMode start)
-    : params_(params), mode_(start) {}
+    : params_(params), mode_(start), offside_(params) {}
 
 bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
   const double goal_x = (side == 'l' ? -1.0 : 1.0) * params_.half_length();
@@ -31,8 +31,11 @@ bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
 
 void Referee::call(PlayMode mode, int time, std::string message) {
   goal_kick_taken_ = false;
+  if (mode != mode_) pause_cycles_ = 0;
   mode_ = mode;
   mode_since_ = time;
+  // What rcssserver's referees forget when play stops (playModeChange).
+  if (mode != PlayMode::PlayOn) offside_.clear();
   if (message.empty()) message = std::string(protocol::play_mode_name(mode));
   calls_.push_back({time, mode, std::move(message)});
 }
@@ -73,6 +76,7 @@ bool Referee::may_kick(const World& world, std::size_t i) const {
     default:
       break;
   }
+  if (protocol::offence_side(mode_) != 0) return false;
   if (protocol::is_restart(mode_)) {
     if (catcher_) return *catcher_ == i;
     return world.player(i).side == protocol::play_mode_side(mode_);
@@ -90,25 +94,76 @@ bool Referee::may_move(const World& world, std::size_t i) const {
   return false;
 }
 
-void Referee::on_kick(World& world, std::size_t i, int time) {
-  (void)world;
-  (void)i;
-  if (is_goal_kick(mode_)) {
+void Referee::ball_played(World& world, std::size_t i, int time, double accel_r, bool touch) {
+  // rcssserver's referees in their order: offside, free kick, touch, catch.
+  if (auto at = offside_.on_ball_played(world, i, mode_, time, accel_r)) {
+    call_offside(world, *at, time);
+    return;
+  }
+  if (!touch && is_goal_kick(mode_)) {
     // rcssserver: play goes on once the ball has left the penalty area.
     goal_kick_taken_ = true;
-  } else if (protocol::is_restart(mode_) || mode_ == PlayMode::DropBall) {
+  } else if (!touch && (protocol::is_restart(mode_) || mode_ == PlayMode::DropBall)) {
     catcher_.reset();
     call(PlayMode::PlayOn, time);
   }
 }
 
+void Referee::on_kick(World& world, std::size_t i, int time, double accel_r) {
+  ball_played(world, i, time, accel_r, false);
+}
+
+void Referee::on_failed_kick(World& world, std::size_t i, int time) {
+  if (mode_ != PlayMode::PlayOn) return;
+  if (auto at = offside_.on_failed_action(world, i)) call_offside(world, *at, time);
+}
+
+void Referee::on_touches(World& world, int time) {
+  for (std::size_t i : world.touched()) {
+    if (catcher_ && *catcher_ == i) continue;
+    ball_played(world, i, time, 0.0, true);
+  }
+}
+
 void Referee::on_catch(World& world, std::size_t i, int time) {
   const PlayerState& g = world.player(i);
+  // rcssserver: the catch first counts as the goalie touching the ball.
+  if (auto at = offside_.on_ball_played(world, i, mode_, time, 0.0)) {
+    call_offside(world, *at, time);
+    return;
+  }
   world.place_ball(world.ball().pos, {0.0, 0.0});
   call(sided(g.side, PlayMode::FreeKickL, PlayMode::FreeKickR), time,
        std::string(protocol::goalie_catch_ball_name(g.side)));
   catcher_ = i;
   world.player(i).goalie_moves = 0;
+}
+
+void Referee::call_offside(World& world, Eigen::Vector2d at, int time) {
+  const char side = offside_.last_kicker_side();
+  if (side == 0) return;
+  const double hl = params_.half_length();
+  const double hw = params_.half_width();
+  const double m = params_.corner_kick_margin;
+  const double ga_x = hl - params_.goal_area_length;
+  const bool in_goal_area_y = std::fabs(at.y()) <= params_.goal_area_width / 2.0;
+  Eigen::Vector2d pos = at;
+  if (at.x() > hl || (at.x() >= ga_x && in_goal_area_y)) {
+    pos = {ga_x, sign(at.y()) * params_.goal_area_width / 2.0};
+  } else if (at.x() < -hl || (at.x() <= -ga_x && in_goal_area_y)) {
+    pos = {-ga_x, sign(at.y()) * params_.goal_area_width / 2.0};
+  } else if (std::fabs(at.x()) > hl - m || std::fabs(at.y()) > hw - m) {
+    // rcssserver's nearest edge of the field less the corner kick margin.
+    const double dx = hl - m - std::fabs(at.x());
+    const double dy = hw - m - std::fabs(at.y());
+    if (std::fabs(dx) < std::fabs(dy)) {
+      pos = {sign(at.x()) * (hl - m), std::clamp(at.y(), -(hw - m), hw - m)};
+    } else {
+      pos = {std::clamp(at.x(), -(hl - m), hl - m), sign(at.y()) * (hw - m)};
+    }
+  }
+  offside_at_ = pos;
+  restart_at(world, sided(side, PlayMode::OffsideL, PlayMode::OffsideR), pos, time);
 }
 
 void Referee::reset_for_kick_off(World& world) {
@@ -182,6 +237,45 @@ void Referee::clear_players_from_ball(World& world, char side) {
     }
     world.place_player(i, target, Eigen::Vector2d{0.0, 0.0});
   }
+}
+
+void Referee::keep_offside_players_back(World& world) {
+  // rcssserver's checkPlayerAfterOffside: the offenders leave a 2.5 m circle
+  // round the free kick and go back offside_kick_margin behind the line.
+  const char side = protocol::offence_side(mode_);
+  const double dir = side == 'l' ? 1.0 : -1.0;
+  const double hl = params_.half_length();
+  const double hw = params_.half_width();
+  for (std::size_t i = 0; i < world.player_count(); ++i) {
+    const PlayerState& p = world.player(i);
+    if (!p.enabled || p.side != side) continue;
+    Eigen::Vector2d to = p.pos;
+    Eigen::Vector2d d = to - offside_at_;
+    if (d.norm() <= 2.5) {
+      if (d.squaredNorm() == 0.0) d = Eigen::Vector2d(1e-10, 1e-10);
+      to = offside_at_ + d.normalized() * 2.5;
+    }
+    // The own side of the line, from the own goal line (x = -hl for the left) to the line.
+    const double ax = to.x() * dir;
+    const double line = offside_at_.x() * dir;
+    const bool in_field = ax >= -hl && ax <= line && std::fabs(to.y()) <= hw;
+    if (!in_field) {
+      const double edge = std::fabs(ax + hl) < std::fabs(ax - line) ? -hl : line;
+      to = {dir * (edge - params_.offside_kick_margin), std::clamp(to.y(), -hw, hw)};
+    }
+    if (to != p.pos) world.place_player(i, to, Eigen::Vector2d{0.0, 0.0});
+  }
+}
+
+void Referee::after_pause(World& world, int time) {
+  const char side = protocol::offence_side(mode_);
+  ++pause_cycles_;
+  if (mode_ == PlayMode::OffsideL || mode_ == PlayMode::OffsideR) keep_offside_players_back(world);
+  if (pause_cycles_ > kPauseCycles - kClearCycles) clear_players_from_ball(world, side);
+  if (pause_cycles_ <= kPauseCycles) return;
+  const char taker = other(side);
+  call(sided(taker, PlayMode::FreeKickL, PlayMode::FreeKickR), time);
+  clear_opponents(world);
 }
 
 bool Referee::check_goal(World& world, int time, const Eigen::Vector2d& prev) {
@@ -261,49 +355,53 @@ void Referee::judge(World& world, int time) {
       return;
     }
   }
-  switch (mode_) {
-    case PlayMode::GoalL:
-    case PlayMode::GoalR:
-      if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL,
-                    time);
-      }
-      break;
-    case PlayMode::FirstHalfOver:
-      if (time - mode_since_ >= params_.after_goal_cycles) {
-        change_mode(world, PlayMode::KickOffR, time);
-      }
-      break;
-    case PlayMode::DropBall:
-      change_mode(world, PlayMode::PlayOn, time);
-      break;
-    case PlayMode::PlayOn:
-      check_ball(world, time);
-      break;
-    default:
-      if (protocol::is_restart(mode_)) {
-        if (catcher_) {
-          const PlayerState& g = world.player(*catcher_);
-          const double a = protocol::deg2rad(g.body);
-          const double d = params_.player_size + params_.ball_size;
-          world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
-        } else if (goal_kick_taken_) {
-          const char side = protocol::play_mode_side(mode_);
-          if (!in_penalty_area(side, world.ball().pos)) {
-            call(PlayMode::PlayOn, time);
-            check_ball(world, time);
-            break;
+  if (protocol::offence_side(mode_) != 0) {
+    after_pause(world, time);
+  } else {
+    switch (mode_) {
+      case PlayMode::GoalL:
+      case PlayMode::GoalR:
+        if (time - mode_since_ >= params_.after_goal_cycles) {
+          change_mode(world, mode_ == PlayMode::GoalL ? PlayMode::KickOffR : PlayMode::KickOffL,
+                      time);
+        }
+        break;
+      case PlayMode::FirstHalfOver:
+        if (time - mode_since_ >= params_.after_goal_cycles) {
+          change_mode(world, PlayMode::KickOffR, time);
+        }
+        break;
+      case PlayMode::DropBall:
+        change_mode(world, PlayMode::PlayOn, time);
+        break;
+      case PlayMode::PlayOn:
+        check_ball(world, time);
+        break;
+      default:
+        if (protocol::is_restart(mode_)) {
+          if (catcher_) {
+            const PlayerState& g = world.player(*catcher_);
+            const double a = protocol::deg2rad(g.body);
+            const double d = params_.player_size + params_.ball_size;
+            world.place_ball(g.pos + Eigen::Vector2d(std::cos(a), std::sin(a)) * d);
+          } else if (goal_kick_taken_) {
+            const char side = protocol::play_mode_side(mode_);
+            if (!in_penalty_area(side, world.ball().pos)) {
+              call(PlayMode::PlayOn, time);
+              check_ball(world, time);
+              break;
+            }
+          } else if (world.ball().vel.norm() > 0.0) {
+            world.place_ball(world.ball().pos);
           }
-        } else if (world.ball().vel.norm() > 0.0) {
-          world.place_ball(world.ball().pos);
+          clear_opponents(world);
+          if (params_.drop_ball_time > 0 && time - mode_since_ >= params_.drop_ball_time) {
+            catcher_.reset();
+            call(PlayMode::DropBall, time);
+          }
         }
-        clear_opponents(world);
-        if (params_.drop_ball_time > 0 && time - mode_since_ >= params_.drop_ball_time) {
-          catcher_.reset();
-          call(PlayMode::DropBall, time);
-        }
-      }
-      break;
+        break;
+    }
   }
   prev_ball_ = world.ball().pos;
   have_prev_ball_ = true;

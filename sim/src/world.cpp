@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -36,13 +37,22 @@ void add_disc(b2Body* body, double radius, double mass, float restitution) {
 /// its kicker (see World::step).
 class World::ContactListener : public b2ContactListener {
  public:
-  ContactListener(std::optional<std::size_t>& last, const std::optional<std::size_t>& passes)
-      : last_(last), passes_(passes) {}
+  ContactListener(std::optional<std::size_t>& last, const std::optional<std::size_t>& passes,
+                  std::vector<std::size_t>& touched)
+      : last_(last), passes_(passes), touched_(touched) {}
   void BeginContact(b2Contact* contact) override {
     const auto a = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
     const auto b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
-    if (a == kBallTag && b >= kPlayerTagBase) last_ = b - kPlayerTagBase;
-    if (b == kBallTag && a >= kPlayerTagBase) last_ = a - kPlayerTagBase;
+    std::optional<std::size_t> player;
+    if (a == kBallTag && b >= kPlayerTagBase) player = b - kPlayerTagBase;
+    if (b == kBallTag && a >= kPlayerTagBase) player = a - kPlayerTagBase;
+    if (!player) return;
+    last_ = *player;
+    // The ball passing through its kicker touches nobody (rcssserver).
+    if (passes_ != player &&
+        std::find(touched_.begin(), touched_.end(), *player) == touched_.end()) {
+      touched_.push_back(*player);
+    }
   }
   void PreSolve(b2Contact* contact, const b2Manifold*) override {
     if (contact->GetFixtureA()->GetUserData().pointer == kNetTag ||
@@ -61,13 +71,14 @@ class World::ContactListener : public b2ContactListener {
  private:
   std::optional<std::size_t>& last_;
   const std::optional<std::size_t>& passes_;
+  std::vector<std::size_t>& touched_;
 };
 
 World::World(const protocol::ServerParams& params, std::uint64_t seed)
     : params_(params),
       rng_(seed),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
-      listener_(std::make_unique<ContactListener>(last_toucher_, ball_passes_)) {
+      listener_(std::make_unique<ContactListener>(last_toucher_, ball_passes_, touched_)) {
   world_->SetAllowSleeping(false);
   world_->SetContactListener(listener_.get());
 
@@ -222,6 +233,7 @@ void World::step() {
   }
   kicker_.reset();
 
+  touched_.clear();
   const int steps = params_.physics_steps_per_cycle < 2 ? 2 : params_.physics_steps_per_cycle;
   const float dt = 1.0f / static_cast<float>(steps);
   const b2Vec2 ball_start = ball_body_->GetPosition();

@@ -63,6 +63,9 @@ class World {
   /// Index of the player who last kicked or touched the ball, if any.
   std::optional<std::size_t> last_toucher() const { return last_toucher_; }
   void clear_last_toucher() { last_toucher_.reset(); }
+  /// The players the ball ran into (or who ran into it) during the last
+  /// step(), first contact first; not a kicker the ball passed through.
+  const std::vector<std::size_t>& touched() const { return touched_; }
 
  private:
   class ContactListener;
@@ -79,6 +82,7 @@ class World {
   std::vector<PlayerState> players_;
   BallState ball_;
   std::optional<std::size_t> last_toucher_;
+  std::vector<std::size_t> touched_;
   std::optional<std::size_t> kicker_;       ///< who kicked the ball this cycle
   std::optional<std::size_t> ball_passes_;  ///< the kicker the ball passes this step
 };
