@@ -7,6 +7,7 @@ add_library(icp_sim
   src/world_check.cpp
   src/field_areas.cpp
   src/offside_rule.cpp
+  src/back_pass_rule.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp
@@ -42,6 +43,7 @@ add_executable(icp_sim_tests
   tests/see_test.cpp
   tests/rcssserver_replies_test.cpp
   tests/offside_test.cpp
+  tests/catch_rules_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

@@ -255,17 +255,18 @@ void Game::execute(std::size_t i, Pending& pending) {
             },
             [&](const protocol::CatchCmd& ca) {
               const BallState& b = world_.ball();
-              const double own_x = -p.side_sign() * params_.half_length();
-              const bool in_area = std::fabs(b.pos.x() - own_x) <= params_.penalty_area_length &&
-                                   std::fabs(b.pos.y()) <= params_.penalty_area_width / 2.0;
               bool caught = false;
-              if (p.goalie && p.catch_ban == 0 && referee_.mode() == protocol::PlayMode::PlayOn &&
-                  in_area && in_catch_area(params_, p, b, ca.dir)) {
-                const double roll = params_.noise ? world_.rng().uniform(0.0, 1.0) : 0.0;
-                caught = roll < params_.catch_probability;
+              // rcssserver: every catch a goalie may try in play_on bans the
+              // next for catch_ban_cycle, caught or not; a catch outside the
+              // penalty area is made and judged a catch fault by the referee.
+              if (p.goalie && p.catch_ban == 0 && referee_.mode() == protocol::PlayMode::PlayOn) {
+                p.catch_ban = params_.catch_ban_cycle;
+                if (in_catch_area(params_, p, b, ca.dir)) {
+                  const double roll = params_.noise ? world_.rng().uniform(0.0, 1.0) : 0.0;
+                  caught = roll < params_.catch_probability;
+                }
               }
               if (caught) {
-                p.catch_ban = params_.catch_ban_cycle;
                 p.flags |= kStateCatch;
                 const Eigen::Vector2d rel = b.pos - p.pos;
                 p.body = normalize_angle(protocol::rad2deg(std::atan2(rel.y(), rel.x())));

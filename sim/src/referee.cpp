@@ -35,7 +35,17 @@ void Referee::call(PlayMode mode, int time, std::string message) {
   mode_ = mode;
   mode_since_ = time;
   // What rcssserver's referees forget when play stops (playModeChange).
-  if (mode != PlayMode::PlayOn) offside_.clear();
+  if (mode != PlayMode::PlayOn) {
+    offside_.clear();
+    back_pass_.clear();
+  }
+  if (mode == PlayMode::IndFreeKickL || mode == PlayMode::IndFreeKickR) {
+    indirect_ = true;
+    indirect_kicker_.reset();
+  } else if (mode != PlayMode::PlayOn && mode != PlayMode::DropBall) {
+    indirect_ = false;
+    indirect_kicker_.reset();
+  }
   if (message.empty()) message = std::string(protocol::play_mode_name(mode));
   calls_.push_back({time, mode, std::move(message)});
 }
@@ -107,6 +117,18 @@ void Referee::ball_played(World& world, std::size_t i, int time, double accel_r,
     catcher_.reset();
     call(PlayMode::PlayOn, time);
   }
+  if (std::fabs(world.ball().pos.x()) <= params_.half_length() + params_.ball_size) {
+    if (mode_ == PlayMode::PlayOn && indirect_kicker_ && *indirect_kicker_ != i) {
+      indirect_ = false;
+      indirect_kicker_.reset();
+    }
+    if (indirect_) indirect_kicker_ = i;
+  }
+  if (touch) {
+    back_pass_.on_touch(world, i);
+  } else {
+    back_pass_.on_kick(world, i, time);
+  }
 }
 
 void Referee::on_kick(World& world, std::size_t i, int time, double accel_r) {
@@ -132,6 +154,20 @@ void Referee::on_catch(World& world, std::size_t i, int time) {
     call_offside(world, *at, time);
     return;
   }
+  back_pass_.on_touch(world, i);
+  if (protocol::offence_side(mode_) != 0) return;
+  if (!field::in_penalty_area(params_, g.side, world.ball().pos)) {
+    call_catch_fault(world, g.side, time);
+    return;
+  }
+  if (auto passer = back_pass_.on_catch(world, i, time)) {
+    world.player(*passer).flags |= kStateBackPass;
+    Eigen::Vector2d pos = field::truncate_to_pitch(params_, world.ball().pos);
+    pos = field::move_out_of_goal_area(params_, g.side, pos);
+    restart_at(world, sided(g.side, PlayMode::BackPassL, PlayMode::BackPassR), pos, time);
+    return;
+  }
+  back_pass_.clear();
   world.place_ball(world.ball().pos, {0.0, 0.0});
   call(sided(g.side, PlayMode::FreeKickL, PlayMode::FreeKickR), time,
        std::string(protocol::goalie_catch_ball_name(g.side)));
@@ -164,6 +200,12 @@ void Referee::call_offside(World& world, Eigen::Vector2d at, int time) {
   }
   offside_at_ = pos;
   restart_at(world, sided(side, PlayMode::OffsideL, PlayMode::OffsideR), pos, time);
+}
+
+void Referee::call_catch_fault(World& world, char side, int time) {
+  Eigen::Vector2d pos = field::truncate_to_pitch(params_, world.ball().pos);
+  pos = field::move_out_of_penalty(params_, side, pos);
+  restart_at(world, sided(side, PlayMode::CatchFaultL, PlayMode::CatchFaultR), pos, time);
 }
 
 void Referee::reset_for_kick_off(World& world) {
@@ -213,13 +255,19 @@ void Referee::clear_opponents(World& world) {
 
 void Referee::clear_players_from_ball(World& world, char side) {
   const Eigen::Vector2d ball = world.ball().pos;
-  const double clear = params_.kick_off_clear_distance;
+  const bool back_pass = mode_ == PlayMode::BackPassL || mode_ == PlayMode::BackPassR;
+  // rcssserver: 5.5 m at a back pass, else 9.15 m.
+  const double clear = back_pass ? params_.goal_area_length : params_.kick_off_clear_distance;
+  // At indirect free kicks a defender may stand on its goal line.
+  const bool indirect =
+      back_pass || mode_ == PlayMode::IndFreeKickL || mode_ == PlayMode::IndFreeKickR;
   const double hl = params_.half_length();
   const double lim_x = hl + params_.pitch_margin - params_.player_size;
   const double lim_y = params_.half_width() + params_.pitch_margin - params_.player_size;
   for (std::size_t i = 0; i < world.player_count(); ++i) {
     const PlayerState& p = world.player(i);
     if (!p.enabled || (side != 0 && p.side != side)) continue;
+    if (indirect && std::fabs(p.pos.x()) >= hl) continue;
     const double r = clear + params_.player_size;
     Eigen::Vector2d d = p.pos - ball;
     const double dist = d.norm();
@@ -231,6 +279,11 @@ void Referee::clear_players_from_ball(World& world, char side) {
       // Stay in the own half: x of the own side's sign.
       const double own = -p.side_sign();
       if (target.x() * own < 0.0) target.x() = -target.x();
+    }
+    if (indirect && std::fabs(target.x()) > hl && std::fabs(d.x()) > 1e-9) {
+      // Onto the goal line along the same ray.
+      const double gx = sign(target.x()) * hl;
+      target = ball + d * ((gx - ball.x()) / d.x());
     }
     if (std::fabs(target.x()) > lim_x || std::fabs(target.y()) > lim_y) {
       target = ball - d * (r + 1e-5);
@@ -274,7 +327,10 @@ void Referee::after_pause(World& world, int time) {
   if (pause_cycles_ > kPauseCycles - kClearCycles) clear_players_from_ball(world, side);
   if (pause_cycles_ <= kPauseCycles) return;
   const char taker = other(side);
-  call(sided(taker, PlayMode::FreeKickL, PlayMode::FreeKickR), time);
+  const bool indirect = mode_ == PlayMode::BackPassL || mode_ == PlayMode::BackPassR;
+  call(indirect ? sided(taker, PlayMode::IndFreeKickL, PlayMode::IndFreeKickR)
+                : sided(taker, PlayMode::FreeKickL, PlayMode::FreeKickR),
+       time);
   clear_opponents(world);
 }
 
@@ -284,7 +340,7 @@ bool Referee::check_goal(World& world, int time, const Eigen::Vector2d& prev) {
   const double rs = params_.ball_size;
   // rcssserver's crossGoalLine: the ball went from the field over the line
   // x = +-(half length + ball radius) between the posts.
-  if (std::fabs(b.pos.x()) <= hl + rs || std::fabs(prev.x()) > hl + rs) return false;
+  if (indirect_ || std::fabs(b.pos.x()) <= hl + rs || std::fabs(prev.x()) > hl + rs) return false;
   if (b.pos.x() == prev.x()) return false;
   const double line = sign(b.pos.x()) * (hl + rs);
   const double y = prev.y() + (b.pos.y() - prev.y()) * (line - prev.x()) / (b.pos.x() - prev.x());
@@ -355,8 +411,13 @@ void Referee::judge(World& world, int time) {
       return;
     }
   }
+  back_pass_.end_cycle();
   if (protocol::offence_side(mode_) != 0) {
     after_pause(world, time);
+  } else if (catcher_ && !field::in_penalty_area(params_, world.player(*catcher_).side,
+                                                 world.ball().pos)) {
+    // The goalie carried the ball out of its area.
+    call_catch_fault(world, world.player(*catcher_).side, time);
   } else {
     switch (mode_) {
       case PlayMode::GoalL:

@@ -18,6 +18,7 @@ enum PlayerFlags : unsigned {
   kStateCatchFault = 0x20,
   kStateTackle = 0x1000,
   kStateTackleFault = 0x2000,
+  kStateBackPass = 0x4000,
 };
 
 struct CommandCounts {
