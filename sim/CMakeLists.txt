@@ -8,6 +8,7 @@ add_library(icp_sim
   src/field_areas.cpp
   src/offside_rule.cpp
   src/back_pass_rule.cpp
+  src/free_kick_rule.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp
@@ -44,6 +45,7 @@ add_executable(icp_sim_tests
   tests/rcssserver_replies_test.cpp
   tests/offside_test.cpp
   tests/catch_rules_test.cpp
+  tests/free_kick_fault_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

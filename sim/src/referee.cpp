@@ -35,6 +35,7 @@ void Referee::call(PlayMode mode, int time, std::string message) {
   mode_ = mode;
   mode_since_ = time;
   // What rcssserver's referees forget when play stops (playModeChange).
+  free_kick_.on_mode_change(mode);
   if (mode != PlayMode::PlayOn) {
     offside_.clear();
     back_pass_.clear();
@@ -104,19 +105,44 @@ bool Referee::may_move(const World& world, std::size_t i) const {
   return false;
 }
 
+void Referee::apply(World& world, FreeKickRule::Verdict v, std::size_t i, int time) {
+  switch (v) {
+    case FreeKickRule::Verdict::None:
+      break;
+    case FreeKickRule::Verdict::PlayOn:
+      if (is_goal_kick(mode_)) break;
+      catcher_.reset();
+      call(PlayMode::PlayOn, time);
+      break;
+    case FreeKickRule::Verdict::GoalKickAgain: {
+      // An opponent played the ball before it left the area: the goal kick again.
+      const char side = protocol::play_mode_side(mode_);
+      const double x = (side == 'l' ? -1.0 : 1.0) * (params_.half_length() - params_.goal_area_length);
+      restart_at(world, mode_, {x, sign(world.ball().pos.y()) * params_.goal_area_width / 2.0},
+                 time);
+      clear_opponents(world);
+      break;
+    }
+    case FreeKickRule::Verdict::Fault:
+      call_free_kick_fault(world, i, time);
+      break;
+  }
+}
+
 void Referee::ball_played(World& world, std::size_t i, int time, double accel_r, bool touch) {
+  const PlayMode before = mode_;
   // rcssserver's referees in their order: offside, free kick, touch, catch.
   if (auto at = offside_.on_ball_played(world, i, mode_, time, accel_r)) {
     call_offside(world, *at, time);
     return;
   }
-  if (!touch && is_goal_kick(mode_)) {
+  const auto verdict = touch ? free_kick_.on_touch(world, i, mode_) : free_kick_.on_kick(world, i, mode_);
+  if (!touch && is_goal_kick(mode_) && verdict != FreeKickRule::Verdict::GoalKickAgain) {
     // rcssserver: play goes on once the ball has left the penalty area.
     goal_kick_taken_ = true;
-  } else if (!touch && (protocol::is_restart(mode_) || mode_ == PlayMode::DropBall)) {
-    catcher_.reset();
-    call(PlayMode::PlayOn, time);
   }
+  apply(world, verdict, i, time);
+  if (protocol::offence_side(mode_) != 0 && mode_ != before) return;
   if (std::fabs(world.ball().pos.x()) <= params_.half_length() + params_.ball_size) {
     if (mode_ == PlayMode::PlayOn && indirect_kicker_ && *indirect_kicker_ != i) {
       indirect_ = false;
@@ -154,6 +180,7 @@ void Referee::on_catch(World& world, std::size_t i, int time) {
     call_offside(world, *at, time);
     return;
   }
+  apply(world, free_kick_.on_touch(world, i, mode_), i, time);
   back_pass_.on_touch(world, i);
   if (protocol::offence_side(mode_) != 0) return;
   if (!field::in_penalty_area(params_, g.side, world.ball().pos)) {
@@ -200,6 +227,14 @@ void Referee::call_offside(World& world, Eigen::Vector2d at, int time) {
   }
   offside_at_ = pos;
   restart_at(world, sided(side, PlayMode::OffsideL, PlayMode::OffsideR), pos, time);
+}
+
+void Referee::call_free_kick_fault(World& world, std::size_t kicker, int time) {
+  const char side = world.player(kicker).side;
+  world.player(kicker).flags |= kStateFreeKickFault;
+  Eigen::Vector2d pos = field::truncate_to_pitch(params_, world.ball().pos);
+  pos = field::move_out_of_penalty(params_, side, pos);
+  restart_at(world, sided(side, PlayMode::FreeKickFaultL, PlayMode::FreeKickFaultR), pos, time);
 }
 
 void Referee::call_catch_fault(World& world, char side, int time) {

@@ -19,6 +19,7 @@ enum PlayerFlags : unsigned {
   kStateTackle = 0x1000,
   kStateTackleFault = 0x2000,
   kStateBackPass = 0x4000,
+  kStateFreeKickFault = 0x8000,
 };
 
 struct CommandCounts {

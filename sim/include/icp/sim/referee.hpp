@@ -7,14 +7,15 @@
 
 #include "icp/protocol/play_mode.hpp"
 #include "icp/sim/back_pass_rule.hpp"
+#include "icp/sim/free_kick_rule.hpp"
 #include "icp/sim/offside_rule.hpp"
 #include "icp/sim/world.hpp"
 
 /// The referee, after rcssserver's (referee.cpp): play modes, goals, the ball
 /// out over touch and goal lines, restarts with the ball placed where
 /// rcssserver places it, opponents kept kick_off_clear_distance from the
-/// ball, offside, back passes, the goalie's catch outside its area, halves
-/// and the score.
+/// ball, offside, back passes, the goalie's catch outside its area, free-kick
+/// faults, halves and the score.
 /// An infringement stops play for rcssserver's 30 cycles (offside_l,
 /// back_pass_l, ...), then the other side has its free kick. It acts on the
 /// events of a cycle (kicks, tackles, catches, touches) and on the world after
@@ -57,7 +58,7 @@ class Referee {
   bool may_move(const World& world, std::size_t i) const;
 
   /// Player `i` kicked or tackled the ball this cycle with acceleration
-  /// `accel_r` (ends a restart; offside and back pass bookkeeping).
+  /// `accel_r` (ends a restart; offside, free-kick fault, back pass bookkeeping).
   void on_kick(World& world, std::size_t i, int time, double accel_r);
   /// A kick or tackle of player `i` missed the ball (offside near the ball).
   void on_failed_kick(World& world, std::size_t i, int time);
@@ -86,7 +87,9 @@ class Referee {
   bool check_goal(World& world, int time, const Eigen::Vector2d& prev);
   void after_pause(World& world, int time);
   void call_offside(World& world, Eigen::Vector2d at, int time);
+  void call_free_kick_fault(World& world, std::size_t kicker, int time);
   void call_catch_fault(World& world, char side, int time);
+  void apply(World& world, FreeKickRule::Verdict v, std::size_t i, int time);
   void ball_played(World& world, std::size_t i, int time, double accel_r, bool touch);
   bool in_penalty_area(char side, const Eigen::Vector2d& p) const;
 
@@ -100,6 +103,7 @@ class Referee {
   bool have_prev_ball_ = false;
   std::vector<RefereeCall> calls_;
   OffsideRule offside_;
+  FreeKickRule free_kick_;
   BackPassRule back_pass_;
   int pause_cycles_ = 0;          ///< cycles since the infringement
   Eigen::Vector2d offside_at_{0.0, 0.0};
