@@ -9,6 +9,7 @@ add_library(icp_sim
   src/offside_rule.cpp
   src/back_pass_rule.cpp
   src/free_kick_rule.cpp
+  src/foul_rule.cpp
   src/referee.cpp
   src/scenario.cpp
   src/bot.cpp
@@ -46,6 +47,7 @@ add_executable(icp_sim_tests
   tests/offside_test.cpp
   tests/catch_rules_test.cpp
   tests/free_kick_fault_test.cpp
+  tests/foul_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE

@@ -23,7 +23,7 @@ Game::Game(const protocol::ServerParams& params, Scenario scenario, std::uint64_
     : params_(params),
       scenario_(std::move(scenario)),
       world_(params_, seed),
-      referee_(params_, scenario_.start_mode) {
+      referee_(params_, scenario_.start_mode, seed) {
   for (int t = 0; t < 2; ++t) {
     if (scenario_.team_names[t]) team_names_[t] = *scenario_.team_names[t];
   }
@@ -192,11 +192,11 @@ void Game::trainer_recover() {
   }
 }
 
-void Game::execute(std::size_t i, Pending& pending) {
+void Game::execute(std::size_t i, Pending& pending, const std::vector<bool>& dashed) {
   PlayerState& p = world_.player(i);
   if (!p.enabled) return;
   // A tackler is frozen for tackle_cycles: its body commands are ignored.
-  if (pending.body && p.tackle_cycles == 0) {
+  if (pending.body && p.tackle_cycles == 0 && p.foul_cycles == 0) {
     std::visit(
         protocol::Overloaded{
             [&](const protocol::DashCmd& d) {
@@ -234,7 +234,15 @@ void Game::execute(std::size_t i, Pending& pending) {
               p.tackle_cycles = params_.tackle_cycles;
               ++p.counts.tackle;
               const BallState& b = world_.ball();
-              const double fail = tackle_fail_probability(params_, p, b);
+              // rcssserver: `on` is a foul only with an opponent on the ball,
+              // and such a tackle succeeds more easily (foul_exponent).
+              bool foul = false;
+              for (const PlayerState& o : world_.players()) {
+                if (tk.foul && o.enabled && o.side != p.side && is_kickable(params_, o, b)) foul = true;
+              }
+              protocol::ServerParams tp = params_;
+              if (foul) tp.tackle_exponent = params_.foul_exponent;
+              const double fail = tackle_fail_probability(tp, p, b);
               // The draw is part of the rules (like catch_probability): with noise
               // off a tackle succeeds when its success probability is at least 1/2.
               const bool success =
@@ -246,8 +254,8 @@ void Game::execute(std::size_t i, Pending& pending) {
                     tackle_acceleration(params_, p, b, tk.power_or_angle, fail, &world_.rng());
                 world_.push_ball(i, a);
                 kick_history_.push_back({time_, p.side, p.unum});
-                if (tk.foul) p.tackle_cycles = 0;
-                referee_.on_kick(world_, i, time_, a.norm());
+                if (foul) p.tackle_cycles = 0;
+                referee_.on_tackle(world_, i, time_, a.norm(), foul, dashed);
               } else {
                 p.flags |= kStateTackle | kStateTackleFault;
                 referee_.on_failed_kick(world_, i, time_);
@@ -309,12 +317,17 @@ void Game::step() {
       submit(i, *c);
     }
   }
+  // Who dashes this cycle (a foul needs the fouled player to have dashed).
+  std::vector<bool> dashed(world_.player_count(), false);
   for (std::size_t i = 0; i < world_.player_count(); ++i) {
     PlayerState& p = world_.player(i);
-    p.flags = kStateStand | (p.goalie ? kStateGoalie : 0u);
-    if (!p.enabled) p.flags = kStateDisable;
+    p.flags = kStateStand | (p.goalie ? kStateGoalie : 0u) | p.card_flags();
+    if (p.foul_cycles > 0) p.flags |= kStateFoulCharged;
+    if (!p.enabled) p.flags = kStateDisable | p.card_flags();
+    dashed[i] = p.enabled && p.tackle_cycles == 0 && p.foul_cycles == 0 && pending_[i].body &&
+                std::holds_alternative<protocol::DashCmd>(*pending_[i].body);
   }
-  for (std::size_t i = 0; i < slots_.size(); ++i) execute(i, pending_[i]);
+  for (std::size_t i = 0; i < slots_.size(); ++i) execute(i, pending_[i], dashed);
 
   world_.step();
   referee_.on_touches(world_, time_);
@@ -323,6 +336,7 @@ void Game::step() {
     if (!p.enabled) continue;
     if (p.catch_ban > 0) --p.catch_ban;
     if (p.tackle_cycles > 0) --p.tackle_cycles;
+    if (p.foul_cycles > 0) --p.foul_cycles;
     update_stamina(params_, p);
   }
   ++time_;

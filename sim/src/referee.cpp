@@ -4,6 +4,7 @@
 
 #include "icp/protocol/angle.hpp"
 #include "icp/sim/field_areas.hpp"
+#include "icp/sim/foul_rule.hpp"
 
 namespace icp::sim {
 namespace {
@@ -19,8 +20,11 @@ PlayMode sided(char side, PlayMode left, PlayMode right) { return side == 'l' ? 
 
 }  // namespace
 
-Referee::Referee(const protocol::ServerParams& params, PlayMode start)
-    : params_(params), mode_(start), offside_(params) {}
+Referee::Referee(const protocol::ServerParams& params, PlayMode start, std::uint64_t seed)
+    : params_(params),
+      mode_(start),
+      offside_(params),
+      rng_(seed * 0x9E3779B97F4A7C15ull + 7u) {}
 
 bool Referee::in_penalty_area(char side, const Eigen::Vector2d& p) const {
   const double goal_x = (side == 'l' ? -1.0 : 1.0) * params_.half_length();
@@ -161,6 +165,29 @@ void Referee::on_kick(World& world, std::size_t i, int time, double accel_r) {
   ball_played(world, i, time, accel_r, false);
 }
 
+void Referee::on_tackle(World& world, std::size_t i, int time, double accel_r, bool intentional,
+                        const std::vector<bool>& dashed) {
+  ball_played(world, i, time, accel_r, false);
+  if (protocol::offence_side(mode_) != 0) return;
+  const FoulVerdict v = judge_tackle(world, i, intentional, dashed, rng_);
+  for (std::size_t j : v.charged) {
+    world.player(j).foul_cycles = params_.foul_cycles;
+  }
+  if (!v.charge && !v.yellow && !v.red) return;
+  call_foul(world, i, time);
+  const PlayerState& t = world.player(i);
+  const std::string who = std::string(1, t.side) + "_" + std::to_string(t.unum);
+  if (v.red || (v.yellow && t.card == Card::Yellow)) {
+    if (!v.red) calls_.push_back({time, mode_, "yellow_card_" + who});
+    calls_.push_back({time, mode_, "red_card_" + who});
+    send_off(world, i, time);
+  } else if (v.yellow) {
+    calls_.push_back({time, mode_, "yellow_card_" + who});
+    world.player(i).card = Card::Yellow;
+    world.player(i).flags |= kStateYellowCard;
+  }
+}
+
 void Referee::on_failed_kick(World& world, std::size_t i, int time) {
   if (mode_ != PlayMode::PlayOn) return;
   if (auto at = offside_.on_failed_action(world, i)) call_offside(world, *at, time);
@@ -243,6 +270,26 @@ void Referee::call_catch_fault(World& world, char side, int time) {
   restart_at(world, sided(side, PlayMode::CatchFaultL, PlayMode::CatchFaultR), pos, time);
 }
 
+void Referee::call_foul(World& world, std::size_t tackler, int time) {
+  const char side = world.player(tackler).side;
+  Eigen::Vector2d pos = field::truncate_to_pitch(params_, world.player(tackler).pos);
+  pos = field::move_out_of_goal_area(params_, 0, pos);
+  pos = field::move_out_of_penalty(params_, other(side), pos);
+  restart_at(world, sided(side, PlayMode::FoulChargeL, PlayMode::FoulChargeR), pos, time);
+}
+
+void Referee::send_off(World& world, std::size_t i, int time) {
+  (void)time;
+  PlayerState& p = world.player(i);
+  p.card = Card::Red;
+  p.flags = kStateDisable | kStateRedCard;
+  if (catcher_ && *catcher_ == i) catcher_.reset();
+  // rcssserver parks a discarded player beside the field.
+  world.place_player(i, {-p.unum * 3.0 * p.side_sign(), -params_.half_width() - 3.0},
+                     Eigen::Vector2d{0.0, 0.0});
+  world.set_enabled(i, false);
+}
+
 void Referee::reset_for_kick_off(World& world) {
   world.place_ball({0.0, 0.0});
   for (std::size_t i = 0; i < world.player_count(); ++i) {
@@ -290,12 +337,15 @@ void Referee::clear_opponents(World& world) {
 
 void Referee::clear_players_from_ball(World& world, char side) {
   const Eigen::Vector2d ball = world.ball().pos;
+  const char fouler = mode_ == PlayMode::FoulChargeL ? 'l' : mode_ == PlayMode::FoulChargeR ? 'r' : 0;
   const bool back_pass = mode_ == PlayMode::BackPassL || mode_ == PlayMode::BackPassR;
-  // rcssserver: 5.5 m at a back pass, else 9.15 m.
-  const double clear = back_pass ? params_.goal_area_length : params_.kick_off_clear_distance;
+  // rcssserver: 5.5 m at a back pass or a foul in the offender's area, else 9.15 m.
+  const double clear = back_pass || (fouler != 0 && field::in_penalty_area(params_, fouler, ball))
+                           ? params_.goal_area_length
+                           : params_.kick_off_clear_distance;
   // At indirect free kicks a defender may stand on its goal line.
-  const bool indirect =
-      back_pass || mode_ == PlayMode::IndFreeKickL || mode_ == PlayMode::IndFreeKickR;
+  const bool indirect = back_pass || fouler != 0 || mode_ == PlayMode::IndFreeKickL ||
+                        mode_ == PlayMode::IndFreeKickR;
   const double hl = params_.half_length();
   const double lim_x = hl + params_.pitch_margin - params_.player_size;
   const double lim_y = params_.half_width() + params_.pitch_margin - params_.player_size;
@@ -362,7 +412,11 @@ void Referee::after_pause(World& world, int time) {
   if (pause_cycles_ > kPauseCycles - kClearCycles) clear_players_from_ball(world, side);
   if (pause_cycles_ <= kPauseCycles) return;
   const char taker = other(side);
-  const bool indirect = mode_ == PlayMode::BackPassL || mode_ == PlayMode::BackPassR;
+  bool indirect = mode_ == PlayMode::BackPassL || mode_ == PlayMode::BackPassR;
+  if ((mode_ == PlayMode::FoulChargeL || mode_ == PlayMode::FoulChargeR) &&
+      field::in_penalty_area(params_, side, world.ball().pos)) {
+    indirect = true;
+  }
   call(indirect ? sided(taker, PlayMode::IndFreeKickL, PlayMode::IndFreeKickR)
                 : sided(taker, PlayMode::FreeKickL, PlayMode::FreeKickR),
        time);

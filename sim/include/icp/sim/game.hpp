@@ -118,7 +118,7 @@ class Game {
     std::vector<std::string> say;
   };
 
-  void execute(std::size_t i, Pending& pending);
+  void execute(std::size_t i, Pending& pending, const std::vector<bool>& dashed);
   void check_end(const std::vector<RefereeCall>& calls_this_step);
   bool condition_met(const EndCondition& c, const std::vector<RefereeCall>& calls) const;
 

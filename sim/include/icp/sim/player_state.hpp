@@ -20,7 +20,13 @@ enum PlayerFlags : unsigned {
   kStateTackleFault = 0x2000,
   kStateBackPass = 0x4000,
   kStateFreeKickFault = 0x8000,
+  kStateFoulCharged = 0x20000,
+  kStateYellowCard = 0x40000,
+  kStateRedCard = 0x80000,
 };
+
+/// A player's cards (rcssserver: a second yellow is a red; a red sends it off).
+enum class Card { None, Yellow, Red };
 
 struct CommandCounts {
   int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0,
@@ -48,10 +54,16 @@ struct PlayerState {
   int catch_ban = 0;
   int tackle_cycles = 0;  ///< > 0: frozen after a tackle, no body command works
   int goalie_moves = 0;   ///< moves since the last catch
+  int foul_cycles = 0;    ///< > 0: frozen after being fouled intentionally
+  Card card = Card::None;
   bool high_quality = true;
   int view_width = 1;  ///< 0 narrow, 1 normal, 2 wide
 
   double side_sign() const { return side == 'l' ? 1.0 : -1.0; }
+  /// The log's flags of the cards, kept from cycle to cycle.
+  unsigned card_flags() const {
+    return card == Card::Yellow ? kStateYellowCard : card == Card::Red ? kStateRedCard : 0u;
+  }
 };
 
 struct BallState {

@@ -9,15 +9,16 @@
 #include "icp/sim/back_pass_rule.hpp"
 #include "icp/sim/free_kick_rule.hpp"
 #include "icp/sim/offside_rule.hpp"
+#include "icp/sim/rng.hpp"
 #include "icp/sim/world.hpp"
 
 /// The referee, after rcssserver's (referee.cpp): play modes, goals, the ball
 /// out over touch and goal lines, restarts with the ball placed where
 /// rcssserver places it, opponents kept kick_off_clear_distance from the
 /// ball, offside, back passes, the goalie's catch outside its area, free-kick
-/// faults, halves and the score.
+/// faults, fouls from tackles with yellow and red cards, halves and the score.
 /// An infringement stops play for rcssserver's 30 cycles (offside_l,
-/// back_pass_l, ...), then the other side has its free kick. It acts on the
+/// foul_charge_l, ...), then the other side has its free kick. It acts on the
 /// events of a cycle (kicks, tackles, catches, touches) and on the world after
 /// each cycle's motion.
 namespace icp::sim {
@@ -26,7 +27,7 @@ namespace icp::sim {
 struct RefereeCall {
   int time = 0;
   protocol::PlayMode mode = protocol::PlayMode::PlayOn;
-  std::string message;  ///< the mode name, goal_l_N, goalie_catch_ball_l, ...
+  std::string message;  ///< the mode name, goal_l_N, goalie_catch_ball_l, yellow_card_l_5, ...
 };
 
 class Referee {
@@ -36,8 +37,10 @@ class Referee {
   static constexpr int kPauseCycles = 30;
   static constexpr int kClearCycles = 5;
 
+  /// `seed` seeds the referee's own draws (whether a foul is seen).
   explicit Referee(const protocol::ServerParams& params,
-                   protocol::PlayMode start = protocol::PlayMode::BeforeKickOff);
+                   protocol::PlayMode start = protocol::PlayMode::BeforeKickOff,
+                   std::uint64_t seed = 1);
 
   protocol::PlayMode mode() const { return mode_; }
   const std::array<int, 2>& score() const { return score_; }  ///< {left, right}
@@ -57,9 +60,13 @@ class Referee {
   /// or the goalie holding the ball, up to goalie_max_moves).
   bool may_move(const World& world, std::size_t i) const;
 
-  /// Player `i` kicked or tackled the ball this cycle with acceleration
-  /// `accel_r` (ends a restart; offside, free-kick fault, back pass bookkeeping).
+  /// Player `i` kicked the ball this cycle with acceleration `accel_r`
+  /// (ends a restart; offside, free-kick fault, back pass bookkeeping).
   void on_kick(World& world, std::size_t i, int time, double accel_r);
+  /// Player `i` tackled the ball away; `intentional`: `(tackle DIR on)` with
+  /// an opponent on the ball. `dashed[j]`: player j dashed this cycle.
+  void on_tackle(World& world, std::size_t i, int time, double accel_r, bool intentional,
+                 const std::vector<bool>& dashed);
   /// A kick or tackle of player `i` missed the ball (offside near the ball).
   void on_failed_kick(World& world, std::size_t i, int time);
   /// Goalie `i` caught the ball (anywhere: outside its area it is a catch
@@ -89,6 +96,8 @@ class Referee {
   void call_offside(World& world, Eigen::Vector2d at, int time);
   void call_free_kick_fault(World& world, std::size_t kicker, int time);
   void call_catch_fault(World& world, char side, int time);
+  void call_foul(World& world, std::size_t tackler, int time);
+  void send_off(World& world, std::size_t i, int time);
   void apply(World& world, FreeKickRule::Verdict v, std::size_t i, int time);
   void ball_played(World& world, std::size_t i, int time, double accel_r, bool touch);
   bool in_penalty_area(char side, const Eigen::Vector2d& p) const;
@@ -105,6 +114,7 @@ class Referee {
   OffsideRule offside_;
   FreeKickRule free_kick_;
   BackPassRule back_pass_;
+  Rng rng_;
   int pause_cycles_ = 0;          ///< cycles since the infringement
   Eigen::Vector2d offside_at_{0.0, 0.0};
   bool indirect_ = false;         ///< an indirect free kick is being played: no goal
