@@ -3,6 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
 #include "icp/protocol/param_table.hpp"
 
@@ -293,11 +294,52 @@ Scenario free_play_scenario() {
   return s;
 }
 
+namespace {
+
+/// The rules' parameters and the values they may take (rcssserver clamps
+/// its probabilities to 0..1; a scenario asking for more is a mistake).
+struct RuleRange {
+  std::string_view name;
+  double lo;
+  double hi;
+};
+constexpr RuleRange kRuleRanges[] = {
+    {"use_offside", 0.0, 1.0},
+    {"back_passes", 0.0, 1.0},
+    {"free_kick_faults", 0.0, 1.0},
+    {"foul_detect_probability", 0.0, 1.0},
+    {"red_card_probability", 0.0, 1.0},
+    {"catch_probability", 0.0, 1.0},
+    {"offside_active_area_size", 0.0, 1e9},
+    {"offside_kick_margin", 0.0, 1e9},
+    {"foul_cycles", 0.0, 1e9},
+    {"catch_ban_cycle", 0.0, 1e9},
+    {"foul_exponent", 1e-9, 1e9},
+};
+
+void check_rule_range(const std::string& name, double value) {
+  for (const RuleRange& r : kRuleRanges) {
+    if (r.name != name || (value >= r.lo && value <= r.hi)) continue;
+    std::ostringstream msg;
+    msg << "params: " << name << " must be ";
+    if (r.hi >= 1e9) {
+      msg << (r.lo > 0.0 ? "positive" : "at least 0");
+    } else {
+      msg << "within " << r.lo << ".." << r.hi;
+    }
+    msg << " (got " << value << ")";
+    throw ScenarioError(msg.str());
+  }
+}
+
+}  // namespace
+
 void apply_param_overrides(const Scenario& scenario, protocol::ServerParams& params) {
   for (const auto& [name, value] : scenario.params) {
     if (!protocol::set_server_param(params, name, value)) {
       throw ScenarioError("params: unknown parameter '" + name + "'");
     }
+    check_rule_range(name, value);
   }
 }
 

@@ -55,6 +55,23 @@ TEST(Scenarios, BadFilesGiveClearErrors) {
   EXPECT_THROW(load_scenario("/nonexistent.json"), ScenarioError);
 }
 
+TEST(Scenarios, ARuleParameterOutOfItsRangeIsRefusedWithTheKeyAndTheReason) {
+  auto error_of = [](const std::string& params) {
+    try {
+      parse_scenario(R"({"teams": {}, "params": )" + params + "}", "x.json");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of(R"({"foul_detect_probability": 2})"),
+            "params: foul_detect_probability must be within 0..1 (got 2)");
+  EXPECT_EQ(error_of(R"({"offside_kick_margin": -1})"),
+            "params: offside_kick_margin must be at least 0 (got -1)");
+  EXPECT_EQ(error_of(R"({"use_offside": 3})"), "params: use_offside must be within 0..1 (got 3)");
+  EXPECT_EQ(error_of(R"({"use_offside": false, "red_card_probability": 1})"), "no error");
+}
+
 TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
   protocol::ServerParams sp;
   Game g(sp, load_scenario(kDir + "/double_pass.json"), 1);
