@@ -916,17 +916,8 @@ ll_value(creep(P0, Target, T0, TArr), T, Pos) :-
     creep_at(creep(P0, Target, T0, TArr), T, Pos).
 ll_steps(creep(_, _, T0, _), T0, 1).
 
-def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< R + oppReachExtra(O)) :-
+def(opp_has_reach(O), dist(ballPos, playerPos(O)) =< R) :-
     soccer_param(kickable_distance, R).
-
-%  In projection: how much farther (or, negative, nearer) than its
-%  kickable distance an opponent's reach is on the side of a near miss
-%  that is projected (reach_fork/4).
-prim_fluent(oppReachExtra(O)) :- opponent(O).
-initial_val(oppReachExtra(O), 0.0) :- opponent(O).
-exog_action(setReachExtra(_Opp, _Extra)).
-poss(setReachExtra(_, _), true).
-causes_val(setReachExtra(O, E), oppReachExtra(O), E, true).
 
 %  The goals of the plans: the ball with the player that should have it,
 %  and no opponent with it.
@@ -964,23 +955,13 @@ proc(opponent_as(O, B),
 %  noise lets the opponent win it (soccer_models:race_win_probability/2).
 %  An interceptor closing in on a held ball forks too: with probability C
 %  it runs at it fast (soccer_models: held_ball_approach_fast), else slowly.
-%  An opponent that does not go for the ball but whose way the rolling
-%  ball passes near (a marker, a blocker) forks on the near miss: with
-%  probability R the server's noise brings the ball within its reach.
 proc(opponent_moves(O),
      pi(TO, pi(TR, pi(P, pi(C,
         [ ?(prolog(race_prob(O, TO, TR, P))),
           ?(prolog(creep_prob(O, C))),
           if(P >= 0, prob(P, oppMove(O, early, TO, TR), oppMove(O, late, TO, TR)),
           if(C >= 0, prob(C, oppMove(O, fast, TO, TR), oppMove(O, slow, TO, TR)),
-             oppMove(O, nominal, TO, TR))),
-          near_miss(O) ]))))).
-
-proc(near_miss(O),
-     pi(R, pi(EIn, pi(EOut,
-        [ ?(prolog(reach_fork(O, R, EIn, EOut))),
-          if(R >= 0, prob(R, setReachExtra(O, EIn), setReachExtra(O, EOut)),
-             if(neg(oppReachExtra(O) = 0.0), setReachExtra(O, 0.0))) ])))).
+             oppMove(O, nominal, TO, TR))) ]))))).
 
 %  The candidate plans, projected against the opponents in play.
 %  A kick goes where it is meant to with the probability of
@@ -1620,36 +1601,6 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         decay_at(Ball, TArr, Target, _),
         Model = run_by(P0, Target, Start, TArr)
     ).
-
-%   reach_fork(+O, -R, -EIn, -EOut): O, not going for the ball, is
-%   passed by the rolling ball at its closest D (on the way O runs now,
-%   cycle by cycle until the ball slows below 0.3 m/cycle, 40 cycles at
-%   most); R is the probability that the server's noise (reach_sigma on
-%   that distance) brings it within O's kickable distance K, and EIn and
-%   EOut the reach extras that make the projection reach it or miss it
-%   (-1 and 0.0 when the miss is not near: R outside 3-97 %).
-reach_fork(O, R, EIn, EOut) :-
-    (   val(oppBehaviour(O), B), \+ intercepting(B),
-        now(Now),
-        rolling_ball(Now, Ball, Start),
-        catch(ll(playerPos(O), M), _, fail),
-        closest_pass(Ball, M, Start, D),
-        soccer_param(kickable_distance, K),
-        soccer_param(reach_sigma, S),
-        R0 is 0.5 * (1 + erf((K - D) / (S * sqrt(2)))),
-        R0 > 0.03, R0 < 0.97
-    ->  R = R0, EIn is D - K + 0.01, EOut is D - K - 0.01
-    ;   R = -1, EIn = 0.0, EOut = 0.0
-    ).
-
-closest_pass(Ball, M, Start, D) :-
-    T0 is ceiling(Start),
-    findall(D0, ( between(0, 40, I), T is T0 + I,
-                  decay_at(Ball, T, BP, V), vec_norm(V, Sp),
-                  ( Sp >= 0.3 -> true ; I =:= 0 ),
-                  model_value(M, T, OP), vec_dist(BP, OP, D0) ), Ds),
-    Ds \== [],
-    min_list(Ds, D).
 
 %   creep_prob(+O, -C): the probability that interceptor O runs fast at
 %   the ball one of ours holds (-1 when O is not closing in on a held ball).

@@ -201,12 +201,11 @@ test(double_pass_weighted_by_belief) :-
     assertion(abs(P - 0.7*R*R) < 1.0e-6).
 
 %   A second opponent at the free position is in play too: the traces
-%   multiply, and the pass back is lost whatever the first one does, but
-%   for the server's noise taking it just past (a near miss: below 10 %).
+%   multiply, and the pass back is lost whatever the first one does.
 test(second_opponent_in_play) :-
     proj(figure8_blocked, [opp(1)-[press-1.0], opp(2)-[stand-1.0]], keeps_ball(2),
          project_double_pass(2, 3), P, _),
-    assertion(P < 0.1),
+    assertion(P =:= 0.0),
     proj(figure8, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N1, _)),
     proj(figure8_blocked, [], keeps_ball(2), project_double_pass(2, 3), _, stats(1, N2, _)),
     assertion(N2 > N1).
@@ -219,20 +218,6 @@ test(close_race_forks) :-
          project_direct_pass(2, 3), P, stats(1, 3, _)),
     reliability(R),
     assertion(P > 0.1), assertion(P < R - 0.1).
-
-%   An opponent standing D metres beside the middle of a 15 m pass: the
-%   pass is lost when D is well within the opponent's reach, kept when it
-%   is well outside, and in between the projection forks on the near miss
-%   with the server's noise (reach_sigma): at the edge of the reach, about
-%   an even chance.
-test(near_miss_forks) :-
-    reliability(R),
-    findall(D-P, ( member(D, [0.3, 1.1, 2.0]),
-                   proj(side_opponent(D), [opp(1)-[stand-1.0]], keeps_ball(3),
-                        project_direct_pass(2, 3), P, _) ), [_-P1, _-P2, _-P3]),
-    assertion(P1 < 0.05*R),
-    assertion(P2 > 0.3*R), assertion(P2 < 0.7*R),
-    assertion(abs(P3 - R) < 1.0e-9).
 
 test(far_opponent_not_in_play) :-
     proj(side_opponent(9.0), [opp(1)-[intercept-1.0]], keeps_ball(3),
