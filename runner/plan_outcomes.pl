@@ -21,9 +21,8 @@ partner controls it (direct pass); the ball holder has it again when the
 next decision is made (dribble); the ball crosses the goal line between
 the posts (shot); any other plan (a user's procedure, found by report.pl
 from its projection), the ball reaches the end of its projected path; no opponent had the ball for 6 cycles and the ball holder
-still has it then, free to act: no opponent within 2.5 m of the ball
-(hold: the domain projects a hold over the decision after it,
-hold_horizon, to free_radius; a pass decided in between ends the hold's
+still has it then (hold: the domain projects a hold over the decision
+after it, hold_horizon; a pass decided in between ends the hold's
 window).
 A player controls the ball within its kickable distance; a frame in which
 the plan's player and an opponent both can kick it is the player's, as
@@ -45,7 +44,7 @@ plan_outcomes([plan(_, K, T0, Pr, Own, Partner, Paths)|Ps], Frames, End, [decisi
     ->  hold_until(Ps, T0, End, Until, Cut),   % the domain's hold_horizon
         window(Frames, T0, 0, Until, W),
         (   \+ ( member(F, W), opp_controls(F) ),
-            ( Cut == true -> true ; last(W, FL) -> controls(FL, Own), ball_free(FL) ; true )
+            ( Cut == true -> true ; last(W, FL) -> controls(FL, Own) ; true )
         ->  S = 1 ; S = 0 )
     ;   (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
         window(Frames, T0, 1, Until, W),
@@ -120,13 +119,6 @@ first_control([F|Fs], Ps, Rest) :-
 controls(F, P) :-
     frame_ball(F, X, Y), frame_player(F, P, PX, PY),
     sqrt((X-PX)**2 + (Y-PY)**2) =< 1.085.
-
-%   No opponent within the soccer domain's free_radius (2.5 m) of the ball.
-ball_free(F) :-
-    frame_ball(F, X, Y),
-    \+ ( member([S, _, _, _, PX, PY|_], F.players),
-          ( S == "r" ; S == r ),
-          sqrt((X-PX)**2 + (Y-PY)**2) < 2.5 ).
 
 opp_controls(F) :-
     frame_ball(F, X, Y),

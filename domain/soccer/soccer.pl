@@ -1067,10 +1067,6 @@ proc(project_hold(Own),
                setPlanDone ],
              opponents_play) ]).
 
-%  The goal of a hold: the ball still ours at the horizon, and no opponent
-%  so near it that the decision then could not kick it away (free_radius).
-def(free_to_act(P), and(keeps_ball(P), prolog(ball_free))).
-
 def(hold_cycles, 3).
 def(hold_horizon, 6).
 
@@ -1161,7 +1157,7 @@ proc(rank_plans(Own),
              [ notePlan(direct_pass, passPartner,
                         pproj(keeps_ball(passPartner), project_direct_pass(Own, passPartner))),
                search_next_Passpartner(Own) ]),
-       notePlan(hold, nil, pproj(free_to_act(Own), project_hold(Own))),
+       notePlan(hold, nil, pproj(keeps_ball(Own), project_hold(Own))),
        rank_dribbles(Own) ]).
 
 %  The dribbles towards the (at most two) most open directions
@@ -1611,12 +1607,6 @@ creep_prob(O, C) :-
     ->  soccer_param(held_ball_fast_share, C)
     ;   C = -1
     ).
-
-%   No opponent within free_radius of the ball.
-ball_free :-
-    val(ballPos, B),
-    soccer_param(free_radius, R),
-    \+ ( opponent(O), known_pos(O, OP), vec_dist(B, OP, D), D < R ).
 
 %   An interceptor re-aiming at a ball kicked about turns after it every
 %   few cycles and closes in at held_ball_approach (fast or slow, the

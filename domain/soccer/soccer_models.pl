@@ -180,9 +180,6 @@ derived_param(dribble_length, 7.0).         % a dribble's kick aims 7 m ahead of
 derived_param(dribble_end_speed, 0.3).      % to arrive slowly (the holder runs onto it
                                             % after about 3 m, as the body's dribble does),
 derived_param(dribble_clearance, 2.0).      % on a way 2 m clear of every opponent
-derived_param(free_radius, 2.5).            % a hold leaves the ball holder free to act: no
-                                            % opponent within 2.5 m of the ball (nearer, it is
-                                            % at the ball before a pass's kick has left)
 
 %!  opp_goal(-Point) is det.
 %

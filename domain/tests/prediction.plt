@@ -174,17 +174,13 @@ test(double_pass_under_prior) :-
 %   An interceptor closes in on a hold at held_ball_approach (it turns
 %   after the ball the body kicks about), fast in a quarter of the runs
 %   (held_ball_fast_share): 2 m off the ball it is there within the
-%   hold's horizon, 5 m off it is not, but on a fast run it ends within
-%   free_radius of the ball, so the hold leaves the ball holder free to
-%   act in three quarters; 8 m off, always (a stalled one never was);
-%   in Figure 8, 4 m off, its fast runs take the ball.
-%   The belief's intercept target is the held ball either way.
+%   hold's horizon, 5 m off it is not (a stalled one never was); in
+%   Figure 8, 4 m off, its fast runs take the ball. The belief's
+%   intercept target is the held ball either way.
 test(interceptor_slowed_by_a_hold) :-
-    forall(member(D-P-F, [2.0-0.0-0.0, 5.0-1.0-0.75, 8.0-1.0-1.0]),
+    forall(member(D-P, [2.0-0.0, 5.0-1.0]),
            ( proj(holder_faced(D), [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P1, _),
-             assertion(P1 =:= P),
-             proj(holder_faced(D), [opp(1)-[intercept-1.0]], free_to_act(2), project_hold(2), F1, _),
-             assertion(abs(F1 - F) < 1.0e-9) )),
+             assertion(P1 =:= P) )),
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P8, _),
     assertion(abs(P8 - 0.75) < 1.0e-9),           % 4 m off: its fast runs get there
     start_obs(obs(C, ball(B, _), Ps)),
@@ -284,11 +280,13 @@ test(hold_when_every_pass_fails) :-
     assertion(has_line(Lines, "PLANNED HOLD.")).
 
 %   Three interceptors: 5.5 m in front of the ball holder, 4 m beside it
-%   and on the way to the partner. Neither a pass nor a hold keeps the
-%   ball (the one beside is there within the hold's horizon); a dribble
-%   away from them does (dribble_targets/3).
+%   and on the way to the partner, after four holds in a row. No pass
+%   keeps the ball, and another hold is worth little (the one beside
+%   takes the ball when it runs fast, and a stalemate must end); a
+%   dribble away from them keeps it (dribble_targets/3).
 test(dribble_when_trapped) :-
-    online(2, figure8, [at(0, set(oppBelief(opp(1)), [intercept-1.0])),
+    online(2, figure8, [at(0, set(holdsInRow, 4)),
+                        at(0, set(oppBelief(opp(1)), [intercept-1.0])),
                         at(0, set(playerPos(opp(1)), decay([-22.1, -2.33], [0.0, 0.0], 0, 0.4))),
                         at(0, set(oppBelief(opp(2)), [intercept-1.0])),
                         at(0, set(playerPos(opp(2)), decay([-27.6, 1.67], [0.0, 0.0], 0, 0.4))),

@@ -77,17 +77,6 @@ test(hold_lost) :-
     plan_outcomes([P], Fs, 8, Ds),
     assertion(Ds == [decision(hold, 0, 0.6, 0)]).
 
-%   The ball kept through the hold, but an opponent 2 m off it at the
-%   end: the holder is no longer free to act (the domain's free_radius).
-test(hold_kept_but_pressed) :-
-    findall(F, ( between(0, 8, T),
-                 (   T < 5 -> frame(T, [0.5, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[5.0, 0.0]], F)
-                 ;   frame(T, [0.5, 0.0, 0, 0], ["l"-2-[0.0, 0.0], "r"-5-[2.5, 0.0]], F)
-                 ) ), Fs),
-    plan(hold, 0, 0.6, P),
-    plan_outcomes([P], Fs, 8, Ds),
-    assertion(Ds == [decision(hold, 0, 0.6, 0)]).
-
 %   A dribble: the ball kicked ahead and run onto; reached when the ball
 %   holder has it again at the next decision, failed when an opponent
 %   had it on the way.
