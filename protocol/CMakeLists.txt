@@ -46,6 +46,17 @@ if(ICP_FUZZ)
     target_include_directories(icp_protocol_fuzz_command_parser PRIVATE include)
     target_compile_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+    # The body's reader of server messages, with the basic agent's world model;
+    # tests/protocol/test_fuzz_server_message.sh builds it without CMake.
+    add_executable(icp_protocol_fuzz_server_message tests/fuzz_server_message.cpp
+      src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/param_table.cpp
+      src/server_message_parser.cpp src/server_message_printer.cpp src/observation_parser.cpp
+      ${PROJECT_SOURCE_DIR}/agent_cpp/src/world_model.cpp)
+    target_include_directories(icp_protocol_fuzz_server_message PRIVATE include
+      ${PROJECT_SOURCE_DIR}/agent_cpp/include)
+    target_link_libraries(icp_protocol_fuzz_server_message PRIVATE Eigen3::Eigen fmt::fmt)
+    target_compile_options(icp_protocol_fuzz_server_message PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(icp_protocol_fuzz_server_message PRIVATE -fsanitize=fuzzer,address,undefined)
   else()
     message(WARNING "ICP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); protocol fuzz target skipped")
   endif()

@@ -1,6 +1,7 @@
 #include "icp/agent/world_model.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -65,7 +66,9 @@ std::vector<WorldEvent> WorldModel::update(const protocol::FullState& fs) {
 
   // Who kicked: the `k` flag, else a velocity change nobody but a kick explains.
   PlayerId kicker = 0;
-  const bool consecutive = prev_ball.valid && prev_cycle >= 0 && cycle_ == prev_cycle + 1;
+  // In 64 bits: a time of INT_MAX (a clamped one) must not overflow.
+  const bool consecutive = prev_ball.valid && prev_cycle >= 0 &&
+                           std::int64_t{cycle_} == std::int64_t{prev_cycle} + 1;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& p : players_) {
     if (p.kicked && (obs.pos - p.pos).norm() < best) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "field_sim.hpp"
 
 using namespace icp::agent;
@@ -129,6 +131,31 @@ TEST(WorldModel, KickWithoutFlagIsInferredFromTheVelocity) {
   EXPECT_EQ(ev[0].player, -4);
   // An undisturbed roll is not a kick.
   f.step(BodyCommand{});
+  EXPECT_TRUE(wm.update(f.fs).empty());
+}
+
+TEST(WorldModel, TheLastCyclesOfIntStillFollowEachOtherWithoutOverflow) {
+  // Found by tests/protocol/test_fuzz_server_message.sh: a full state at time
+  // INT_MAX (a clamped huge time) after another made `prev + 1` overflow.
+  FieldSim f;
+  f.add_player('r', 4, {0, 0});
+  f.add_player('l', 1, {-30, 0});
+  f.self = 0;
+  f.fs.ball_pos = {0.5, 0.3};
+  WorldModel wm;
+  wm.set_identity('l', 1);
+  f.fs.time = std::numeric_limits<int>::max() - 1;
+  wm.update(f.fs);
+  f.step(icp::protocol::KickCmd{80, 20});
+  for (auto& p : f.fs.players) p.kicked = false;
+  f.fs.time = std::numeric_limits<int>::max();
+  const auto ev = wm.update(f.fs);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].kind, WorldEvent::kBallKicked);
+  // The same time again is not a next cycle.
+  f.step(icp::protocol::KickCmd{80, -20});
+  for (auto& p : f.fs.players) p.kicked = false;
+  f.fs.time = std::numeric_limits<int>::max();
   EXPECT_TRUE(wm.update(f.fs).empty());
 }
 

@@ -1,11 +1,20 @@
 #include "icp/protocol/number_format.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace icp::protocol {
+
+int saturating_int(double value) {
+  if (std::isnan(value)) return 0;
+  constexpr double lo = std::numeric_limits<int>::min();
+  constexpr double hi = std::numeric_limits<int>::max();
+  return static_cast<int>(std::clamp(value, lo, hi));
+}
 
 bool parse_number(std::string_view text, double& out) {
   if (text.empty()) return false;

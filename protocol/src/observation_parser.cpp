@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "icp/protocol/number_format.hpp"
+
 namespace icp::protocol::detail {
 namespace {
 
@@ -30,7 +32,7 @@ bool parse_seen_id(const SExp& id, SeenObject& o) {
     if (part.is_string() && !o.team) {
       o.team = part.text;
     } else if (part.is_atom() && o.team && !o.unum && part.number()) {
-      o.unum = static_cast<int>(*part.number());
+      o.unum = saturating_int(*part.number());
     } else if (part.is_atom() && o.unum && part.text == "goalie") {
       o.goalie = true;
     } else if (part.is_atom() && !o.team) {
@@ -48,7 +50,7 @@ std::optional<ServerMessage> parse_see(const SExp& s, std::string* error) {
   const SExp* t = s.at(1);
   if (!t || !t->number()) return fail(error, "see without a time");
   SeeMessage m;
-  m.time = static_cast<int>(*t->number());
+  m.time = saturating_int(*t->number());
   for (std::size_t i = 2; i < s.items.size(); ++i) {
     const SExp& item = s.items[i];
     SeenObject o;
@@ -59,14 +61,14 @@ std::optional<ServerMessage> parse_see(const SExp& s, std::string* error) {
     const std::vector<double> v = numbers_from(item, 1);
     if (v.size() < 2) return fail(error, "see object needs a distance and a direction");
     o.dist = v[0];
-    o.dir = static_cast<int>(v[1]);
+    o.dir = saturating_int(v[1]);
     if (v.size() >= 4) {
       o.dist_chg = v[2];
       o.dir_chg = v[3];
     }
     if (v.size() >= 6) {
-      o.body_dir = static_cast<int>(v[4]);
-      o.head_dir = static_cast<int>(v[5]);
+      o.body_dir = saturating_int(v[4]);
+      o.head_dir = saturating_int(v[5]);
     }
     m.objects.push_back(std::move(o));
   }
@@ -81,7 +83,7 @@ std::optional<ServerMessage> parse_look(const SExp& s, std::string* error) {
   if (!t || !t->number()) return fail(error, "look without a time");
   LookReply m;
   m.see_global = see_global;
-  m.time = static_cast<int>(*t->number());
+  m.time = saturating_int(*t->number());
   for (std::size_t i = first; i < s.items.size(); ++i) {
     const SExp& item = s.items[i];
     if (!item.is_list() || item.items.empty() || !item.items[0].is_list()) {
@@ -105,7 +107,7 @@ std::optional<ServerMessage> parse_look(const SExp& s, std::string* error) {
       if (v.size() < 6) return fail(error, "look player needs x y vx vy body neck");
       LookPlayer p;
       p.team = team->text;
-      p.unum = static_cast<int>(*unum->number());
+      p.unum = saturating_int(*unum->number());
       p.goalie = id.at(3) && id.items[3].text == "goalie";
       p.pos = {v[0], v[1]};
       p.vel = {v[2], v[3]};

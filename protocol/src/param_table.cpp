@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "icp/protocol/number_format.hpp"
+
 namespace icp::protocol {
 
 const std::vector<ParamEntry>& server_param_table() {
@@ -108,7 +110,8 @@ bool set_server_param(ServerParams& params, std::string_view name, double value)
           if constexpr (std::is_same_v<T, bool>) {
             params.*member = value != 0.0;
           } else if constexpr (std::is_same_v<T, int>) {
-            params.*member = static_cast<int>(value);
+            // A double beyond int's range is clamped (casting it is undefined).
+            params.*member = saturating_int(value);
           } else {
             params.*member = value;
           }

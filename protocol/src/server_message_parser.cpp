@@ -2,6 +2,7 @@
 
 #include <cstddef>
 
+#include "icp/protocol/number_format.hpp"
 #include "observation_parser.hpp"
 
 namespace icp::protocol {
@@ -21,12 +22,12 @@ bool parse_player(const SExp& item, FullStatePlayer& p, std::string* error) {
     return fail(error, "fullstate player id is not (p l|r N ...)");
   }
   p.side = id.items[1].text[0];
-  p.unum = static_cast<int>(*id.items[2].number());
+  p.unum = saturating_int(*id.items[2].number());
   for (std::size_t i = 3; i < id.items.size(); ++i) {
     if (id.items[i].is_atom() && id.items[i].text == "g") {
       p.goalie = true;
     } else if (const auto type = id.items[i].number()) {
-      p.type = static_cast<int>(*type);
+      p.type = saturating_int(*type);
     }
   }
   double v[6];
@@ -61,23 +62,26 @@ bool parse_player(const SExp& item, FullStatePlayer& p, std::string* error) {
 bool parse_fullstate(const SExp& s, FullState& fs, std::string* error) {
   const auto t = s.at(1) ? s.at(1)->number() : std::nullopt;
   if (!t) return fail(error, "fullstate without a time");
-  fs.time = static_cast<int>(*t);
+  fs.time = saturating_int(*t);
   for (std::size_t i = 2; i < s.items.size(); ++i) {
     const SExp& item = s.items[i];
     if (!item.is_list() || item.items.empty()) continue;
     const std::string_view h = item.head();
-    if (h == "pmode" && item.at(1)) {
+    // A list where a word belongs is ignored like a missing word (it would
+    // read as an empty one; found by the fuzzer).
+    if (h == "pmode" && item.at(1) && item.items[1].is_atom()) {
       fs.play_mode = item.items[1].text;
-    } else if (h == "vmode" && item.items.size() >= 3) {
+    } else if (h == "vmode" && item.items.size() >= 3 && item.items[1].is_atom() &&
+               item.items[2].is_atom()) {
       fs.view_quality = item.items[1].text;
       fs.view_width = item.items[2].text;
     } else if (h == "count") {
       for (std::size_t k = 0; k < fs.counts.size() && k + 1 < item.items.size(); ++k) {
-        fs.counts[k] = static_cast<int>(item.items[k + 1].number().value_or(0));
+        fs.counts[k] = saturating_int(item.items[k + 1].number().value_or(0));
       }
     } else if (h == "score" && item.items.size() >= 3) {
-      fs.score_own = static_cast<int>(item.items[1].number().value_or(0));
-      fs.score_opp = static_cast<int>(item.items[2].number().value_or(0));
+      fs.score_own = saturating_int(item.items[1].number().value_or(0));
+      fs.score_opp = saturating_int(item.items[2].number().value_or(0));
     } else if (item.items[0].is_form("b")) {
       double v[4];
       for (std::size_t k = 0; k < 4; ++k) {
@@ -99,7 +103,7 @@ bool parse_fullstate(const SExp& s, FullState& fs, std::string* error) {
 
 int integer_at(const SExp& form, std::size_t i) {
   const SExp* e = form.at(i);
-  return static_cast<int>(e ? e->number().value_or(0) : 0);
+  return saturating_int(e ? e->number().value_or(0) : 0);
 }
 
 void parse_sense_body(const SExp& s, SenseBody& sb) {
@@ -110,7 +114,8 @@ void parse_sense_body(const SExp& s, SenseBody& sb) {
     const auto number = [&](std::size_t k) {
       return item.at(k) ? item.at(k)->number() : std::nullopt;
     };
-    if (h == "view_mode" && item.items.size() >= 3) {
+    if (h == "view_mode" && item.items.size() >= 3 && item.items[1].is_atom() &&
+        item.items[2].is_atom()) {
       sb.view_quality = item.items[1].text;
       sb.view_width = item.items[2].text;
     } else if (h == "stamina") {
@@ -171,7 +176,7 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
       if (error) *error = "init reply is not (init l|r UNUM PLAYMODE)";
       return std::nullopt;
     }
-    return InitReply{s->items[1].text[0], static_cast<int>(*s->items[2].number()),
+    return InitReply{s->items[1].text[0], saturating_int(*s->items[2].number()),
                      s->at(3) ? s->items[3].text : std::string()};
   }
   if (head == "reconnect") {
@@ -183,13 +188,18 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
   }
   if (head == "server_param") return ServerParamMessage{std::move(*s)};
   if (head == "hear" && s->items.size() >= 4 && s->items[2].text == "referee") {
-    return HearReferee{static_cast<int>(s->items[1].number().value_or(0)), s->items[3].text};
+    // A list there would read as an empty message (found by the fuzzer).
+    if (!s->items[3].is_atom()) {
+      if (error) *error = "hear from the referee is not (hear TIME referee MESSAGE)";
+      return std::nullopt;
+    }
+    return HearReferee{saturating_int(s->items[1].number().value_or(0)), s->items[3].text};
   }
   if (head == "hear" && s->items.size() >= 4 && s->items[2].number()) {
     HearPlayer h{integer_at(*s, 1), integer_at(*s, 2), s->items[3].text == "our", 0, {}};
     const std::size_t message = h.teammate ? 5 : 4;
     if (h.teammate) h.unum = integer_at(*s, 4);
-    if (!s->at(message)) {
+    if (!s->at(message) || s->items[message].is_list()) {
       if (error) *error = "hear from a player without a message";
       return std::nullopt;
     }

@@ -1,7 +1,9 @@
 // Server parameters: rcssserver's names and defaults, announced and taken back.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -46,6 +48,18 @@ TEST(ParamMessages, AreWellFormedAndCarryTheValuesInForce) {
   ASSERT_TRUE(set_server_param(changed, "half_time_cycles", 100));
   EXPECT_EQ(changed.half_time_cycles, 100);
   EXPECT_FALSE(set_server_param(changed, "no_such_param", 1));
+}
+
+TEST(ServerParams, AnIntParameterBeyondIntsRangeIsClampedNotCastUndefined) {
+  // Found by tests/sim/test_fuzz_scenario.sh: "half_time_cycles": 1e300 in a
+  // scenario's params was a double-to-int cast out of range (UBSan).
+  ServerParams p;
+  ASSERT_TRUE(set_server_param(p, "half_time_cycles", 1e300));
+  EXPECT_EQ(p.half_time_cycles, std::numeric_limits<int>::max());
+  ASSERT_TRUE(set_server_param(p, "half_time_cycles", -1e300));
+  EXPECT_EQ(p.half_time_cycles, std::numeric_limits<int>::min());
+  ASSERT_TRUE(set_server_param(p, "half_time_cycles", std::nan("")));
+  EXPECT_EQ(p.half_time_cycles, 0);
 }
 
 TEST(ServerParams, TheRulesParametersHaveRcssserversDefaultsAndNames) {

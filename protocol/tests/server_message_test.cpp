@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "icp/protocol/server_message_parser.hpp"
@@ -193,12 +194,45 @@ TEST(ServerMessages, MalformedInputIsAClearError) {
       {"(ok look 1 ((p \"L\" 2) 1 2 3 4 5))", "look player needs x y vx vy body neck"},
       {"(ok look 1 ((f c) 0 0))", "look object is not a goal, the ball or a player"},
       {"(ok look 1 (b) 0 0)", "look object is not ((NAME ...) X Y ...)"},
+      // The fuzzer's: a list for the message read as an empty one.
+      {"(hear 3000 referee ((p l 7 0) 1 2))",
+       "hear from the referee is not (hear TIME referee MESSAGE)"},
+      {"(hear 3 -30 our 2 (go))", "hear from a player without a message"},
   };
   for (const auto& [text, message] : cases) {
     std::string error;
     EXPECT_FALSE(parse_server_message(text, &error)) << text;
     EXPECT_EQ(error, message) << text;
   }
+}
+
+TEST(ServerMessages, AnIntegerFieldBeyondIntIsClampedNotCastUndefined) {
+  // Found by tests/protocol/test_fuzz_server_message.sh: a see time of 5.6e81
+  // was a double-to-int cast out of range (UBSan) in the body's reader.
+  constexpr int kMax = std::numeric_limits<int>::max();
+  const std::string long_time(82, '5');
+  EXPECT_EQ(std::get<SeeMessage>(parse_ok("(see " + long_time + "0)")).time, kMax);
+  const auto see = std::get<SeeMessage>(
+      parse_ok("(see 1 ((b) 1 -1e40 0 0) ((p \"R\" 1e12) 1 2 3 4 5e20 -5e20))"));
+  EXPECT_EQ(see.objects.at(0).dir, std::numeric_limits<int>::min());
+  EXPECT_EQ(see.objects.at(1).unum, kMax);
+  EXPECT_EQ(see.objects.at(1).body_dir, kMax);
+  EXPECT_EQ(see.objects.at(1).head_dir, std::numeric_limits<int>::min());
+  EXPECT_EQ(std::get<HearReferee>(parse_ok("(hear 1e99 referee play_on)")).time, kMax);
+  EXPECT_EQ(std::get<InitReply>(parse_ok("(init l -1e99 play_on)")).unum,
+            std::numeric_limits<int>::min());
+}
+
+TEST(ServerMessages, AListWhereAWordBelongsIsIgnoredNotReadAsAnEmptyWord) {
+  // Found by the fuzzer: these read as "" and printed as "(view_mode low )",
+  // which reads back as the defaults, so print and parse disagreed.
+  const auto sb = std::get<SenseBody>(parse_ok("(sense_body 250 (view_mode low (l r) 62.8 0))"));
+  EXPECT_EQ(sb.view_quality, SenseBody{}.view_quality);
+  EXPECT_EQ(sb.view_width, SenseBody{}.view_width);
+  const auto fs = std::get<FullState>(parse_ok("(fullstate 3 (pmode (x)) (vmode (a) wide))"));
+  EXPECT_EQ(fs.play_mode, FullState{}.play_mode);
+  EXPECT_EQ(fs.view_width, FullState{}.view_width);
+  EXPECT_EQ(format_server_message(parse_ok(format_server_message(sb))), format_server_message(sb));
 }
 
 }  // namespace

@@ -10,6 +10,10 @@ namespace icp::protocol {
 /// rejects inf, nan, hex and trailing text.
 bool parse_number(std::string_view text, double& out);
 
+/// `value` as an int, clamped to int's range (NaN: 0): a message's integer
+/// field may hold any number, and casting one beyond int is undefined.
+int saturating_int(double value);
+
 /// As rcssserver's streams print server messages: 6 significant digits.
 std::string format_number(double value);
 
