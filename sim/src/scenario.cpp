@@ -1,6 +1,8 @@
 #include "icp/sim/scenario.hpp"
 
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
@@ -14,6 +16,31 @@ using nlohmann::json;
 
 [[noreturn]] void fail(const std::string& origin, const std::string& what) {
   throw ScenarioError(origin + ": " + what);
+}
+
+/// An integer JSON number that fits an int (get<int>() would wrap 2^32 + 1 to 1).
+bool is_int(const json& j) {
+  if (j.is_number_unsigned()) {
+    return j.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max());
+  }
+  if (!j.is_number_integer()) return false;
+  const auto v = j.get<std::int64_t>();
+  return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
+}
+
+/// obj[key] if it is a string, `dflt` if absent (json::value would throw type_error).
+std::string string_or(const json& obj, const char* key, const std::string& dflt,
+                      const std::string& origin, const std::string& where) {
+  if (!obj.contains(key)) return dflt;
+  if (!obj[key].is_string()) fail(origin, where + key + " must be a string");
+  return obj[key].get<std::string>();
+}
+
+bool bool_or(const json& obj, const char* key, bool dflt, const std::string& origin,
+             const std::string& where) {
+  if (!obj.contains(key)) return dflt;
+  if (!obj[key].is_boolean()) fail(origin, where + key + " must be true or false");
+  return obj[key].get<bool>();
 }
 
 Eigen::Vector2d vec2(const json& j, const std::string& origin, const std::string& where) {
@@ -33,7 +60,7 @@ char side_of(const json& j, const std::string& origin, const std::string& where)
 }
 
 PlayerRef player_ref(const json& j, const std::string& origin, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[1].is_number_integer()) {
+  if (!j.is_array() || j.size() != 2 || !is_int(j[1])) {
     fail(origin, where + " must be [\"l\"|\"r\", unum]");
   }
   PlayerRef r{side_of(j[0], origin, where), j[1].get<int>()};
@@ -149,7 +176,7 @@ EndCondition end_condition(const json& j, const std::string& origin, const std::
     c.after_touch_by = player_ref(j["after_touch_by"], origin, where + ".after_touch_by");
   }
   if (j.contains("min_cycle")) {
-    if (!j["min_cycle"].is_number_integer()) fail(origin, where + ".min_cycle must be an integer");
+    if (!is_int(j["min_cycle"])) fail(origin, where + ".min_cycle must be an integer");
     c.min_cycle = j["min_cycle"].get<int>();
   }
   if (j.contains("outcome")) {
@@ -170,14 +197,15 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e400).
     fail(origin, std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) fail(origin, "the top level must be an object");
   Scenario s;
   s.slots.clear();
-  s.name = doc.value("name", std::string("scenario"));
-  s.description = doc.value("description", std::string());
+  s.name = string_or(doc, "name", "scenario", origin, "");
+  s.description = string_or(doc, "description", "", origin, "");
   if (doc.contains("play_mode")) {
     const auto pm = doc["play_mode"].is_string()
                         ? protocol::parse_play_mode(doc["play_mode"].get<std::string>())
@@ -186,13 +214,13 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
     s.start_mode = *pm;
   }
   if (doc.contains("cycle_limit")) {
-    if (!doc["cycle_limit"].is_number_integer() || doc["cycle_limit"].get<int>() < 0) {
+    if (!is_int(doc["cycle_limit"]) || doc["cycle_limit"].get<int>() < 0) {
       fail(origin, "cycle_limit must be a non-negative integer");
     }
     s.cycle_limit = doc["cycle_limit"].get<int>();
   }
   if (doc.contains("auto_kick_off")) {
-    if (!doc["auto_kick_off"].is_number_integer() || doc["auto_kick_off"].get<int>() < 0) {
+    if (!is_int(doc["auto_kick_off"]) || doc["auto_kick_off"].get<int>() < 0) {
       fail(origin, "auto_kick_off must be a non-negative integer");
     }
     s.auto_kick_off = doc["auto_kick_off"].get<int>();
@@ -232,7 +260,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
       if (!pj.is_object()) fail(origin, pw + " must be an object");
       SlotSpec slot;
       slot.side = side;
-      if (!pj.contains("unum") || !pj["unum"].is_number_integer()) {
+      if (!pj.contains("unum") || !is_int(pj["unum"])) {
         fail(origin, pw + ".unum must be an integer 1..11");
       }
       slot.unum = pj["unum"].get<int>();
@@ -242,8 +270,8 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
           fail(origin, pw + ": unum " + std::to_string(slot.unum) + " used twice");
         }
       }
-      slot.goalie = pj.value("goalie", false);
-      const std::string control = pj.value("control", std::string("bot"));
+      slot.goalie = bool_or(pj, "goalie", false, origin, pw + ".");
+      const std::string control = string_or(pj, "control", "bot", origin, pw + ".");
       if (control == "external") {
         slot.external = true;
       } else if (control == "bot") {

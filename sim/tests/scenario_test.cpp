@@ -55,6 +55,44 @@ TEST(Scenarios, BadFilesGiveClearErrors) {
   EXPECT_THROW(load_scenario("/nonexistent.json"), ScenarioError);
 }
 
+TEST(Scenarios, WhatTheFuzzerFoundIsAScenarioErrorNotAnotherException) {
+  // tests/sim/test_fuzz_scenario.sh: each of these once escaped as a
+  // nlohmann exception (uncaught: the server aborted) or wrapped an integer.
+  auto error_of = [](const std::string& json) {
+    try {
+      parse_scenario(json, "x.json");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string team = R"({"teams": {"left": {"players": [)";
+  EXPECT_NE(error_of(team + R"({"unum": 2, "body": -1e400}]}}})").find("x.json: not valid JSON"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"({"teams": {}, "name": 7})"), "x.json: name must be a string");
+  EXPECT_EQ(error_of(R"({"teams": {}, "description": []})"),
+            "x.json: description must be a string");
+  EXPECT_EQ(error_of(team + R"({"unum": 2, "goalie": "yes"}]}}})"),
+            "x.json: teams.left.players[0].goalie must be true or false");
+  EXPECT_EQ(error_of(team + R"({"unum": 2, "control": 1}]}}})"),
+            "x.json: teams.left.players[0].control must be a string");
+  // 2^32 + 2 is not unum 2, 2^32 is not a cycle limit of 0.
+  EXPECT_NE(error_of(team + R"({"unum": 4294967298}]}}})").find("unum must be an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"teams": {}, "cycle_limit": 4294967296})").find("cycle_limit"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"teams": {}, "auto_kick_off": 18446744073709551615})")
+                .find("auto_kick_off"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"teams": {}, "end": [{"type": "goal", "min_cycle": -4294967295}]})")
+                .find("min_cycle must be an integer"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"teams": {}, "end": [{"type": "controlled", "player": ["l", 4294967299]}]})")
+          .find("player must be"),
+      std::string::npos);
+}
+
 TEST(Scenarios, ARuleParameterOutOfItsRangeIsRefusedWithTheKeyAndTheReason) {
   auto error_of = [](const std::string& params) {
     try {
