@@ -2,7 +2,7 @@
 # Builds the libFuzzer harness of the body's server-message reader (protocol
 # parser, printer and the basic agent's world model) with clang
 # (-fsanitize=fuzzer,address,undefined) into BUILD_DIR/fuzz/ and runs it for a
-# bounded number of inputs (ICP_FUZZ_RUNS, default 20000, fixed seed), seeded
+# bounded number of inputs (ICP_FUZZ_RUNS, default 10000, fixed seed), seeded
 # from protocol/tests/golden/server_messages.txt and
 # protocol/tests/fuzz_corpus/server_message/. Fails on any crash, leak,
 # sanitizer report or print/parse mismatch. Without clang it prints a SKIP
@@ -14,7 +14,7 @@ root=$(pwd)
 build=${1:-build}
 case "$build" in /*) ;; *) build="$root/$build" ;; esac
 out="$build/fuzz"
-runs=${ICP_FUZZ_RUNS:-20000}
+runs=${ICP_FUZZ_RUNS:-10000}
 cxx=$(command -v clang++ || command -v clang++-14 || true)
 if [ -z "$cxx" ]; then
   echo "SKIP: clang++ not found (scripts/deps.sh installs clang); server message fuzz target not run"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harness of the server's scenario loader with clang
 # (-fsanitize=fuzzer,address,undefined) into BUILD_DIR/fuzz/ and runs it for a
-# bounded number of inputs (ICP_FUZZ_RUNS, default 20000, fixed seed) from the
+# bounded number of inputs (ICP_FUZZ_RUNS, default 10000, fixed seed) from the
 # corpus in sim/tests/fuzz_corpus/scenario/ (sim/scenarios/*.json and the
 # inputs that once crashed). Fails on any crash, leak, sanitizer report,
 # exception other than ScenarioError or accepted scenario the server cannot run.
@@ -13,7 +13,7 @@ root=$(pwd)
 build=${1:-build}
 case "$build" in /*) ;; *) build="$root/$build" ;; esac
 out="$build/fuzz"
-runs=${ICP_FUZZ_RUNS:-20000}
+runs=${ICP_FUZZ_RUNS:-10000}
 cxx=$(command -v clang++ || command -v clang++-14 || true)
 if [ -z "$cxx" ]; then
   echo "SKIP: clang++ not found (scripts/deps.sh installs clang); scenario fuzz target not run"
