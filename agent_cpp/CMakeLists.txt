@@ -70,6 +70,7 @@ add_executable(icp_agent_tests
   tests/abilities_test.cpp
   tests/lockstep_test.cpp
   tests/corrupt_blackboard_test.cpp
+  tests/fullstate_required_test.cpp
 )
 target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
 gtest_discover_tests(icp_agent_tests)

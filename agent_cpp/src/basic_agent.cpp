@@ -246,6 +246,23 @@ int BasicAgent::run(const std::atomic<bool>& stop) {
   }
 }
 
+void BasicAgent::refuse_without_fullstate(const protocol::SExp& server_param) {
+  // The world model is built from (fullstate ...) only (no localisation from
+  // see): on a server that sends this side none it would never update, so
+  // the body stops before the game and says which parameter to set.
+  const std::string name = std::string("fullstate_") + wm_.side();
+  for (const protocol::SExp& item : server_param.items) {
+    if (item.head() != name) continue;
+    const std::optional<double> value = item.at(1) ? item.at(1)->number() : std::nullopt;
+    if (!value || *value != 0.0) return;
+    socket_.send(protocol::format_command(protocol::ByeCmd{}));
+    throw std::runtime_error("the server sends no full state to side " +
+                             std::string(1, wm_.side()) + " (server::" + name +
+                             " is 0); this agent's world model needs it: start rcssserver with "
+                             "server::" + name + "=true");
+  }
+}
+
 int BasicAgent::serve(const std::atomic<bool>& stop) {
   using clock = std::chrono::steady_clock;
   auto last_heard = clock::now();
@@ -294,6 +311,7 @@ int BasicAgent::serve(const std::atomic<bool>& stop) {
                      socket_.send(protocol::format_command(protocol::DoneCmd{}));
                    },
                    [&](const protocol::ServerParamMessage& sp) {
+                     refuse_without_fullstate(sp.form);
                      protocol::ServerParams p = wm_.params();
                      const int used = protocol::apply_server_param(p, sp.form);
                      wm_.set_params(p);

@@ -40,6 +40,8 @@ class FakeServer {
     FAIL() << "the agent did not send init";
   }
 
+  void send(const std::string& text) { socket_.send_to(peer_, text); }
+
   void cycle(int t) {
     socket_.send_to(peer_, fullstate(t));
     socket_.send_to(peer_, "(think)");

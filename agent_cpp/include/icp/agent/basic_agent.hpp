@@ -13,6 +13,7 @@
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/log.hpp"
 #include "icp/agent/world_model.hpp"
+#include "icp/protocol/sexp.hpp"
 #include "icp/protocol/udp_client.hpp"
 
 namespace icp::agent {
@@ -76,6 +77,8 @@ class BasicAgent {
   std::optional<bb::Command> next_command(const bb::PeerStatus& controller);
   void await_controller();
   void log_lockstep() const;
+  /// Throws, naming server::fullstate_SIDE, when `server_param` says this side gets no full state.
+  void refuse_without_fullstate(const protocol::SExp& server_param);
   /// Queues an event in the outbox; flush_events() sends the outbox in one batch.
   void push(std::uint32_t kind, std::uint64_t id, const char* text, const std::string& reason = {},
             int player = 0);
