@@ -36,18 +36,39 @@ std::string format_show(const Game& game) {
   const BallState& b = w.ball();
   fmt::format_to(it, " ((b) {:g} {:g} {:g} {:g})", r4(b.pos.x()), r4(b.pos.y()), r4(b.vel.x()),
                  r4(b.vel.y()));
-  for (const PlayerState& p : w.players()) {
-    const CommandCounts& c = p.counts;
-    fmt::format_to(it, " (({} {}) 0 {} {:g} {:g} {:g} {:g} {:g} {:g}", p.side, p.unum,
-                   hex_state(p.enabled ? p.flags : 0u), r4(p.pos.x()), r4(p.pos.y()), r4(p.vel.x()),
-                   r4(p.vel.y()), r3(p.body), r3(p.neck));
-    fmt::format_to(it, " (v {} {}) (s {:g} {:g} {:g} {:g})", p.high_quality ? 'h' : 'l',
-                   p.view_width == 0   ? 60
-                   : p.view_width == 2 ? 180
-                                       : 90,
-                   r3(p.stamina), r4(p.effort), r4(p.recovery), r3(p.capacity));
-    fmt::format_to(it, " (c {} {} {} {} {} {} {} {} {} 0 0))", c.kick, c.dash, c.turn, c.catch_,
-                   c.move, c.turn_neck, c.change_view, c.say, c.tackle);
+  // Every slot of both teams, l 1..11 then r 1..11, as rcssserver writes them:
+  // monitors and librcsc's readers want all 22. A slot the scenario has no
+  // player for is written as rcssserver writes a player no client holds:
+  // state 0, parked at (-3 UNUM, -37) (right: (3 UNUM, -37)).
+  for (const char side : {'l', 'r'}) {
+    for (int unum = 1; unum <= 11; ++unum) {
+      const PlayerState* found = nullptr;
+      for (const PlayerState& q : w.players()) {
+        if (q.side == side && q.unum == unum) found = &q;
+      }
+      PlayerState parked;
+      if (!found) {
+        parked.side = side;
+        parked.unum = unum;
+        parked.enabled = false;
+        parked.pos = {(side == 'l' ? -3.0 : 3.0) * unum, -37.0};
+        parked.body = 0.0;
+        parked.stamina = game.params().stamina_max;
+        parked.capacity = game.params().stamina_capacity;
+      }
+      const PlayerState& p = found ? *found : parked;
+      const CommandCounts& c = p.counts;
+      fmt::format_to(it, " (({} {}) 0 {} {:g} {:g} {:g} {:g} {:g} {:g}", p.side, p.unum,
+                     hex_state(p.enabled ? p.flags : 0u), r4(p.pos.x()), r4(p.pos.y()),
+                     r4(p.vel.x()), r4(p.vel.y()), r3(p.body), r3(p.neck));
+      fmt::format_to(it, " (v {} {}) (s {:g} {:g} {:g} {:g})", p.high_quality ? 'h' : 'l',
+                     p.view_width == 0   ? 60
+                     : p.view_width == 2 ? 180
+                                         : 90,
+                     r3(p.stamina), r4(p.effort), r4(p.recovery), r3(p.capacity));
+      fmt::format_to(it, " (c {} {} {} {} {} {} {} {} {} 0 0))", c.kick, c.dash, c.turn, c.catch_,
+                     c.move, c.turn_neck, c.change_view, c.say, c.tackle);
+    }
   }
   out.push_back(')');
   return fmt::to_string(out);

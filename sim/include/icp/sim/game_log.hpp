@@ -13,7 +13,8 @@
 /// The game log in rcssserver's text rcg format, version 5 (`ULG5`): the
 /// parameter lines, then per cycle `(playmode T MODE)` and `(team T L R SL SR)`
 /// when they change and one `(show T (pm N) (tm ...) ((b) ...) ((l 1) ...) ...)`
-/// line. Every cycle is flushed to the file, so a run that is stopped leaves
+/// line with all 22 player slots, as rcssserver writes them. Every cycle is
+/// flushed to the file, so a run that is stopped leaves
 /// a complete log. The text depends only on the game state: the same
 /// scenario and seed give the same bytes.
 namespace icp::sim {
