@@ -12,6 +12,7 @@ add_library(icp_sim
   src/foul_rule.cpp
   src/referee.cpp
   src/scenario.cpp
+  src/scenario_judge.cpp
   src/bot.cpp
   src/game.cpp
   src/messages.cpp
@@ -25,6 +26,12 @@ target_link_libraries(icp_sim PUBLIC icp_protocol Eigen3::Eigen box2d::box2d
 
 add_executable(icp_server app/icp_server.cpp)
 target_link_libraries(icp_server PRIVATE icp_sim CLI11::CLI11)
+
+add_executable(icp_trainer app/icp_trainer.cpp)
+target_link_libraries(icp_trainer PRIVATE icp_sim CLI11::CLI11)
+
+add_executable(icp_fill_slots app/icp_fill_slots.cpp)
+target_link_libraries(icp_fill_slots PRIVATE icp_protocol CLI11::CLI11)
 
 add_executable(icp_sim_bench app/icp_sim_bench.cpp)
 target_link_libraries(icp_sim_bench PRIVATE icp_sim CLI11::CLI11 Threads::Threads)
@@ -48,10 +55,12 @@ add_executable(icp_sim_tests
   tests/catch_rules_test.cpp
   tests/free_kick_fault_test.cpp
   tests/foul_test.cpp
+  tests/scenario_judge_test.cpp
 )
 target_link_libraries(icp_sim_tests PRIVATE icp_sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(icp_sim_tests PRIVATE
-  ICP_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  ICP_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+  ICP_PROTOCOL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/protocol/tests/golden")
 gtest_discover_tests(icp_sim_tests)
 
 

@@ -72,6 +72,8 @@ std::optional<std::string> out_of_range(const PlayerCommand& command, const Serv
           [](const SayCmd&) -> Verdict { return std::nullopt; },
           [](const DoneCmd&) -> Verdict { return std::nullopt; },
           [](const ChangeViewCmd&) -> Verdict { return std::nullopt; },
+          // rcssserver bounds the focus point itself (0..40 m, the view cone).
+          [](const ChangeFocusCmd&) -> Verdict { return std::nullopt; },
           [](const SenseBodyCmd&) -> Verdict { return std::nullopt; },
           [](const ScoreCmd&) -> Verdict { return std::nullopt; },
           [](const IgnoredCmd&) -> Verdict { return std::nullopt; },

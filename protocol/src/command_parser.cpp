@@ -143,6 +143,12 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
     }
     return ReconnectCmd{form.items[1].text, static_cast<int>(unum)};
   }
+  if (name == "change_focus") {
+    if (!arity(form, 2, 2) || !all_numbers(form, nums)) {
+      return bad("expects (change_focus DIST DIR)");
+    }
+    return ChangeFocusCmd{nums[0], nums[1]};
+  }
   if (name == "sense_body") return SenseBodyCmd{};
   if (name == "score") return ScoreCmd{};
   if (name == "clang") {
@@ -156,7 +162,7 @@ std::variant<PlayerCommand, Failure> player_command(const SExp& form) {
     return IgnoredCmd{name, {to_string(*ver)}};
   }
   static const char* const kIgnored[] = {"attentionto", "pointto",      "ear",         "synch_see",
-                                         "compression", "gaussian_see", "change_focus"};
+                                         "compression", "gaussian_see"};
   for (const char* ign : kIgnored) {
     if (name != ign) continue;
     IgnoredCmd c{name, {}};

@@ -42,6 +42,9 @@ struct PlayerPrinter {
   std::string operator()(const ChangeViewCmd& c) const {
     return "(change_view " + c.width + (c.quality.empty() ? "" : " " + c.quality) + ")";
   }
+  std::string operator()(const ChangeFocusCmd& c) const {
+    return "(change_focus " + num(c.dist) + " " + num(c.dir) + ")";
+  }
   std::string operator()(const SenseBodyCmd&) const { return "(sense_body)"; }
   std::string operator()(const ScoreCmd&) const { return "(score)"; }
   std::string operator()(const IgnoredCmd& c) const {

@@ -50,6 +50,9 @@ bool parse_player(const SExp& item, FullStatePlayer& p, std::string* error) {
       for (std::size_t k = 0; k < 4 && k + 1 < rest.items.size(); ++k) {
         if (const auto x = rest.items[k + 1].number()) *fields[k] = *x;
       }
+    } else if (rest.is_form("focus_point")) {
+      p.focus_point = FocusPoint{rest.at(1) ? rest.at(1)->number().value_or(0.0) : 0.0,
+                                 rest.at(2) ? rest.at(2)->number().value_or(0.0) : 0.0};
     } else if (rest.is_atom() && rest.text == "k") {
       p.kicked = true;
     } else if (rest.is_atom() && rest.text == "t") {
@@ -78,6 +81,9 @@ bool parse_fullstate(const SExp& s, FullState& fs, std::string* error) {
     } else if (h == "count") {
       for (std::size_t k = 0; k < fs.counts.size() && k + 1 < item.items.size(); ++k) {
         fs.counts[k] = saturating_int(item.items[k + 1].number().value_or(0));
+      }
+      if (item.items.size() > fs.counts.size() + 1) {  // v18+: change_focus
+        fs.change_focus = saturating_int(item.items[fs.counts.size() + 1].number().value_or(0));
       }
     } else if (h == "score" && item.items.size() >= 3) {
       fs.score_own = saturating_int(item.items[1].number().value_or(0));
@@ -127,6 +133,10 @@ void parse_sense_body(const SExp& s, SenseBody& sb) {
       sb.speed_dir = integer_at(item, 2);
     } else if (h == "head_angle") {
       sb.head_angle = integer_at(item, 1);
+    } else if (h == "change_focus") {
+      sb.change_focus = integer_at(item, 1);
+    } else if (h == "focus_point") {
+      sb.focus_point = FocusPoint{number(1).value_or(0.0), number(2).value_or(0.0)};
     } else if (h == "tackle") {
       for (const SExp& part : item.items) {
         if (part.is_form("expires")) sb.tackle_expires = integer_at(part, 1);
@@ -187,13 +197,20 @@ std::optional<ServerMessage> parse_server_message(std::string_view text, std::st
     return ReconnectReply{s->items[1].text[0], s->at(2) ? s->items[2].text : std::string()};
   }
   if (head == "server_param") return ServerParamMessage{std::move(*s)};
+  if (head == "hear" && s->items.size() >= 4 && s->items[1].text == "referee") {
+    if (!s->items[3].is_atom()) {
+      if (error) *error = "hear from the referee is not (hear referee TIME MESSAGE)";
+      return std::nullopt;
+    }
+    return HearReferee{saturating_int(s->items[2].number().value_or(0)), s->items[3].text, true};
+  }
   if (head == "hear" && s->items.size() >= 4 && s->items[2].text == "referee") {
     // A list there would read as an empty message (found by the fuzzer).
     if (!s->items[3].is_atom()) {
       if (error) *error = "hear from the referee is not (hear TIME referee MESSAGE)";
       return std::nullopt;
     }
-    return HearReferee{saturating_int(s->items[1].number().value_or(0)), s->items[3].text};
+    return HearReferee{saturating_int(s->items[1].number().value_or(0)), s->items[3].text, false};
   }
   if (head == "hear" && s->items.size() >= 4 && s->items[2].number()) {
     HearPlayer h{integer_at(*s, 1), integer_at(*s, 2), s->items[3].text == "our", 0, {}};

@@ -10,6 +10,11 @@ namespace {
 
 std::string num(double v) { return format_number(v); }
 
+/// rcssserver 18's ` (focus_point DIST DIR)`, with its leading space.
+std::string focus(const FocusPoint& f) {
+  return " (focus_point " + num(f.dist) + " " + num(f.dir) + ")";
+}
+
 struct ServerMessagePrinter {
   std::string operator()(const InitReply& m) const {
     return fmt::format("(init {} {} {})", m.side, m.unum, m.play_mode);
@@ -21,15 +26,17 @@ struct ServerMessagePrinter {
   std::string operator()(const FullState& fs) const {
     // This server has no pointing arms: rcssserver's idle arm.
     std::string s = fmt::format(
-        "(fullstate {} (pmode {}) (vmode {} {}) (count {}) "
+        "(fullstate {} (pmode {}) (vmode {} {}) (count {}{}) "
         "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (score {} {}) ((b) {} {} {} {})",
         fs.time, fs.play_mode, fs.view_quality, fs.view_width, fmt::join(fs.counts, " "),
-        fs.score_own, fs.score_opp, num(fs.ball_pos.x()), num(fs.ball_pos.y()),
+        fs.change_focus ? fmt::format(" {}", *fs.change_focus) : std::string(), fs.score_own,
+        fs.score_opp, num(fs.ball_pos.x()), num(fs.ball_pos.y()),
         num(fs.ball_vel.x()), num(fs.ball_vel.y()));
     for (const FullStatePlayer& p : fs.players) {
-      s += fmt::format(" ((p {} {}{} {}) {} {} {} {} {} {} (stamina {} {} {} {}){})", p.side,
+      s += fmt::format(" ((p {} {}{} {}) {} {} {} {} {} {}{} (stamina {} {} {} {}){})", p.side,
                        p.unum, p.goalie ? " g" : "", p.type, num(p.pos.x()), num(p.pos.y()),
-                       num(p.vel.x()), num(p.vel.y()), num(p.body), num(p.neck), num(p.stamina),
+                       num(p.vel.x()), num(p.vel.y()), num(p.body), num(p.neck),
+                       p.focus_point ? focus(*p.focus_point) : std::string(), num(p.stamina),
                        num(p.effort), num(p.recovery), num(p.capacity),
                        p.tackling ? " t"
                        : p.kicked ? " k"
@@ -42,16 +49,20 @@ struct ServerMessagePrinter {
     return fmt::format(
         "(sense_body {} (view_mode {} {}) (stamina {} {} {}) (speed {} {}) (head_angle {}) "
         "(kick {}) (dash {}) (turn {}) (say {}) (turn_neck {}) (catch {}) (move {}) "
-        "(change_view {}) (arm (movable 0) (expires 0) (target 0 0) (count 0)) "
+        "(change_view {}){} (arm (movable 0) (expires 0) (target 0 0) (count 0)) "
         "(focus (target none) (count 0)) (tackle (expires {}) (count {})) (collision none) "
-        "(foul (charged 0) (card none)))",
+        "(foul (charged 0) (card none)){})",
         b.time, b.view_quality, b.view_width, num(b.stamina), num(b.effort), num(b.capacity),
         num(b.speed), b.speed_dir, b.head_angle, b.kick, b.dash, b.turn, b.say, b.turn_neck,
-        b.catch_count, b.move, b.change_view, b.tackle_expires, b.tackle_count);
+        b.catch_count, b.move, b.change_view,
+        b.change_focus ? fmt::format(" (change_focus {})", *b.change_focus) : std::string(),
+        b.tackle_expires, b.tackle_count,
+        b.focus_point ? focus(*b.focus_point) : std::string());
   }
   std::string operator()(const Think&) const { return "(think)"; }
   std::string operator()(const ServerParamMessage& m) const { return to_string(m.form); }
   std::string operator()(const HearReferee& m) const {
+    if (m.trainer_form) return fmt::format("(hear referee {} {})", m.time, m.message);
     return fmt::format("(hear {} referee {})", m.time, m.message);
   }
   std::string operator()(const HearPlayer& m) const {

@@ -29,6 +29,7 @@ TEST(PlayerCommands, EveryCommandRoundTrips) {
                                           DoneCmd{},
                                           ChangeViewCmd{"wide", "high"},
                                           ChangeViewCmd{"narrow", ""},
+                                          ChangeFocusCmd{10.0, -20.5},
                                           SenseBodyCmd{},
                                           ScoreCmd{},
                                           IgnoredCmd{"synch_see", {}},

@@ -102,7 +102,7 @@ TEST(ServerMessages, EveryKindIsRecognised) {
             (ReconnectReply{'l', "play_on"}));
   EXPECT_TRUE(std::holds_alternative<Think>(parse_ok("(think)")));
   EXPECT_EQ(std::get<HearReferee>(parse_ok("(hear 10 referee goal_l_1)")),
-            (HearReferee{10, "goal_l_1"}));
+            (HearReferee{10, "goal_l_1", false}));
   EXPECT_EQ(std::get<ErrorMessage>(parse_ok("(error illegal_command_form)")).word,
             "illegal_command_form");
   EXPECT_TRUE(std::holds_alternative<ServerParamMessage>(parse_ok("(server_param (a 1))")));

@@ -146,6 +146,7 @@ void Game::submit(std::size_t player, const protocol::PlayerCommand& command) {
                    if (!p.neck) p.neck = c.moment;
                  },
                  [&](const protocol::ChangeViewCmd& c) { p.view = c; },
+                 [&](const protocol::ChangeFocusCmd& c) { p.focus.push_back(c); },
                  [&](const protocol::SayCmd& c) { p.say.push_back(c.message); },
                  // The connection's commands: the server answers them itself.
                  [](const protocol::InitCmd&) {},
@@ -296,6 +297,14 @@ void Game::execute(std::size_t i, Pending& pending, const std::vector<bool>& das
     p.view_width = pending.view->width == "narrow" ? 0 : pending.view->width == "wide" ? 2 : 1;
     if (!pending.view->quality.empty()) p.high_quality = pending.view->quality == "high";
     ++p.counts.change_view;
+  }
+  // rcssserver's Player::change_focus: not a body command, every one counts;
+  // the point stays within 40 m and the view cone.
+  for (const protocol::ChangeFocusCmd& f : pending.focus) {
+    const double half_cone = p.view_width == 0 ? 22.5 : p.view_width == 2 ? 90.0 : 45.0;
+    p.focus_dist = std::clamp(p.focus_dist + f.dist, 0.0, 40.0);
+    p.focus_dir = std::clamp(normalize_angle(p.focus_dir + f.dir), -half_cone, half_cone);
+    ++p.counts.change_focus;
   }
   for (std::string& msg : pending.say) {
     if (msg.size() > static_cast<std::size_t>(params_.say_msg_size)) continue;

@@ -29,7 +29,7 @@ std::string play_mode_string(const Game& game) {
   return std::string(protocol::play_mode_name(m));
 }
 
-std::string format_sense_body(int time, const PlayerState& p) {
+std::string format_sense_body(int time, const PlayerState& p, double version) {
   const double speed = p.vel.norm();
   const double head = p.body + p.neck;
   const double speed_dir =
@@ -56,10 +56,14 @@ std::string format_sense_body(int time, const PlayerState& p) {
   sb.change_view = c.change_view;
   sb.tackle_expires = p.tackle_cycles;
   sb.tackle_count = c.tackle;
+  if (version >= 18.0) {
+    sb.change_focus = c.change_focus;
+    sb.focus_point = protocol::FocusPoint{p.focus_dist, p.focus_dir};
+  }
   return protocol::format_server_message(sb);
 }
 
-std::string format_fullstate(const Game& game, std::size_t self) {
+std::string format_fullstate(const Game& game, std::size_t self, double version) {
   const World& w = game.world();
   const PlayerState& me = w.player(self);
   const CommandCounts& c = me.counts;
@@ -69,6 +73,7 @@ std::string format_fullstate(const Game& game, std::size_t self) {
   fs.view_quality = me.high_quality ? "high" : "low";
   fs.view_width = view_width_name(me.view_width);
   fs.counts = {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.say};
+  if (version >= 18.0) fs.change_focus = c.change_focus;
   fs.score_own = game.referee().score()[0];
   fs.score_opp = game.referee().score()[1];
   if (me.side == 'r') std::swap(fs.score_own, fs.score_opp);
@@ -89,6 +94,7 @@ std::string format_fullstate(const Game& game, std::size_t self) {
     fp.recovery = p.recovery;
     fp.capacity = p.capacity;
     fp.tackling = p.tackle_cycles > 0;
+    if (version >= 18.0) fp.focus_point = protocol::FocusPoint{p.focus_dist, p.focus_dir};
     fp.kicked = (p.flags & kStateKick) != 0;
     fs.players.push_back(fp);
   }

@@ -29,7 +29,7 @@ std::string error_text(std::string word) {
 }
 
 std::string referee_text(int time, std::string message) {
-  return protocol::format_server_message(protocol::HearReferee{time, std::move(message)});
+  return protocol::format_server_message(protocol::HearReferee{time, std::move(message), false});
 }
 
 /// The trainer's replies: `(ok move)` ... and `(ok ear on)` ...
@@ -234,7 +234,8 @@ void Server::on_client(Client& c, const std::string& text) {
                    [&](const protocol::ReconnectCmd&) { refuse(); },
                    [&](const protocol::SenseBodyCmd&) {
                      c.socket.send_to(
-                         c.peer, format_sense_body(game_.time(), game_.world().player(c.player)));
+                         c.peer, format_sense_body(game_.time(), game_.world().player(c.player),
+                                                   c.version));
                    },
                    [&](const protocol::ScoreCmd&) {
                      c.socket.send_to(c.peer,
@@ -253,6 +254,7 @@ void Server::on_client(Client& c, const std::string& text) {
                    [&](const protocol::TackleCmd& cmd) { play(cmd); },
                    [&](const protocol::TurnNeckCmd& cmd) { play(cmd); },
                    [&](const protocol::ChangeViewCmd& cmd) { play(cmd); },
+                   [&](const protocol::ChangeFocusCmd& cmd) { play(cmd); },
                    [&](const protocol::SayCmd& cmd) { play(cmd); },
                },
                command);
@@ -455,12 +457,12 @@ void Server::send_cycle_messages() {
       c->socket.send_to(c->peer,
                         format_hear_player(t, dir, sp.side == me.side, sp.unum, s.message));
     }
-    c->socket.send_to(c->peer, format_sense_body(t, me));
+    c->socket.send_to(c->peer, format_sense_body(t, me, c->version));
     // Wide view: every second cycle, as its visual interval is twice as long.
     if (options_.see && (me.view_width != 2 || t % 2 == 0)) {
       c->socket.send_to(c->peer, format_see(game_, c->player, VisualParams{}, see_rng_));
     }
-    c->socket.send_to(c->peer, format_fullstate(game_, c->player));
+    c->socket.send_to(c->peer, format_fullstate(game_, c->player, c->version));
     if (options_.sync && !game_.outcome())
       c->socket.send_to(c->peer, protocol::format_server_message(protocol::Think{}));
     c->done = false;
@@ -468,7 +470,8 @@ void Server::send_cycle_messages() {
   if (trainer_) {
     if (trainer_->ear) {
       for (const RefereeCall& call : calls) {
-        trainer_socket_.send_to(trainer_->peer, referee_text(t, call.message));
+        trainer_socket_.send_to(trainer_->peer, protocol::format_server_message(protocol::HearReferee{
+                                                    t, call.message, true}));
       }
     }
     if (trainer_->eye) trainer_socket_.send_to(trainer_->peer, format_see_global(game_));

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
 
 #include "icp/protocol/number_format.hpp"
@@ -123,6 +124,38 @@ TEST(ServerMessages, TrainerLookIsATypedProtocolMessage) {
   ASSERT_GE(look->players.size(), 2u);
   EXPECT_EQ(look->players[0].team, "ICP");
   EXPECT_EQ(protocol::format_server_message(*m), text);
+}
+
+std::string rcssserver19(const std::string& name) {
+  std::ifstream in(std::string(ICP_PROTOCOL_GOLDEN_DIR "/rcssserver19/") + name);
+  EXPECT_TRUE(in) << name;
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// A fresh player's sense_body is rcssserver 19's, byte for byte, in the
+// version the client asked for: v18+ with change_focus and focus_point.
+TEST(ServerMessages, SenseBodySpeaksTheClientsVersion) {
+  PlayerState fresh;
+  EXPECT_EQ(format_sense_body(0, fresh, 15), rcssserver19("sense_body_v15.txt"));
+  EXPECT_EQ(format_sense_body(0, fresh, 19), rcssserver19("sense_body_v19.txt"));
+  fresh.focus_dist = 10;
+  fresh.focus_dir = 20;
+  fresh.counts.change_focus = 1;
+  const std::string moved = format_sense_body(0, fresh, 18);
+  EXPECT_NE(moved.find("(change_view 0) (change_focus 1) (arm "), std::string::npos) << moved;
+  EXPECT_EQ(moved.substr(moved.size() - 21), " (focus_point 10 20))") << moved;
+}
+
+TEST(ServerMessages, FullstateV18HasTheFocusCountAndPoints) {
+  auto gp = small_game();
+  const std::string v15 = format_fullstate(*gp, 0, 15);
+  const std::string v19 = format_fullstate(*gp, 0, 19);
+  EXPECT_NE(v15.find("(count 0 0 0 0 0 0 0 0)"), std::string::npos) << v15;
+  EXPECT_EQ(v15.find("focus_point"), std::string::npos) << v15;
+  EXPECT_NE(v19.find("(count 0 0 0 0 0 0 0 0 0)"), std::string::npos) << v19;
+  EXPECT_NE(v19.find(" 0 (focus_point 0 0) (stamina "), std::string::npos) << v19;
 }
 
 // rcssserver's see_global (serializercoachstdv7.cpp): the objects of a look

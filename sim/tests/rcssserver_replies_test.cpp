@@ -88,8 +88,37 @@ TEST(RcssserverReplies, ATrainerWithEyeOnGetsSeeGlobalEveryCycle) {
   ASSERT_EQ(times.size(), 3u);
   EXPECT_EQ(times[1], times[0] + 1);
   EXPECT_EQ(times[2], times[1] + 1);
+  // A trainer hears the referee as rcssserver tells it: name before time.
+  t.send("(ear on)");
+  t.send("(start)");
+  bool heard = false;
+  for (int k = 0; k < 50 && !heard; ++k) {
+    const auto m = t.receive(2000);
+    ASSERT_TRUE(m);
+    heard = m->rfind("(hear referee ", 0) == 0 && m->find(" kick_off_l)") != std::string::npos;
+  }
+  EXPECT_TRUE(heard);
   t.send("(eye off)");
   EXPECT_EQ(next_reply(t), "(ok eye off)");
+  server.stop();
+}
+
+// A v19 client's change_focus moves its focus point as rcssserver's does
+// (the second sense_body rcssserver 19 sent after (change_focus 10 20)).
+TEST(RcssserverReplies, ChangeFocusMovesTheFocusPointOfAV19Client) {
+  protocol::ServerParams sp;
+  sp.noise = false;
+  test_support::ServerThread server(test_support::test_options(1, 10000, true), sp, kOne);
+  Client c;
+  c.server = protocol::make_endpoint("127.0.0.1", server->player_port());
+  c.send("(init Ours (version 19))");
+  ASSERT_EQ(c.receive(), "(init l 4 before_kick_off)");
+  ASSERT_TRUE(c.receive_starting("(think)"));
+  c.send("(change_focus 10 20)(done)");
+  const auto sb = c.receive_starting("(sense_body");
+  ASSERT_TRUE(sb);
+  EXPECT_NE(sb->find("(change_focus 1)"), std::string::npos) << *sb;
+  EXPECT_NE(sb->find("(focus_point 10 20))"), std::string::npos) << *sb;
   server.stop();
 }
 

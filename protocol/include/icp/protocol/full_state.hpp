@@ -2,8 +2,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "icp/protocol/sense_body.hpp"
 
 /// rcssserver's `(fullstate ...)` message to a player (v13+ form) as a value.
 /// Coordinates are global, as the server sends them: the left team's goal at
@@ -22,6 +25,7 @@ struct FullStatePlayer {
   double stamina = 8000.0, effort = 1.0, recovery = 1.0, capacity = 130600.0;
   bool kicked = false;    ///< `k`: kicked the ball in the last cycle
   bool tackling = false;  ///< `t`: tackling
+  std::optional<FocusPoint> focus_point;  ///< v18+: before the stamina
   bool operator==(const FullStatePlayer&) const = default;
 };
 
@@ -32,6 +36,7 @@ struct FullState {
   std::string view_width = "normal";
   /// Commands executed so far: kick dash turn catch move turn_neck change_view say.
   std::array<int, 8> counts{};
+  std::optional<int> change_focus;  ///< v18+: a ninth count
   int score_own = 0;  ///< the receiver's own score comes first (v8+)
   int score_opp = 0;
   Eigen::Vector2d ball_pos = Eigen::Vector2d::Zero();

@@ -69,6 +69,12 @@ struct ChangeViewCmd {
   bool operator==(const ChangeViewCmd&) const = default;
 };
 /// (sense_body): the server answers with a sense_body message at once.
+/// rcssserver 18's `(change_focus DIST DIR)`: moves the focus point by DIST
+/// metres and DIR degrees.
+struct ChangeFocusCmd {
+  double dist = 0.0, dir = 0.0;
+  bool operator==(const ChangeFocusCmd&) const = default;
+};
 struct SenseBodyCmd {
   bool operator==(const SenseBodyCmd&) const = default;
 };
@@ -86,6 +92,7 @@ struct IgnoredCmd {
 
 using PlayerCommand = std::variant<InitCmd, ReconnectCmd, ByeCmd, DashCmd, TurnCmd, KickCmd,
                                    MoveCmd, CatchCmd, TurnNeckCmd, TackleCmd, SayCmd, DoneCmd,
-                                   ChangeViewCmd, SenseBodyCmd, ScoreCmd, IgnoredCmd>;
+                                   ChangeViewCmd, ChangeFocusCmd, SenseBodyCmd, ScoreCmd,
+                                   IgnoredCmd>;
 
 }  // namespace icp::protocol

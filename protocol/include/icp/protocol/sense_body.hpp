@@ -1,10 +1,19 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 /// rcssserver's `(sense_body ...)` message (v13+ form) as a value: the
 /// body's own senses, relative to the head.
 namespace icp::protocol {
+
+/// rcssserver 18's focus point: distance (m) and direction (degrees, relative
+/// to the head) of the point the player attends to.
+struct FocusPoint {
+  double dist = 0.0;
+  double dir = 0.0;
+  bool operator==(const FocusPoint&) const = default;
+};
 
 struct SenseBody {
   int time = 0;
@@ -18,6 +27,10 @@ struct SenseBody {
   int kick = 0, dash = 0, turn = 0, say = 0, turn_neck = 0, catch_count = 0, move = 0,
       change_view = 0;
   int tackle_expires = 0, tackle_count = 0;
+  /// v18+: `(change_focus N)` after the counts and `(focus_point DIST DIR)` at
+  /// the end; absent in the v13..v17 form.
+  std::optional<int> change_focus;
+  std::optional<FocusPoint> focus_point;
   bool operator==(const SenseBody&) const = default;
 };
 

@@ -43,6 +43,9 @@ struct ServerParamMessage {
 struct HearReferee {
   int time = 0;
   std::string message;
+  /// rcssserver tells a trainer `(hear referee T MSG)` (name before time,
+  /// serializercoachstdv1.cpp), a player `(hear T referee MSG)`.
+  bool trainer_form = false;
   bool operator==(const HearReferee&) const = default;
 };
 /// `(hear TIME DIR our UNUM "MSG")` or `(hear TIME DIR opp "MSG")`: a player

@@ -115,6 +115,7 @@ class Game {
     std::optional<BodyCommand> body;
     std::optional<double> neck;
     std::optional<protocol::ChangeViewCmd> view;
+    std::vector<protocol::ChangeFocusCmd> focus;
     std::vector<std::string> say;
   };
 

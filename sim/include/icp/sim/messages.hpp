@@ -14,10 +14,12 @@ namespace icp::sim {
 std::string format_hear_player(int time, double dir, bool teammate, int unum,
                                const std::string& message);
 /// `(sense_body TIME (view_mode ...) (stamina ...) (speed ...) (head_angle ...) counts ...)`
-std::string format_sense_body(int time, const PlayerState& self);
+/// `version` is the client's protocol (15..19): v18+ adds rcssserver 18's
+/// change_focus count and focus point.
+std::string format_sense_body(int time, const PlayerState& self, double version = 15.0);
 /// `(fullstate TIME (pmode ...) (vmode ...) (count ...) (arm ...) (score ...) ((b) ...) ((p ...)
 /// ...) ...)`
-std::string format_fullstate(const Game& game, std::size_t self);
+std::string format_fullstate(const Game& game, std::size_t self, double version = 15.0);
 /// `(score TIME OURS THEIRS)`
 std::string format_score(const Game& game, char side);
 /// Trainer's `(ok look TIME ((g l) x y) ((g r) x y) ((b) x y vx vy) ((p "TEAM" UNUM [goalie]) ...)

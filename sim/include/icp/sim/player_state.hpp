@@ -30,7 +30,7 @@ enum class Card { None, Yellow, Red };
 
 struct CommandCounts {
   int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0, change_view = 0, say = 0,
-      tackle = 0;
+      tackle = 0, change_focus = 0;
 };
 
 struct PlayerState {
@@ -58,6 +58,8 @@ struct PlayerState {
   Card card = Card::None;
   bool high_quality = true;
   int view_width = 1;  ///< 0 narrow, 1 normal, 2 wide
+  double focus_dist = 0.0;  ///< rcssserver 18's focus point: metres from the head
+  double focus_dir = 0.0;   ///< degrees relative to the head, within the view cone
 
   double side_sign() const { return side == 'l' ? 1.0 : -1.0; }
   /// The log's flags of the cards, kept from cycle to cycle.
