@@ -509,6 +509,14 @@ legal_pm(corner_kick_own).  legal_pm(corner_kick_opp).
 legal_pm(goal_kick_own).    legal_pm(goal_kick_opp).
 legal_pm(goal_own).         legal_pm(goal_opp).
 legal_pm(drop_ball).        legal_pm(first_half_over).
+%  The server's infringements (rcssserver's offside, fouls, back pass,
+%  free-kick and catch faults): own = ours committed it.
+legal_pm(offside_own).            legal_pm(offside_opp).
+legal_pm(foul_charge_own).        legal_pm(foul_charge_opp).
+legal_pm(back_pass_own).          legal_pm(back_pass_opp).
+legal_pm(free_kick_fault_own).    legal_pm(free_kick_fault_opp).
+legal_pm(catch_fault_own).        legal_pm(catch_fault_opp).
+legal_pm(indirect_free_kick_own). legal_pm(indirect_free_kick_opp).
 
 known_pos(P, Pos) :- catch(val(playerPos(P), Pos), _, fail), is_list(Pos).
 

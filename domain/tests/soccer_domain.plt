@@ -80,6 +80,16 @@ test(illegal_playmode_ignored) :-
     icp_eval(Ctx, S2, playmode, PM),
     assertion(PM == play_on).
 
+%   The server's infringement modes are play modes too: an offside stops
+%   play as a kick-in does (withCtrl(playmode = play_on, ...)).
+test(infringement_playmodes_known) :-
+    state_of([], Ctx, S0),
+    forall(member(PM, [offside_own, foul_charge_opp, back_pass_own, free_kick_fault_opp,
+                       catch_fault_own, indirect_free_kick_opp]),
+           ( icp_progress(Ctx, S0, changePlaymode(PM), S1),
+             icp_eval(Ctx, S1, playmode, V),
+             assertion(V == PM) )).
+
 :- end_tests(soccer_load).
 
 :- begin_tests(soccer_projection).
