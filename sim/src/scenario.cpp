@@ -1,5 +1,6 @@
 #include "icp/sim/scenario.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -193,6 +194,44 @@ bool Region::contains(const Eigen::Vector2d& p) const {
          (!y_min || p.y() >= *y_min) && (!y_max || p.y() <= *y_max);
 }
 
+namespace {
+
+/// A scenario puts the ball and the players where a trainer's move may
+/// (the field and its margin, at most the top speeds, with the scenario's
+/// own parameters), so that a huge but finite number (1e308) never reaches
+/// the physics: the same ranges the server holds its commands to.
+void check_position(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel, double speed_max,
+                    const protocol::ServerParams& p, const std::string& origin,
+                    const std::string& where) {
+  const double mx = p.half_length() + p.pitch_margin;
+  const double my = p.half_width() + p.pitch_margin;
+  if (!std::isfinite(pos.x()) || !std::isfinite(pos.y()) || std::fabs(pos.x()) > mx ||
+      std::fabs(pos.y()) > my) {
+    std::ostringstream msg;
+    msg << where << ".pos [" << pos.x() << ", " << pos.y() << "] is outside the field and its margin ("
+        << mx << " x " << my << ")";
+    fail(origin, msg.str());
+  }
+  if (!std::isfinite(vel.x()) || !std::isfinite(vel.y()) || vel.norm() > speed_max) {
+    std::ostringstream msg;
+    msg << where << ".vel [" << vel.x() << ", " << vel.y() << "] is faster than " << speed_max;
+    fail(origin, msg.str());
+  }
+}
+
+void check_bounds(const Scenario& s, const std::string& origin) {
+  protocol::ServerParams p;
+  apply_param_overrides(s, p);
+  check_position(s.ball_pos, s.ball_vel, p.ball_speed_max, p, origin, "ball");
+  for (const SlotSpec& slot : s.slots) {
+    check_position(slot.pos, slot.vel, p.player_speed_max, p, origin,
+                   std::string("teams.") + (slot.side == 'l' ? "left" : "right") + " player " +
+                       std::to_string(slot.unum));
+  }
+}
+
+}  // namespace
+
 Scenario parse_scenario(const std::string& text, const std::string& origin) {
   json doc;
   try {
@@ -292,6 +331,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
       s.end.push_back(end_condition(c, origin, "end[" + std::to_string(n++) + "]"));
     }
   }
+  check_bounds(s, origin);
   return s;
 }
 

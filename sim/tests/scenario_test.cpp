@@ -126,6 +126,30 @@ TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
   EXPECT_EQ(g.reclaim("ICPGolog", 2), a);
 }
 
+// A huge but finite position or speed never reaches the physics: the
+// scenario is refused where a trainer's move would be (the field and its
+// margin, the top speeds, with the scenario's own parameters).
+TEST(Scenarios, APositionOffTheFieldOrASpeedAboveTheTopIsRefused) {
+  auto error_of = [](const std::string& text) {
+    try {
+      parse_scenario(text, "x.json");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string player = R"({"teams": {"left": {"players": [{"unum": 2, "control": "bot", )";
+  EXPECT_EQ(error_of(R"({"teams": {}, "ball": {"pos": [1e308, 0]}})"),
+            "x.json: ball.pos [1e+308, 0] is outside the field and its margin (57.5 x 39)");
+  EXPECT_EQ(error_of(R"({"teams": {}, "ball": {"pos": [0, 0], "vel": [3.5, 0]}})"),
+            "x.json: ball.vel [3.5, 0] is faster than 3");
+  EXPECT_EQ(error_of(player + R"("pos": [-20, 40]}]}}})"),
+            "x.json: teams.left player 2.pos [-20, 40] is outside the field and its margin (57.5 x 39)");
+  EXPECT_EQ(error_of(player + R"("pos": [-20, 5], "vel": [2, 0]}]}}})"),
+            "x.json: teams.left player 2.vel [2, 0] is faster than 1.05");
+  EXPECT_EQ(error_of(player + R"("pos": [-57, 38]}]}}})"), "no error");
+}
+
 TEST(Bots, InterceptorReachesAPassAndEndsTheScenario) {
   // Direct pass scenario: kick the ball straight at the interceptor.
   protocol::ServerParams sp;
