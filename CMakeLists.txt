@@ -15,6 +15,7 @@ option(ICP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(ICP_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
+add_compile_definitions(ICP_VERSION="${PROJECT_VERSION}")
 if(ICP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/agent/ability_table.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/blackboard/error.hpp"
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
                  "write this layout version into the header (to test refusal)");
   std::vector<std::string> without;
   app.add_option("--without-ability", without, "leave this ability out of the published table");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
   std::vector<icp::agent::bb::AbilityDecl> abilities = icp::agent::ability_decls();
   std::erase_if(abilities, [&](const icp::agent::bb::AbilityDecl& d) {
     return std::find(without.begin(), without.end(), std::string(d.name)) != without.end();

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdio>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/agent/basic_agent.hpp"
 #include "icp/agent/blackboard/error.hpp"
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--wait-controller-ms", cfg.wait_controller_ms,
                  "sync mode: wait up to N ms each cycle for the controller to go idle (lockstep)")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
 
   icp::agent::Logger::Level lv = icp::agent::Logger::kInfo;
   icp::agent::Logger::parse_level(level, lv);

@@ -14,6 +14,7 @@
 #include <numeric>
 #include <vector>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
 #include "icp/agent/blackboard/controller_blackboard.hpp"
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   std::string out;
   app.add_option("--rounds", rounds, "round trips")->check(CLI::PositiveNumber);
   app.add_option("--out", out, "write a markdown table row to this file");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
 
   const std::string name = "/icp_bb_bench_" + std::to_string(getpid());
   BodyBlackboard body(name);

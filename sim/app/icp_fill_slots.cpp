@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/protocol/udp_socket.hpp"
 
 int main(int argc, char** argv) {
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "how many slots (uniform numbers 1..N)")->required();
   app.add_option("--host", host, "server address");
   app.add_option("--port", port, "player port");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
   namespace protocol = icp::protocol;
   for (int i = 0; i < count; ++i) {
     protocol::UdpSocket socket{"127.0.0.1", 0};

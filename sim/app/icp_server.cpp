@@ -3,6 +3,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/sim/server.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--playmode-at", playmode_at,
                  "CYCLE:MODE,...: change the play mode after these cycles (as a trainer would)");
   app.add_flag("--quiet", opt.quiet, "no diagnostics on stderr, no outcome line");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
   opt.player_port = static_cast<std::uint16_t>(port);
   opt.see = see == "on";
   opt.trainer_port = static_cast<std::uint16_t>(trainer_port);

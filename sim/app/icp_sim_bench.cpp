@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/sim/server.hpp"
 
 #ifndef ICP_SIM_SCENARIO_DIR
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Markdown report to write");
   app.add_option("--cycles", cycles, "cycles per run");
   app.add_option("--reps", reps, "runs per configuration (the median is reported)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
 
   try {
     const std::string dir = ICP_SIM_SCENARIO_DIR;

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <set>
 
+#include "icp/protocol/command_line.hpp"
 #include "icp/protocol/command_printer.hpp"
 #include "icp/protocol/server_message_parser.hpp"
 #include "icp/protocol/udp_socket.hpp"
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--port", port, "trainer port");
   app.add_option("--out", out_path, "write the outcome JSON here");
   app.add_option("--timeout", timeout_s, "seconds to wait in all");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
   try {
     const icp::sim::Scenario scenario = icp::sim::load_scenario(scenario_path);
     const std::string opponents = scenario.team_names[1].value_or("Opponents");
