@@ -18,6 +18,16 @@ namespace {
 
 const std::string kDir = ICP_SIM_SCENARIO_DIR;
 
+/// What parse_scenario says of `text` (as file x.json), or "no error".
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "x.json");
+  } catch (const ScenarioError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(Scenarios, ShippedScenariosLoad) {
   const Scenario dp = load_scenario(kDir + "/double_pass.json");
   EXPECT_EQ(dp.name, "double_pass");
@@ -31,14 +41,6 @@ TEST(Scenarios, ShippedScenariosLoad) {
 }
 
 TEST(Scenarios, BadFilesGiveClearErrors) {
-  auto error_of = [](const std::string& json) {
-    try {
-      parse_scenario(json, "x.json");
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_NE(error_of("{").find("x.json: not valid JSON"), std::string::npos);
   EXPECT_NE(error_of(R"({"teams": {}, "play_mode": "halftime"})").find("unknown play mode"),
             std::string::npos);
@@ -58,14 +60,6 @@ TEST(Scenarios, BadFilesGiveClearErrors) {
 TEST(Scenarios, WhatTheFuzzerFoundIsAScenarioErrorNotAnotherException) {
   // tests/sim/test_fuzz_scenario.sh: each of these once escaped as a
   // nlohmann exception (uncaught: the server aborted) or wrapped an integer.
-  auto error_of = [](const std::string& json) {
-    try {
-      parse_scenario(json, "x.json");
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string team = R"({"teams": {"left": {"players": [)";
   EXPECT_NE(error_of(team + R"({"unum": 2, "body": -1e400}]}}})").find("x.json: not valid JSON"),
             std::string::npos);
@@ -94,20 +88,15 @@ TEST(Scenarios, WhatTheFuzzerFoundIsAScenarioErrorNotAnotherException) {
 }
 
 TEST(Scenarios, ARuleParameterOutOfItsRangeIsRefusedWithTheKeyAndTheReason) {
-  auto error_of = [](const std::string& params) {
-    try {
-      parse_scenario(R"({"teams": {}, "params": )" + params + "}", "x.json");
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+  auto params_error = [](const std::string& params) {
+    return error_of(R"({"teams": {}, "params": )" + params + "}");
   };
-  EXPECT_EQ(error_of(R"({"foul_detect_probability": 2})"),
+  EXPECT_EQ(params_error(R"({"foul_detect_probability": 2})"),
             "params: foul_detect_probability must be within 0..1 (got 2)");
-  EXPECT_EQ(error_of(R"({"offside_kick_margin": -1})"),
+  EXPECT_EQ(params_error(R"({"offside_kick_margin": -1})"),
             "params: offside_kick_margin must be at least 0 (got -1)");
-  EXPECT_EQ(error_of(R"({"use_offside": 3})"), "params: use_offside must be within 0..1 (got 3)");
-  EXPECT_EQ(error_of(R"({"use_offside": false, "red_card_probability": 1})"), "no error");
+  EXPECT_EQ(params_error(R"({"use_offside": 3})"), "params: use_offside must be within 0..1 (got 3)");
+  EXPECT_EQ(params_error(R"({"use_offside": false, "red_card_probability": 1})"), "no error");
 }
 
 TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
@@ -130,14 +119,6 @@ TEST(Clients, ClaimFollowsTeamNamesAndScenarioOrder) {
 // scenario is refused where a trainer's move would be (the field and its
 // margin, the top speeds, with the scenario's own parameters).
 TEST(Scenarios, APositionOffTheFieldOrASpeedAboveTheTopIsRefused) {
-  auto error_of = [](const std::string& text) {
-    try {
-      parse_scenario(text, "x.json");
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string player = R"({"teams": {"left": {"players": [{"unum": 2, "control": "bot", )";
   EXPECT_EQ(error_of(R"({"teams": {}, "ball": {"pos": [1e308, 0]}})"),
             "x.json: ball.pos [1e+308, 0] is outside the field and its margin (57.5 x 39)");
