@@ -135,12 +135,17 @@ ends_when(directPass(X, Y, _), or(ball_left(X), ball_far(Y))).
 %  The other abilities of the basic agent used here.
 prim_action(kickTo(_P, _Pos, _EndSpeed)).
 poss(kickTo(P, _, _), isBallKickable(P)).
-causes_val(kickTo(P, Pos, End), ballPos, decay(ballPos, V, now + D, Dec),
-           prolog((kick_to(P, Pos, End, V, D), soccer_param(ball_decay, Dec)))).
-causes_val(kickTo(P, _, _), kickable(P), false, true).
-causes_val(kickTo(P, _, _), ballOwner(P), false, true).
-causes_val(kickTo(P, _, _), lastKicker, P, true).
+%  The ball of a kickTo and of a dribble's kick (dribbleKick): the body's
+%  kickTo either way.
+causes_val(A, ballPos, decay(ballPos, V, now + D, Dec),
+           prolog((kick_to(P, Pos, End, V, D), soccer_param(ball_decay, Dec)))) :-
+    body_kick(A, P, Pos, End).
+causes_val(A, kickable(P), false, true) :- body_kick(A, P, _, _).
+causes_val(A, ballOwner(P), false, true) :- body_kick(A, P, _, _).
+causes_val(A, lastKicker, P, true) :- body_kick(A, P, _, _).
 causes_val(kickTo(_, _, _), closestOppToPass(T), O, prolog(closest_opp_to_pass(T, O))).
+body_kick(kickTo(P, Pos, End), P, Pos, End).
+body_kick(dribbleKick(P, Pos, End), P, Pos, End).
 ends_when(kickTo(P, _, _), ball_left(P)).
 
 prim_action(goalShot(_P)).
@@ -1037,11 +1042,6 @@ actor(setDribbleTarget(_), none).
 %  away: a ball dribbled backwards was lost while the kicker waited).
 prim_action(dribbleKick(_P, _Pos, _EndSpeed)).
 poss(dribbleKick(P, _, _), isBallKickable(P)).
-causes_val(dribbleKick(P, Pos, End), ballPos, decay(ballPos, V, now + D, Dec),
-           prolog((kick_to(P, Pos, End, V, D), soccer_param(ball_decay, Dec)))).
-causes_val(dribbleKick(P, _, _), kickable(P), false, true).
-causes_val(dribbleKick(P, _, _), ballOwner(P), false, true).
-causes_val(dribbleKick(P, _, _), lastKicker, P, true).
 causes_val(dribbleKick(P, _, _), passTarget, P, true).
 causes_val(dribbleKick(_, _, _), playPhase, playPhase + 1, true).
 ends_when(dribbleKick(P, _, _), dist(ballPos, playerPos(P)) > dribble_release).
