@@ -114,12 +114,22 @@ TEST(WorldModel, KickThenPassReceivedByTeammate) {
   EXPECT_TRUE(received);
 }
 
-TEST(WorldModel, KickWithoutFlagIsInferredFromTheVelocity) {
+namespace {
+
+/// An opponent (r 4) with the ball at its feet, seen by l 1 far away.
+FieldSim opponent_at_the_ball() {
   FieldSim f;
   f.add_player('r', 4, {0, 0});
   f.add_player('l', 1, {-30, 0});
   f.self = 0;
   f.fs.ball_pos = {0.5, 0.3};
+  return f;
+}
+
+}  // namespace
+
+TEST(WorldModel, KickWithoutFlagIsInferredFromTheVelocity) {
+  FieldSim f = opponent_at_the_ball();
   WorldModel wm;
   wm.set_identity('l', 1);
   wm.update(f.fs);
@@ -137,11 +147,7 @@ TEST(WorldModel, KickWithoutFlagIsInferredFromTheVelocity) {
 TEST(WorldModel, TheLastCyclesOfIntStillFollowEachOtherWithoutOverflow) {
   // Found by tests/protocol/test_fuzz_server_message.sh: a full state at time
   // INT_MAX (a clamped huge time) after another made `prev + 1` overflow.
-  FieldSim f;
-  f.add_player('r', 4, {0, 0});
-  f.add_player('l', 1, {-30, 0});
-  f.self = 0;
-  f.fs.ball_pos = {0.5, 0.3};
+  FieldSim f = opponent_at_the_ball();
   WorldModel wm;
   wm.set_identity('l', 1);
   f.fs.time = std::numeric_limits<int>::max() - 1;
