@@ -161,8 +161,9 @@ ends_when(goalShot(P), ball_left(P)).
 
 prim_action(moveToPos(_P, _Pos)).
 poss(moveToPos(_, _), true).
-causes_val(moveToPos(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
-           prolog(run_delay(P, Pos, D))).
+causes_val(moveToPos(P, Pos), playerPos(P), run(S, Pos, D, now),
+           prolog(run_start(P, Pos, D, S))).
+causes_val(moveToPos(P, Pos), playerDir(P), Dir, prolog(facing(P, Pos, Dir))).
 ends_when(moveToPos(P, Pos),
           or([dist(playerPos(P), Pos) =< 1.0, ball_near_player(P), kickable(P), ball_lost])).
 
@@ -171,8 +172,9 @@ ends_when(moveToPos(P, Pos),
 %  runs until its next ability), so the hold's decision loop goes on.
 prim_action(getOpen(_P, _Pos)).
 poss(getOpen(_, _), true).
-causes_val(getOpen(P, Pos), playerPos(P), run(playerPos(P), Pos, D, now),
-           prolog(run_delay(P, Pos, D))).
+causes_val(getOpen(P, Pos), playerPos(P), run(S, Pos, D, now),
+           prolog(run_start(P, Pos, D, S))).
+causes_val(getOpen(P, Pos), playerDir(P), Dir, prolog(facing(P, Pos, Dir))).
 ends_when(getOpen(_, _), true).
 
 prim_action(receivePass(_P)).
@@ -183,8 +185,10 @@ ends_when(receivePass(P), or([ball_near_player(P), kickable(P), ball_far(P)])).
 
 prim_action(intercept(_P)).
 poss(intercept(_), true).
-causes_val(intercept(P), playerPos(P), run(playerPos(P), Pos, D, now),
-           prolog((own_intercept_point(P, Pos), run_delay(P, Pos, D)))).  % a cycle more to turn
+causes_val(intercept(P), playerPos(P), run(S, Pos, D, now),
+           prolog(intercept_run(P, Pos, D, S))).
+causes_val(intercept(P), playerDir(P), Dir,
+           prolog((own_intercept_point(P, Pos), facing(P, Pos, Dir)))).
 ends_when(intercept(P), or([kickable(P), dist(ballPos, playerPos(P)) =< 1.0, ball_lost])).
 
 prim_action(holdBall(_P)).
@@ -764,16 +768,51 @@ goalie_guard_run(Pos) :-
     shot_target(T),
     goalie_guard_point(B, T, Pos).
 
-%   The cycles before P starts to run to Pos: the body acts on a command
-%   the cycle after it is sent, and turns first when Pos is not ahead.
-run_delay(P, Pos, D) :-
-    (   known_pos(P, From), catch(val(playerDir(P), Dir), _, fail), number(Dir)
-    ->  vec_sub(Pos, From, V),
-        vec_dir(V, A),
-        angle_off(A, Dir, Off),
-        ( Off > 10 -> D = 2 ; D = 1 )
-    ;   D = 1
+%   run_start(+P, +Toward, -Delay, -Start): when and from where one of
+%   ours starts to run towards Toward. The body acts on a command the cycle
+%   after it is sent, carrying on meanwhile, and turns first when Toward is
+%   not ahead, at the server's inertia (soccer_models:turn_around/4): a
+%   player at rest turns in one cycle, a runner turning back needs three
+%   and drifts on about 1.6 m. (Projected from where it stood, a double
+%   pass's runner received the pass back 3 cycles too early: the suite's
+%   logs show the real one moving back towards the ball 5 cycles after the
+%   kick, where the projection had it running after 1.)
+run_start(P, Toward, Delay, Start) :-
+    (   known_motion(P, Pos, Vel)
+    ->  (   catch(val(playerDir(P), Dir), _, fail), number(Dir),
+            vec_dist(Toward, Pos, Dist), Dist > 0.5
+        ->  vec_sub(Toward, Pos, To),
+            vec_dir(To, A),
+            angle_off(A, Dir, Off)
+        ;   Off = 0
+        ),
+        (   Off > 10
+        ->  carry_on(Vel, Move, Vel1),
+            turn_around(Vel1, Off, K, Drift),
+            Delay is 1 + K,
+            vec_add(Pos, Move, P1),
+            vec_add(P1, Drift, Start)
+        ;   Delay = 1, Start = Pos
+        )
+    ;   Delay = 1, Start = playerPos(P)
     ).
+
+%   The cycle before the body acts on a new command: a runner (0.3 m/cycle
+%   or more after the decay) dashes on at its speed, anything else coasts.
+carry_on(Vel, Move, Vel1) :-
+    soccer_param(player_decay, D),
+    vec_norm(Vel, S),
+    (   S >= 0.3
+    ->  vec_scale(1 / D, Vel, Move), Vel1 = Vel
+    ;   Move = Vel, vec_scale(D, Vel, Vel1)
+    ).
+
+%   intercept_run(+P, -Pos, -Delay, -Start): intercept/1's run: where P
+%   meets the ball when it starts to run as run_start/4 lets it.
+intercept_run(P, Pos, Delay, Start) :-
+    own_intercept_point(P, Pos0),
+    run_start(P, Pos0, Delay, Start),
+    own_intercept_after(Start, Delay, Pos).
 
 %   Where P comes to rest if it does nothing (the basic agent passes there).
 rest_pos(P, Pos) :-
@@ -802,6 +841,16 @@ own_intercept_point(P, Pos) :-
     ll(ballPos, Ball),
     now(Now),
     (   ball_model(Ball, Model), intercept_point(own, From, Model, Now, _, Pos0)
+    ->  Pos = Pos0
+    ;   val(ballPos, Pos)
+    ).
+
+%   Where one of ours starting from From, Delay cycles from now, meets the
+%   ball.
+own_intercept_after(From, Delay, Pos) :-
+    ll(ballPos, Ball),
+    now(Now),
+    (   ball_model(Ball, Model), intercept_point_after(From, Delay, Model, Now, _, Pos0)
     ->  Pos = Pos0
     ;   val(ballPos, Pos)
     ).
@@ -1554,7 +1603,15 @@ receiver_arrival(R, Ball, Now, T) :-
 receive_run(P, M) :-
     own_intercept_point(P, Pos),
     now(Now),
-    dash_model(P, Pos, 1, Now, M).
+    dash_model(P, Pos, 1, Now, M0),
+    (   M0 = dash(_, _, _, 0, _)
+    ->  M = M0
+    ;   run_start(P, Pos, D, S),
+        is_list(S)
+    ->  own_intercept_after(S, D, Pos1),
+        M = dash(S, 0.0, Pos1, D, Now)
+    ;   M = M0
+    ).
 
 %   The ball is rolling, or kicked to roll from Start on (a kick the player
 %   decided now is made a cycle later; players react to it from then).

@@ -31,6 +31,8 @@
             ball_arrival/6,             % +BallModel, +Now, +Target, +Radius, -T, -Pos
             opponent_model/4,           % ?Model, -Reaction, -Reach, -Speed
             intercept_point/6,          % +Model, +OppPos, +BallModel, +Now, -T, -Pos
+            intercept_point_after/6,    % +From, +Delay, +BallModel, +Now, -T, -Pos
+            turn_around/4,              % +Vel, +Off, -Turns, -Drift
             segment_dist/4,             % +A, +B, +P, -Dist
             goal_target/3,              % +Ball, +Opponents, -Target
             goalie_guard_point/3,       % +Ball, +Target, -Point
@@ -111,6 +113,8 @@ default_server_param(max_power, 100.0).
 default_server_param(player_speed_max, 1.05).
 default_server_param(player_accel_max, 1.0).
 default_server_param(dash_power_rate, 0.006).
+default_server_param(inertia_moment, 5.0).
+default_server_param(maxmoment, 180.0).
 default_server_param(max_dash_power, 100.0).
 default_server_param(catchable_area_l, 1.2).
 default_server_param(pitch_length, 105.0).
@@ -144,6 +148,8 @@ derived_param(player_accel, V) :-           % a full-power dash
     server_param(player_accel_max, M),
     V is min(M, P * R).
 derived_param(dash_power_rate, V) :- server_param(dash_power_rate, V).
+derived_param(inertia_moment, V) :- server_param(inertia_moment, V).
+derived_param(max_moment, V) :- server_param(maxmoment, V).
 derived_param(kickable_distance, V) :-
     server_param(player_size, P), server_param(ball_size, B), server_param(kickable_margin, K),
     V is P + B + K.
@@ -342,6 +348,33 @@ run_cycles_(N0, M, N) :- N1 is N0+1, run_cycles_(N1, M, N).
 
 run_at(run(P0, Target, Delay, T0), T, Pos) :-
     dash_at(dash(P0, 0.0, Target, Delay, T0), T, Pos).
+
+%!  turn_around(+Vel, +Off, -Turns, -Drift) is det.
+%
+%   The turns the server needs for a player moving with Vel (as the server
+%   reports it, after this cycle's decay) to face a point Off degrees away
+%   from its body, and how far it moves on meanwhile. A turn turns by at
+%   most `maxmoment / (1 + inertia_moment * speed)` degrees while the
+%   velocity decays, so a runner at full speed (0.4 m/cycle after decay)
+%   needs three turns to face back, 60, 100 and the last 20 degrees, and
+%   drifts on 0.6 m; a player at rest needs one. Within 10 degrees no turn
+%   is needed (run_at/3's runs start from such a heading).
+
+turn_around(Vel, Off, Turns, Drift) :-
+    soccer_param(player_decay, D),
+    soccer_param(inertia_moment, I),
+    soccer_param(max_moment, M),
+    turn_around_(Off, Vel, D, I, M, 0, Turns, [0.0, 0.0], Drift).
+
+turn_around_(Off, _, _, _, _, K, K, Drift, Drift) :-
+    ( Off =< 10 ; K >= 6 ), !.
+turn_around_(Off, V, D, I, M, K0, K, Drift0, Drift) :-
+    vec_norm(V, S),
+    Off1 is Off - M / (1 + I * S),
+    vec_add(Drift0, V, Drift1),
+    vec_scale(D, V, V1),
+    K1 is K0 + 1,
+    turn_around_(Off1, V1, D, I, M, K1, K, Drift1, Drift).
 
 %!  dash_distance_v(+Cycles, +Speed0, -Metres) is det.
 %
@@ -583,6 +616,18 @@ opponent_model(own, 1, 1.0, 1.0).           % a teammate receiving a pass
 
 intercept_point(Model, OppPos, Ball, Now, T, Pos) :-
     opponent_model(Model, Reaction, Reach, Scale),
+    intercept_point_(OppPos, Reaction, Reach, Scale, Ball, Now, T, Pos).
+
+%!  intercept_point_after(+From, +Delay, +BallModel, +Now, -T, -Pos) is semidet.
+%
+%   intercept_point/6 for a teammate receiving a pass (`own`) that starts
+%   to run from From only Delay cycles after Now (it turns first).
+
+intercept_point_after(From, Delay, Ball, Now, T, Pos) :-
+    opponent_model(own, _, Reach, Scale),
+    intercept_point_(From, Delay, Reach, Scale, Ball, Now, T, Pos).
+
+intercept_point_(OppPos, Reaction, Reach, Scale, Ball, Now, T, Pos) :-
     T0 is ceiling(Now - 1.0e-9),
     Tmax is T0 + 60,
     between(T0, Tmax, T),

@@ -221,6 +221,44 @@ test(far_opponent_not_in_play) :-
     reliability(R),
     assertion(abs(P - R) < 1.0e-9).
 
+%   The server's turn: a player at rest faces any point in one turn, a
+%   runner at full speed (0.4 m/cycle after the decay) needs three to face
+%   back (60, 100, then the last 20 degrees) and drifts on meanwhile.
+test(turn_around_at_speed) :-
+    turn_around([0.0, 0.0], 170, K0, D0),
+    assertion(K0 == 1), assertion(D0 == [0.0, 0.0]),
+    turn_around([0.4, 0.0], 180, K1, [DX, DY]),
+    assertion(K1 == 3),
+    assertion(abs(DX - 0.624) < 1.0e-9), assertion(DY =:= 0.0),
+    turn_around([0.4, 0.0], 50, K2, _), assertion(K2 == 1),
+    turn_around([0.4, 0.0], 5, K3, _), assertion(K3 == 0).
+
+%   The suite's run 41: the partner holds the ball while the double
+%   pass's runner gets near the free position; an opponent stands 70 %
+%   of the way along the pass back. Projected as turning like a standing
+%   player, the runner met the ball before it (0.92, the kick's
+%   reliability); running away from the ball it turns back in three
+%   cycles, and the ball reaches the opponent first, as it did in the run.
+runner_world(OppPos, [ playmode = play_on,
+                       ballPos = decay([-9.5, -2.1], [0.0, 0.0], 0, 0.94),
+                       playerPos(2) = decay([-1.3, 8.8], [0.36, 0.12], 0, 0.4),
+                       playerDir(2) = 18.4,
+                       playerPos(3) = decay([-10.0, -2.6], [0.0, 0.0], 0, 0.4),
+                       playerPos(opp(5)) = decay(OppPos, [0.0, 0.0], 0, 0.4),
+                       kickable(3) = true, passPartner = 3, freePos = [0.32, 9.28],
+                       oppBelief(opp(5)) = [stand-1.0] ]).
+
+test(runner_turns_back_for_the_pass_back) :-
+    runner_world([-2.63, 5.87], Ups),
+    state_of(Ups, Ctx, S),
+    icp_pproj_stats(Ctx, S, keeps_ball(2), rest_double_pass(2), P, _),
+    assertion(P =:= 0.0),
+    runner_world([-8.0, 8.0], Far),
+    state_of(Far, Ctx2, S2),
+    icp_pproj_stats(Ctx2, S2, keeps_ball(2), rest_double_pass(2), P2, _),
+    reliability(R),
+    assertion(abs(P2 - R) < 1.0e-9).
+
 :- end_tests(predicting_projection).
 
 % ---------------------------------------------------------------------------

@@ -116,8 +116,10 @@ test(double_pass_blocked, [true(Prob =:= 0.0)]) :-
     proj(figure8_blocked, has_ball(2), try_double_pass(2, 3), Prob, _).
 
 %   The first pass reaches Player 3 at cycle 6; it holds the ball until
-%   Player 2 is near the free position and passes back at 18; Player 2 has
-%   it at 27.
+%   Player 2 is near the free position and passes back at 18; Player 2,
+%   running, needs two turns to face the ball (the server's inertia) and
+%   has it at 29 (at 27 when it was projected to turn like a standing
+%   player).
 test(projected_arrival_times) :-
     world_updates(figure8, Ups),
     state_of(Ups, Ctx, S),
@@ -129,7 +131,7 @@ test(projected_arrival_times) :-
     icp_eval(Ctx, SF, now, TEnd),
     assertion(TFirst =:= 6),
     assertion(TBack =:= 18),
-    assertion(TEnd =:= 27),
+    assertion(TEnd =:= 29),
     icp_eval(Ctx, SF, dist(ballPos, playerPos(2)), D),
     assertion(D =< 1.0).
 
