@@ -1572,9 +1572,18 @@ chase_time(O, TOpp) :-
     intercepting(B),
     now(Now),
     rolling_ball(Now, Ball, Start),
+    chase_start(B, Now, Start, From),
     known_motion(O, OP, OV),
     chase_scale(B, Scale),
-    chase(OP, OV, Scale, Ball, Start, TOpp, _).
+    chase(OP, OV, Scale, Ball, From, TOpp, _).
+
+%   An interceptor runs at the ball while it is still to be kicked (the
+%   kicker's placing kick, the cycle of the kick), and may get to it
+%   first; a presser waits at its distance for the kick. (Projected as
+%   standing still until the kick, interceptors 2-4 m from a holder took
+%   the ball during the placing kick of passes projected at 0.83.)
+chase_start(press, _, Start, Start) :- !.
+chase_start(_, Now, _, Now).
 
 %   How hard a behaviour chases the ball (chase/7's share of full dash).
 chase_scale(intercept_late, 0.8) :- !.
@@ -1631,7 +1640,8 @@ opp_move(O, Variant, TOpp, TRec, Model) :-
     now(Now),
     val(oppBehaviour(O), B),
     (   intercepting(B), rolling_ball(Now, Ball, Start)
-    ->  intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model)
+    ->  chase_start(B, Now, Start, From),
+        intercept_run(P0, Ball, From, Variant, TOpp, TRec, Model)
     ;   intercepting(B)
     ->  val(ballPos, BP),
         (   B \== press, held_ball(BP)

@@ -233,6 +233,25 @@ test(turn_around_at_speed) :-
     turn_around([0.4, 0.0], 50, K2, _), assertion(K2 == 1),
     turn_around([0.4, 0.0], 5, K3, _), assertion(K3 == 0).
 
+%   A pass back over the holder's shoulder needs a placing kick first
+%   (two kicks, 0.92 * 0.9): an interceptor 2.5 m beyond the ball runs at
+%   it meanwhile and gets there first, as in the suite's runs 18, 36 and
+%   56 (projected at 0.83 when it stood still until the kick); 4 m away it
+%   does not.
+behind_pass(D, P) :-
+    world_updates(holder_faced(D), Ups0),
+    select(playerPos(3) = _, Ups0, Ups1),
+    state_of([ playerPos(3) = decay([-15.0, 0.0], [0.0, 0.0], 0, 0.4),
+               oppBelief(opp(1)) = [intercept-1.0] | Ups1 ], Ctx, S),
+    icp_pproj_stats(Ctx, S, keeps_ball(3), project_direct_pass(2, 3), P, _).
+
+test(interceptor_runs_through_the_placing_kick) :-
+    behind_pass(2.5, P1),
+    assertion(P1 =:= 0.0),
+    behind_pass(4.0, P2),
+    reliability(R),
+    assertion(abs(P2 - R*0.9) < 1.0e-9).
+
 %   The suite's run 41: the partner holds the ball while the double
 %   pass's runner gets near the free position; an opponent stands 70 %
 %   of the way along the pass back. Projected as turning like a standing
@@ -317,17 +336,18 @@ test(hold_when_every_pass_fails) :-
     assertion(Executed = [holdBall(2, 3)|_]),
     assertion(has_line(Lines, "PLANNED HOLD.")).
 
-%   Three interceptors: 5.5 m in front of the ball holder, 4 m beside it
+%   Three interceptors: 7.6 m in front of the ball holder, 9 m beside it
 %   and on the way to the partner, after four holds in a row. No pass
-%   keeps the ball, and another hold is worth little (the one beside
-%   takes the ball when it runs fast, and a stalemate must end); a
-%   dribble away from them keeps it (dribble_targets/3).
+%   keeps the ball, and another hold is worth little (a stalemate must
+%   end); a dribble away from them keeps it (dribble_targets/3). (Nearer,
+%   5.5 m in front, the interceptor runs at the ball through the
+%   dribble's placing kick and wins the slow ball.)
 test(dribble_when_trapped) :-
     online(2, figure8, [at(0, set(holdsInRow, 4)),
                         at(0, set(oppBelief(opp(1)), [intercept-1.0])),
-                        at(0, set(playerPos(opp(1)), decay([-22.1, -2.33], [0.0, 0.0], 0, 0.4))),
+                        at(0, set(playerPos(opp(1)), decay([-20.0, -2.33], [0.0, 0.0], 0, 0.4))),
                         at(0, set(oppBelief(opp(2)), [intercept-1.0])),
-                        at(0, set(playerPos(opp(2)), decay([-27.6, 1.67], [0.0, 0.0], 0, 0.4))),
+                        at(0, set(playerPos(opp(2)), decay([-27.6, 6.67], [0.0, 0.0], 0, 0.4))),
                         at(0, set(oppBelief(opp(3)), [intercept-1.0])),
                         at(0, set(playerPos(opp(3)), decay([-24.0, -9.0], [0.0, 0.0], 0, 0.4)))],
            play_soccer, _, Executed, Lines),
