@@ -27,13 +27,15 @@ add_library(icp_agent_core STATIC
   src/abilities/medium.cpp
   src/abilities/ball_sender.cpp
   src/abilities/coarse.cpp
+  src/formation.cpp
   src/ability_table.cpp
   src/ability_factory.cpp
   src/log.cpp
   src/basic_agent.cpp
 )
 target_include_directories(icp_agent_core PUBLIC include)
-target_link_libraries(icp_agent_core PUBLIC icp_protocol icp_blackboard_core Eigen3::Eigen fmt::fmt)
+target_link_libraries(icp_agent_core PUBLIC icp_protocol icp_blackboard_core Eigen3::Eigen fmt::fmt
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(icp_agent app/main.cpp)
 target_link_libraries(icp_agent PRIVATE icp_agent_core CLI11::CLI11)
@@ -71,8 +73,12 @@ add_executable(icp_agent_tests
   tests/lockstep_test.cpp
   tests/corrupt_blackboard_test.cpp
   tests/fullstate_required_test.cpp
+  tests/formation_test.cpp
 )
-target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads)
+target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(icp_agent_tests PRIVATE
+  ICP_FORMATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/formations")
 gtest_discover_tests(icp_agent_tests)
 
 # Abilities in the project's soccer server (started as a child process).
