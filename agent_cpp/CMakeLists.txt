@@ -27,7 +27,9 @@ add_library(icp_agent_core STATIC
   src/abilities/medium.cpp
   src/abilities/ball_sender.cpp
   src/abilities/coarse.cpp
+  src/abilities/strategic.cpp
   src/formation.cpp
+  src/formation_play.cpp
   src/ability_table.cpp
   src/ability_factory.cpp
   src/log.cpp
@@ -74,6 +76,7 @@ add_executable(icp_agent_tests
   tests/corrupt_blackboard_test.cpp
   tests/fullstate_required_test.cpp
   tests/formation_test.cpp
+  tests/strategic_test.cpp
 )
 target_link_libraries(icp_agent_tests PRIVATE icp_agent_core GTest::gtest_main Threads::Threads
   nlohmann_json::nlohmann_json)

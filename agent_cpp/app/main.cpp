@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
   app.add_option("--wait-controller-ms", cfg.wait_controller_ms,
                  "sync mode: wait up to N ms each cycle for the controller to go idle (lockstep)")
       ->capture_default_str();
+  app.add_option("--formation", cfg.formation,
+                 "formation file (JSON, docs/AGENT.md): moveToStratPos uses it, and without a "
+                 "controller the body plays by it")
+      ->check(CLI::ExistingFile);
   if (const auto code = icp::protocol::parse_command_line(app, argc, argv)) return *code;
 
   icp::agent::Logger::Level lv = icp::agent::Logger::kInfo;
@@ -65,6 +69,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     return agent.run(g_stop);  // the blackboard is removed when `agent` goes
+  } catch (const icp::agent::FormationError& e) {
+    log.log(icp::agent::Logger::kError, "{}", e.what());
+    return 1;
   } catch (const icp::agent::bb::BlackboardError& e) {
     log.log(icp::agent::Logger::kError, "{}", e.what());
     return 2;

@@ -18,7 +18,8 @@ bool matches(const AbilityEntry& e, const CommandArgs& args) {
 
 }  // namespace
 
-std::unique_ptr<Ability> make_ability(const bb::Command& command, std::string& reason) {
+std::unique_ptr<Ability> make_ability(const bb::Command& command, std::string& reason,
+                                      const AbilityContext& context) {
   const std::string_view name(command.ability, strnlen(command.ability, sizeof command.ability));
   const CommandArgs args(command);
   bool known = false;
@@ -26,7 +27,7 @@ std::unique_ptr<Ability> make_ability(const bb::Command& command, std::string& r
     if (e.name != name) continue;
     known = true;
     if (!matches(e, args)) continue;
-    auto ability = e.build(args);
+    auto ability = e.build(args, context);
     reason = ability ? "" : "bad_params";
     return ability;
   }

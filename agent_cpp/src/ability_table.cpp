@@ -7,6 +7,7 @@
 #include "icp/agent/abilities/coarse.hpp"
 #include "icp/agent/abilities/fine.hpp"
 #include "icp/agent/abilities/medium.hpp"
+#include "icp/agent/abilities/strategic.hpp"
 
 namespace icp::agent {
 
@@ -45,68 +46,68 @@ const std::vector<AbilityEntry>& table() {
       {"kick",
        {N, N},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<Kick>(a.num(0), a.num(1)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<Kick>(a.num(0), a.num(1)); }},
       {"dash",
        {N},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<Dash>(a.num(0)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<Dash>(a.num(0)); }},
       {"turn",
        {N},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<Turn>(a.num(0)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<Turn>(a.num(0)); }},
       {"move",
        {N, N},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<Move>(a.num(0), a.num(1)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<Move>(a.num(0), a.num(1)); }},
       {"move",
        {P},
        "sent",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return std::make_unique<Move>(a.point(0).x(), a.point(0).y());
        }},
       {"turnToPoint",
        {P},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<TurnToPoint>(a.point(0)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<TurnToPoint>(a.point(0)); }},
       {"dashToPoint",
        {P},
        "sent",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<DashToPoint>(a.point(0)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<DashToPoint>(a.point(0)); }},
       {"kickToPoint",
        {P, N},
        "sent",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(1) >= 0 ? std::make_unique<KickToPoint>(a.point(0), a.num(1)) : nullptr;
        }},
       {"intercept",
        {},
        "ball_kickable",
-       [](const CommandArgs&) -> Ptr { return std::make_unique<Intercept>(); }},
+       [](const CommandArgs&, const AbilityContext&) -> Ptr { return std::make_unique<Intercept>(); }},
       {"moveToPos",
        {P},
        "at_target",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<MoveToPos>(a.point(0), 1.0); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<MoveToPos>(a.point(0), 1.0); }},
       {"moveToPos",
        {P, N},
        "at_target",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(1) > 0 ? std::make_unique<MoveToPos>(a.point(0), a.num(1)) : nullptr;
        }},
       {"dribble",
        {P},
        "at_target_with_ball",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<Dribble>(a.point(0)); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<Dribble>(a.point(0)); }},
       {"directPass",
        {N},
        "ball_away",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return std::make_unique<DirectPass>(static_cast<int>(a.num(0)),
                                              DirectPass::end_speed_of("normal"));
        }},
       {"directPass",
        {N, A},
        "ball_away",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          const double speed = DirectPass::end_speed_of(a.atom(1));
          return speed >= 0 ? std::make_unique<DirectPass>(static_cast<int>(a.num(0)), speed)
                            : nullptr;
@@ -114,46 +115,52 @@ const std::vector<AbilityEntry>& table() {
       {"directPass",
        {N, N},
        "ball_away",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(1) >= 0 ? std::make_unique<DirectPass>(static_cast<int>(a.num(0)), a.num(1))
                               : nullptr;
        }},
       {"kickTo",
        {P, N},
        "ball_away",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(1) >= 0 ? std::make_unique<KickTo>(a.point(0), a.num(1)) : nullptr;
        }},
       {"kickTo",
        {P},
        "ball_away",
-       [](const CommandArgs& a) -> Ptr { return std::make_unique<KickTo>(a.point(0), 0.0); }},
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr { return std::make_unique<KickTo>(a.point(0), 0.0); }},
       {"receivePass",
        {},
        "ball_stopped",
-       [](const CommandArgs&) -> Ptr { return std::make_unique<ReceivePass>(); }},
+       [](const CommandArgs&, const AbilityContext&) -> Ptr { return std::make_unique<ReceivePass>(); }},
       {"goalShot",
        {},
        "ball_away",
-       [](const CommandArgs&) -> Ptr { return std::make_unique<GoalShot>(); }},
+       [](const CommandArgs&, const AbilityContext&) -> Ptr { return std::make_unique<GoalShot>(); }},
       {"holdBall",
        {},
        "cycles",
-       [](const CommandArgs&) -> Ptr { return std::make_unique<HoldBall>(1); }},
+       [](const CommandArgs&, const AbilityContext&) -> Ptr { return std::make_unique<HoldBall>(1); }},
       {"holdBall",
        {N},
        "cycles",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(0) >= 1 ? std::make_unique<HoldBall>(static_cast<int>(a.num(0))) : nullptr;
        }},
       {"holdBall",
        {N, P},
        "cycles",
-       [](const CommandArgs& a) -> Ptr {
+       [](const CommandArgs& a, const AbilityContext&) -> Ptr {
          return a.num(0) >= 1 ? std::make_unique<HoldBall>(static_cast<int>(a.num(0)), a.point(1))
                               : nullptr;
        }},
-      {"stop", {}, "at_once", [](const CommandArgs&) -> Ptr { return std::make_unique<Stop>(); }},
+      {"moveToStratPos",
+       {},
+       "never",
+       [](const CommandArgs&, const AbilityContext& c) -> Ptr {
+         return std::make_unique<MoveToStratPos>(c.formation);
+       }},
+      {"stop", {}, "at_once", [](const CommandArgs&, const AbilityContext&) -> Ptr { return std::make_unique<Stop>(); }},
   };
   return rows;
 }

@@ -29,6 +29,11 @@ BasicAgent::BasicAgent(AgentConfig config, Logger& log)
       socket_(config_.host, static_cast<std::uint16_t>(config_.port)),
       sync_(config_.sync) {
   wm_.set_ball_filter(config_.ball_filter);
+  if (!config_.formation.empty()) {
+    formation_ = std::make_shared<const Formation>(Formation::load(config_.formation));
+    formation_play_ = std::make_unique<FormationPlay>(formation_);
+    log_.log(Logger::kInfo, "formation {} ({})", formation_->name(), config_.formation);
+  }
   log_.log(Logger::kInfo, "blackboard {} (generation {})", bb_.name(), bb_.generation());
 }
 
@@ -179,7 +184,7 @@ void BasicAgent::act() {
   while (auto c = next_command(ctl)) {
     if (current_) end_current(false, "preempted");
     std::string reason;
-    auto ability = make_ability(*c, reason);
+    auto ability = make_ability(*c, reason, AbilityContext{formation_});
     const std::string name(c->ability, strnlen(c->ability, sizeof c->ability));
     if (!ability) {
       log_.log(Logger::kWarn, "command {} {}: {}", c->id, name, reason);
@@ -192,7 +197,14 @@ void BasicAgent::act() {
     log_.log(Logger::kDebug, "cycle {}: start {} (id {})", wm_.cycle(), name, c->id);
     push(bb::Event::kStarted, c->id, name.c_str());
   }
-  if (!current_) return;
+  if (!current_) {
+    // A body of its own: it plays the formation until a controller comes.
+    if (formation_play_ && ctl.state != bb::PeerState::kAttached) {
+      const std::string text = to_protocol(formation_play_->step(wm_));
+      if (!text.empty()) socket_.send(text);
+    }
+    return;
+  }
   const AbilityStep step = current_->step(wm_);
   const std::string text = to_protocol(step.command);
   if (!text.empty()) socket_.send(text);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "icp/agent/ability.hpp"
+#include "icp/agent/formation.hpp"
 #include "icp/agent/blackboard/layout.hpp"
 
 namespace icp::agent {
@@ -27,6 +28,12 @@ class CommandArgs {
   const bb::Command& c_;
 };
 
+/// What the body gives the abilities besides the command: its formation
+/// (`icp_agent --formation FILE`; null without one).
+struct AbilityContext {
+  std::shared_ptr<const Formation> formation;
+};
+
 /// One signature of an ability: the single declaration of its name, its
 /// parameter types, how it ends, and how it is built. Value checks that a
 /// type cannot express (a tolerance > 0, a known pass mode) are the
@@ -35,7 +42,7 @@ struct AbilityEntry {
   std::string_view name;
   std::vector<bb::ParamType> params;
   std::string_view ends;  ///< e.g. "sent" (done in the cycle it is sent), "ball_away"
-  std::unique_ptr<Ability> (*build)(const CommandArgs&);
+  std::unique_ptr<Ability> (*build)(const CommandArgs&, const AbilityContext&);
 };
 
 /// Every ability of the basic agent, a row per signature (docs/AGENT.md).

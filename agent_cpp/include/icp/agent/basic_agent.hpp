@@ -11,6 +11,8 @@
 
 #include "icp/agent/ability.hpp"
 #include "icp/agent/blackboard/body_blackboard.hpp"
+#include "icp/agent/formation.hpp"
+#include "icp/agent/formation_play.hpp"
 #include "icp/agent/log.hpp"
 #include "icp/agent/world_model.hpp"
 #include "icp/protocol/sexp.hpp"
@@ -39,6 +41,9 @@ struct AgentConfig {
   /// has dealt with every event of the cycle before it answers (done); the
   /// commands queued until then start in the next cycle.
   int wait_controller_ms = 0;
+  /// A formation file (docs/AGENT.md, "Formations"): moveToStratPos uses it,
+  /// and while no controller is attached the body plays by it (FormationPlay).
+  std::string formation;
 };
 
 /// The body of one player: connects to the soccer server, keeps the world
@@ -46,7 +51,8 @@ struct AgentConfig {
 /// controller asked for, and reports its events.
 class BasicAgent {
  public:
-  /// Creates the blackboard (throws bb::BlackboardError) and the socket.
+  /// Creates the blackboard (throws bb::BlackboardError) and the socket;
+  /// reads the formation (throws FormationError).
   BasicAgent(AgentConfig config, Logger& log);
 
   /// Sends init and waits for the server's answer; throws std::runtime_error.
@@ -90,6 +96,8 @@ class BasicAgent {
   bb::BodyBlackboard bb_;
   protocol::UdpClient socket_;
   WorldModel wm_;
+  std::shared_ptr<const Formation> formation_;
+  std::unique_ptr<FormationPlay> formation_play_;  ///< without a controller, with a formation
   std::unique_ptr<Ability> current_;
   std::uint64_t current_id_ = 0;
   std::uint32_t current_generation_ = 0;
