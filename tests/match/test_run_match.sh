@@ -4,7 +4,7 @@
 # off. It must end at time_over after 300 cycles with a non-empty outcome
 # (score, every body stopped by the runner with status 0), a game log with
 # all 22 players on the field in every cycle, no process and no segment
-# left.
+# left, and scripts/match_stats must read it.
 #   tests/match/test_run_match.sh BUILD_DIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -47,4 +47,10 @@ for bb in $(grep -ho 'blackboard /[^ ]*' "$out"/agent_*.err | cut -d' ' -f2); do
   [ ! -e "/dev/shm$bb" ] || { echo "segment $bb left behind"; exit 1; }
 done
 
+# the statistics of the match: both teams, possession adding up to 100 %
+"$root/scripts/match_stats" "$out" >"$work/stats.md"
+cat "$work/stats.md"
+grep -q '^| l | L442 | ' "$work/stats.md"
+grep -q '^| r | BotsR | ' "$work/stats.md"
+awk -F, 'NR > 1 && $10 != "-" { s += $10 } END { if (s < 99.8 || s > 100.2) { print "possession sums to " s; exit 1 } }' "$out/stats.csv"
 echo ok
