@@ -1016,14 +1016,16 @@ proc(opponent_as(O, B),
 %  A close race for a rolling ball forks: with probability P the server's
 %  noise lets the opponent win it (soccer_models:race_win_probability/2).
 %  An interceptor closing in on a held ball forks too: with probability C
-%  it runs at it fast (soccer_models: held_ball_approach_fast), else slowly.
+%  it runs at it fast (soccer_models: held_ball_approach_fast), else with
+%  probability M at a middling speed, else slowly.
 proc(opponent_moves(O),
-     pi(TO, pi(TR, pi(P, pi(C,
+     pi(TO, pi(TR, pi(P, pi(C, pi(M,
         [ ?(prolog(race_prob(O, TO, TR, P))),
-          ?(prolog(creep_prob(O, C))),
+          ?(prolog(creep_prob(O, C, M))),
           if(P >= 0, prob(P, oppMove(O, early, TO, TR), oppMove(O, late, TO, TR)),
-          if(C >= 0, prob(C, oppMove(O, fast, TO, TR), oppMove(O, slow, TO, TR)),
-             oppMove(O, nominal, TO, TR))) ]))))).
+          if(C >= 0, prob(C, oppMove(O, fast, TO, TR),
+                          prob(M, oppMove(O, mid, TO, TR), oppMove(O, slow, TO, TR))),
+             oppMove(O, nominal, TO, TR))) ])))))).
 
 %  The candidate plans, projected against the opponents in play.
 %  A kick goes where it is meant to with the probability of
@@ -1673,18 +1675,21 @@ intercept_run(P0, Ball, Start, Variant, TOpp, TRec, Model) :-
         Model = run_by(P0, Target, Start, TArr)
     ).
 
-%   creep_prob(+O, -C): the probability that interceptor O runs fast at
-%   the ball one of ours holds (-1 when O is not closing in on a held ball).
-creep_prob(O, C) :-
+%   creep_prob(+O, -C, -M): the probability that interceptor O runs fast
+%   at the ball one of ours holds, and that it runs at the middling speed
+%   if not (C = -1 when O is not closing in on a held ball).
+creep_prob(O, C, M) :-
     (   val(oppBehaviour(O), B), intercepting(B), B \== press,
         now(Now), \+ rolling_ball(Now, _, _),
         val(ballPos, BP), held_ball(BP)
-    ->  soccer_param(held_ball_fast_share, C)
-    ;   C = -1
+    ->  soccer_param(held_ball_fast_share, C),
+        soccer_param(held_ball_mid_share, M0),
+        M is M0 / (1 - C)
+    ;   C = -1, M = -1
     ).
 
 %   An interceptor re-aiming at a ball kicked about turns after it every
-%   few cycles and closes in at held_ball_approach (fast or slow, the
+%   few cycles and closes in at held_ball_approach (fast, middling or slow, the
 %   side of creep_prob/2 projected), not at full speed. It stops at the
 %   edge of its reach, which it gets to at TArr.
 creep_model(P0, BP, Now, Variant, creep(P0, Target, Now, TArr)) :-
@@ -1706,6 +1711,7 @@ creep_at(creep(P0, Target, T0, TArr), T, Pos) :-
     vec_add(P0, D, Pos).
 
 creep_rate(fast, V) :- !, soccer_param(held_ball_approach_fast, V).
+creep_rate(mid, V) :- !, soccer_param(held_ball_approach_mid, V).
 creep_rate(slow, V) :- !, soccer_param(held_ball_approach_slow, V).
 creep_rate(_, V) :- soccer_param(held_ball_approach, V).
 
