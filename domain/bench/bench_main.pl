@@ -60,10 +60,11 @@ main(Argv) :-
     make_directory_path(Out),
     bench_domain(Dom),
     figure10(Dom, Opts, Fig),
+    wake_compare(Dom, Opts, Wake),
     growth(Dom, Opts, Growth),
     latency(Dom, Opts, Lat),
     history(Dom, Opts, Hist),
-    write_md(Out, Opts, Fig, Growth, Lat, Hist),
+    write_md(Out, Opts, Fig, Wake, Growth, Lat, Hist),
     write_dat(Out, Fig, Growth, Hist),
     atomic_list_concat([Out, '/projection.md'], Md),
     read_file_to_string(Md, Text, []),
@@ -143,6 +144,48 @@ count_actions(opt(_, _, NT, As), A0-N0, A-N) :-
 project_all(Ctx, S, T, G) :-
     bench_task(T, _, Options-G, _),
     forall(member(_-C-P, Options), icp_pproj_stats(Ctx, S, C, P, _, _)).
+
+% ---------------------------------------------------------------------------
+% the wake-up search: closed form (the default) against the scan of every
+% cycle boundary (option wakeup(scan)), in the same run, runs alternating
+
+wake_compare(Dom, Opts, Rows) :-
+    option(runs(R), Opts), option(warmup(W), Opts),
+    findall(T-G, ( bench_task(T, _, _, _), bench_granularity(G) ), Cases),
+    length(Cases, NC),
+    findall(Row, ( nth1(I, Cases, T-G),
+                   progress("[~d/~d] wake-up: closed form against scan, ~w ~w", [I, NC, T, G]),
+                   wake_row(Dom, T, G, W, R, Row) ), Rows).
+
+wake_row(Dom, T, G, W, R, wake(T, G, ScanMed, ClosedMed, Same)) :-
+    bench_task(T, Start, _, _),
+    bench_start_state(Dom, G, Start, Ctx-S),
+    icp_ctx:ctx_with_option(Ctx, wakeup, scan, Scan),
+    task_probs(Ctx, S, T, G, P1),
+    task_probs(Scan, S, T, G, P2),
+    ( P1 == P2 -> Same = yes ; Same = no ),
+    forall(between(1, W, _), ( project_all(Ctx, S, T, G), project_all(Scan, S, T, G) )),
+    numlist(1, R, Is),
+    maplist(wake_pair(Ctx, Scan, S, T, G), Is, Pairs),
+    pairs_keys_values(Pairs, Closed, Scanned),
+    median(Closed, ClosedMed),
+    median(Scanned, ScanMed).
+
+wake_pair(Ctx, Scan, S, T, G, _, C-Sc) :-
+    cpu_of(project_all(Ctx, S, T, G), C),
+    cpu_of(project_all(Scan, S, T, G), Sc).
+
+cpu_of(Goal, T) :-
+    garbage_collect,
+    statistics(cputime, T0),
+    once(Goal),
+    statistics(cputime, T1),
+    T is T1 - T0.
+
+%   Every option's probability and trace statistics.
+task_probs(Ctx, S, T, G, Ps) :-
+    bench_task(T, _, Options-G, _),
+    findall(O-P-St, ( member(O-C-Pr, Options), icp_pproj_stats(Ctx, S, C, Pr, P, St) ), Ps).
 
 % ---------------------------------------------------------------------------
 % growth with the number of pass options (DirectPass, 1..10 partners)
@@ -295,13 +338,13 @@ hist_actions(I, N, Ctx, S0, S) :-
 % ---------------------------------------------------------------------------
 % output
 
-write_md(Out, Opts, Fig, Growth, Lat, Hist) :-
+write_md(Out, Opts, Fig, Wake, Growth, Lat, Hist) :-
     atomic_list_concat([Out, '/projection.md'], File),
     setup_call_cleanup(open(File, write, S),
-                       md(S, Opts, Fig, Growth, Lat, Hist),
+                       md(S, Opts, Fig, Wake, Growth, Lat, Hist),
                        close(S)).
 
-md(S, Opts, Fig, Growth, Lat, Hist) :-
+md(S, Opts, Fig, Wake, Growth, Lat, Hist) :-
     option(runs(R), Opts), option(warmup(W), Opts),
     format(S, "# Projection benchmarks (domain/bench)~n~n", []),
     format(S, "Written by `swipl domain/bench/bench_main.pl` (`make bench`).~n~n", []),
@@ -317,6 +360,7 @@ md(S, Opts, Fig, Growth, Lat, Hist) :-
     format(S, "|---|---|---:|---:|---:|---:|---:|---|---|---:|---:|---:|~n", []),
     forall(member(Row, Fig), fig_line(S, Row)),
     fig_notes(S, Fig),
+    wake_md(S, R, Wake),
     format(S, "~n## Growth with the number of pass options (DirectPass)~n~n", []),
     format(S, "Player 2 with the ball, N teammates on a half circle of 15 m, two opponents; ", []),
     format(S, "median CPU time of projecting a direct pass to each of them.~n~n", []),
@@ -382,6 +426,22 @@ fig_notes(S, Fig) :-
     format(S, "and 0.67 s (the numbers follow the labels fine / middle / coarse under the column heads ", []),
     format(S, "`average no of actions / plan` and `time [s]`). A fragment `time [s] 101 middle 80 38` belongs ", []),
     format(S, "to one of the other rows but cannot be assigned to a task or column, so those rows are n/a.~n", []).
+
+%   The wake-up search before and after, measured in this run.
+wake_md(S, R, Wake) :-
+    format(S, "~n## The wake-up search: closed form against the cycle-by-cycle scan~n~n", []),
+    format(S, "The Figure 10 projections above with the default wake-up search (`wakeup(closed_form)`: each waiting condition ", []),
+    format(S, "compiled once per state and checked only where one of its comparisons can change, from exact roots and, ", []),
+    format(S, "for a decaying ball, logarithms) and with the search it replaced (`wakeup(scan)`: every cycle boundary in turn), ", []),
+    format(S, "in this run, the two alternating; median CPU time of ~d runs each. Same: every option's probability and ", [R]),
+    format(S, "trace statistics (traces, mass, horizon cuts) are identical.~n~n", []),
+    format(S, "| projection | scan (ms) | closed form (ms) | scan / closed form | same |~n", []),
+    format(S, "|---|---:|---:|---:|---|~n", []),
+    forall(member(wake(T, G, Sc, Cl, Same), Wake),
+           (   ms(Sc, ScS), ms(Cl, ClS),
+               ( Cl > 0 -> Q is Sc / Cl, format(atom(QS), "~2f", [Q]) ; QS = '-' ),
+               format(S, "| ~w ~w | ~w | ~w | ~w | ~w |~n", [T, G, ScS, ClS, QS, Same])
+           )).
 
 %   faster(+Fig, +T, +G1, +G2): G1's median time is below G2's for task T.
 faster(Fig, T, G1, G2) :-

@@ -66,6 +66,12 @@ fills it in.
 %       state is the one the plan expects (`on_change`, the default), or
 %       searches again at every step (`every_step`: the old behaviour, kept
 %       to measure against)
+%     - wakeup(W): how the earliest time of a waiting condition is found:
+%       `closed_form` (the default: the condition is compiled once and
+%       checked only at the times where one of its comparisons can change,
+%       from exact roots and, for per-cycle decay, logarithms) or `scan`
+%       (every cycle boundary in turn: the old search, kept to measure and
+%       test against); both give the same times (interpreter/tests/wakeup.plt)
 %     - projector(Closure): called as `call(Closure, Ctx, State, C, P, Prob)`
 %       to evaluate `pproj(C, P)` (default none: such an expression raises
 %       an existence error)
@@ -93,13 +99,16 @@ ctx_new(Dom, Options, icx(Dom, Mode, Opts, run(Sink, cache([]), rng(Seed), budge
     option(proj_memory(PM), Options, 512),
     option(replan(RP), Options, on_change),
     must_be(oneof([on_change, every_step]), RP),
+    option(wakeup(WK), Options, closed_form),
+    must_be(oneof([closed_form, scan]), WK),
     must_be(boolean, Hist),
     must_be(positive_integer, MSil),
     must_be(positive_integer, PM),
     Opts = _{horizon:H, prune:W, max_steps:MS, search_step:SS,
              evaluator:Ev, agent:Ag, max_idle:MI, idle_timeout:IT,
              max_actions:MA, deadline:none, history:Hist, wait_horizon:WH,
-             projector:Pj, max_silent:MSil, proj_memory:PM, replan:RP}.
+             projector:Pj, max_silent:MSil, proj_memory:PM, replan:RP,
+             wakeup:WK}.
 
 %!  ctx_dom(+Ctx, -Dom) is det.
 ctx_dom(icx(Dom, _, _, _), Dom).

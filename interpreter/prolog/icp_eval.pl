@@ -6,6 +6,8 @@
             effects/4,          % +Ctx, +Action, +State, -Effects
             effect_of_clause/7, % +Ctx, +Fluent, +F0, +V0, +Cond, +State, -Raw
             expand_def/3,       % +Ctx, +Term, -Body
+            compare_values/4,   % +Op, +Left, +Right, +Cond
+            apply_function/4,   % +Name, +Args, +Expr, -Value
             escape_call/3,      % +Ctx, +State, :Goal
             install_escapes/1   % +Dom
           ]).
@@ -86,6 +88,10 @@ holds(Ctx, C, S) :-
 holds_all([], _, _).
 holds_all([C|Cs], Ctx, S) :- holds(Ctx, C, S), holds_all(Cs, Ctx, S).
 
+%!  compare_values(+Op, +L, +R, +C) is semidet.
+%
+%   The comparison C, `L Op R`, holds of the values L and R (the test of
+%   holds/3; icp_wait's wake-up search applies it to values it computed).
 compare_values(=, L, R, _) :- !,
     (   ( var(L) ; var(R) ) -> L = R
     ;   ground(L), ground(R) -> values_equal(L, R)
@@ -116,7 +122,7 @@ fluent_holds(Ctx, S, F0) :-
     eval_args(Ctx, S, F0, F),
     (   ground(F)
     ->  (   state_value(Ctx, S, F, V) -> truth(V, F) ; fail )
-    ;   state_keys(Ctx, S, Keys),
+    ;   state_keys_matching(Ctx, S, F, Keys),
         member(F, Keys),
         state_value(Ctx, S, F, V),
         truth(V, F)
@@ -212,7 +218,7 @@ fluent_value(Ctx, S, F, V) :-
     ->  (   state_value(Ctx, S, F, V0) -> V = V0
         ;   existence_error(icp_fluent_value, F)
         )
-    ;   state_keys(Ctx, S, Keys),
+    ;   state_keys_matching(Ctx, S, F, Keys),
         member(F, Keys),
         state_value(Ctx, S, F, V)
     ).
@@ -228,6 +234,13 @@ velocity(Ctx, S, F0, V) :-
         ll_velocity(Dom, M, T, V)
     ;   type_error(continuous_fluent, F)
     ).
+
+%!  apply_function(+N, +Args, +E, -V) is det.
+%
+%   The built-in function N applied to the values Args (E the expression,
+%   for error messages): what eval_value/4 does after evaluating E's
+%   arguments.
+apply_function(N, As, E, V) :- apply_fn(N, As, E, V).
 
 apply_fn(+, [A, B], _, V) :- !, vec_add(A, B, V).
 apply_fn(-, [A, B], _, V) :- !, vec_sub(A, B, V).

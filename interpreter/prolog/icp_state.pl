@@ -10,6 +10,7 @@
             state_set/5,          % +Ctx, +State0, +Fluent, +Raw, -State
             state_do/4,           % +State0, +Action, +Effects, -State
             state_keys/3,         % +Ctx, +State, -Fluents
+            state_keys_matching/4,% +Ctx, +State, +Pattern, -Fluents
             state_history/2,      % +State, -History
             state_length/2,       % +State, -NumberOfActions
             state_models/3,       % +Ctx, +State, -Pairs
@@ -188,6 +189,42 @@ state_keys(Ctx, state(regr(_), Vals, _, H, _), Fs) :-
     findall(F, ( dom_fluent_templates(Dom, Ts), member(F, Ts), ground(F) ), F2),
     append([F0, F1, F2], F3),
     sort(F3, Fs).
+
+%!  state_keys_matching(+Ctx, +S, +F, -Fs) is det.
+%
+%   The fluents of state_keys/3 that unify with the compound F, in the
+%   same (standard) order. Under progression only the part of the value
+%   tree whose keys have F's name and arity is visited (a condition like
+%   `kickable(opp(_))` is tested often; listing every key cost a tenth of
+%   a projection).
+state_keys_matching(_, state(prog, Vals, _, _, _), F, Fs) :-
+    compound(F), !,
+    compound_name_arity(F, N, A),
+    keys_matching(Vals, A-N, F, Fs, []).
+state_keys_matching(Ctx, S, F, Fs) :-
+    state_keys(Ctx, S, Ks),
+    include(unifiable_key(F), Ks, Fs).
+
+unifiable_key(F, K) :- \+ K \= F.
+
+%   In-order walk of library(assoc)'s t(K, V, Balance, L, R) tree, keys in
+%   standard order: a compound sorts after every atomic term, then by
+%   arity and name.
+keys_matching(t, _, _, Fs, Fs).
+keys_matching(t(K, _, _, L, R), AN, F, Fs0, Fs) :-
+    (   compound(K)
+    ->  compound_name_arity(K, KN, KA),
+        compare(O, KA-KN, AN)
+    ;   O = (<)
+    ),
+    (   O == (<)
+    ->  keys_matching(R, AN, F, Fs0, Fs)
+    ;   O == (>)
+    ->  keys_matching(L, AN, F, Fs0, Fs)
+    ;   keys_matching(L, AN, F, Fs0, Fs1),
+        (   \+ K \= F -> Fs1 = [K|Fs2] ; Fs1 = Fs2 ),
+        keys_matching(R, AN, F, Fs2, Fs)
+    ).
 
 %!  state_models(+Ctx, +S, -Pairs) is det.
 %

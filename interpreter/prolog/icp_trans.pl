@@ -746,16 +746,12 @@ idle_wait_cond(I, Ctx, S, D, W) :-
 %   condition of wait_conditions/4 holds. Fails if there is none within
 %   the horizon (the program is blocked for good).
 advance(Ctx, P, S, S1, T) :-
-    wait_conditions(Ctx, P, S, Conds0),
-    exclude(holds_now(Ctx, S), Conds0, Conds),
-    Conds \== [],
-    earliest_any(Ctx, Conds, S, T, _),
+    wait_conditions(Ctx, P, S, Conds),
+    earliest_unheld(Ctx, Conds, S, T),
     state_now(S, Now),
     T > Now,
     ctx_silent_reset(Ctx),
     state_set_now(S, T, S1).
-
-holds_now(Ctx, S, C) :- once(holds(Ctx, C, S)).
 
 %!  run_error(+Ctx, +P, +E0, -E) is det.
 %
