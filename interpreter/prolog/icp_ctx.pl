@@ -195,7 +195,10 @@ ctx_silent_step(icx(_, _, O, run(_, _, _, B)), Proc) :-
     N is N0 + 1,
     nb_setarg(1, B, N),
     (   Proc == none -> true
-    ;   functor(Proc, Name, Ar), nb_setarg(2, B, Name/Ar)
+    ;   functor(Proc, Name, Ar),
+        (   arg(2, B, Name/Ar) -> true      % the same procedure: no copy
+        ;   nb_setarg(2, B, Name/Ar)
+        )
     ),
     (   N > O.max_silent
     ->  arg(2, B, Last),

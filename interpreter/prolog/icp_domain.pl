@@ -5,6 +5,7 @@
             dom_kind/3,                 % +Dom, +Term, -Kind
             dom_decl/4,                 % ?Dom, ?Kind, ?Name, ?Arity
             dom_fluent_kind/3,          % +Dom, +Fluent, -prim|cont
+            dom_expr_kind/3,            % +Dom, +Term, -Kind
             dom_is_action/2,            % +Dom, +Term
             dom_is_proc/2,              % +Dom, +Term
             dom_is_def/2,               % +Dom, +Term
@@ -369,7 +370,8 @@ prepare_module(Dom) :-
     set_module(Dom:base(user)),
     forall(dom_hook(PI), Dom:discontiguous(PI)),
     Dom:dynamic('$icp_decl'/3),
-    Dom:dynamic('$icp_kind'/3).
+    Dom:dynamic('$icp_kind'/3),
+    Dom:dynamic('$icp_ekind'/3).
 
 abolish_if_possible(PI) :-
     catch(abolish(PI), _, true).
@@ -381,8 +383,20 @@ finish_module(Dom) :-
            )),
     retractall(Dom:'$icp_decl'(_, _, _)),
     retractall(Dom:'$icp_kind'(_, _, _)),
+    retractall(Dom:'$icp_ekind'(_, _, _)),
     index_decls(Dom),
-    forall(Dom:'$icp_decl'(K, N, A), assertz(Dom:'$icp_kind'(N, A, K))).
+    forall(Dom:'$icp_decl'(K, N, A), assertz(Dom:'$icp_kind'(N, A, K))),
+    forall(( Dom:'$icp_decl'(_, N, A), \+ Dom:'$icp_ekind'(N, A, _),
+             expr_kind(Dom, N, A, K) ),
+           assertz(Dom:'$icp_ekind'(N, A, K))).
+
+%   What a name is in expression or condition position, by the order in
+%   which the evaluator tries them: a fluent, a definition, a data term.
+expr_kind(Dom, N, A, K) :-
+    (   Dom:'$icp_decl'(fluent(FK), N, A) -> K = fluent(FK)
+    ;   Dom:'$icp_decl'(def, N, A) -> K = def
+    ;   Dom:'$icp_decl'(data, N, A) -> K = data
+    ).
 
 index_decls(Dom) :-
     forall(decl_source(Kind, Goal, T, Dom), index_kind(Dom, Kind, Goal, T)).
@@ -430,6 +444,15 @@ dom_kind(Dom, T, Kind) :-
 dom_fluent_kind(Dom, F, Kind) :-
     callable(F), functor(F, N, A),
     Dom:'$icp_kind'(N, A, fluent(Kind)), !.
+
+%!  dom_expr_kind(+Dom, +T, -Kind) is semidet.
+%
+%   `fluent(prim)`, `fluent(cont)`, `def` or `data`: what the evaluator
+%   takes T for, in its order (a fluent before a definition before a
+%   data term), in one lookup instead of one per kind.
+dom_expr_kind(Dom, T, Kind) :-
+    functor(T, N, A),
+    Dom:'$icp_ekind'(N, A, Kind), !.
 
 %!  dom_is_action(+Dom, +T) is semidet.
 dom_is_action(Dom, T) :-

@@ -77,11 +77,12 @@ holds(Ctx, C, S) :-
     compare_values(Op, Lv, Rv, C).
 holds(Ctx, C, S) :-
     ctx_dom(Ctx, Dom),
-    (   dom_fluent_kind(Dom, C, _)
-    ->  fluent_holds(Ctx, S, C)
-    ;   dom_is_def(Dom, C)
-    ->  expand_def(Ctx, S, C, Body),
-        holds(Ctx, Body, S)
+    (   callable(C), dom_expr_kind(Dom, C, K), K \== data
+    ->  (   K = fluent(_)
+        ->  fluent_holds(Ctx, S, C)
+        ;   expand_def(Ctx, S, C, Body),
+            holds(Ctx, Body, S)
+        )
     ;   unhandled(holds/3, condition, C)
     ).
 
@@ -174,23 +175,27 @@ eval_value(_, _, E, V) :- string(E), !, V = E.
 eval_value(_, S, now, V) :- !, state_now(S, V).
 eval_value(Ctx, S, E, V) :- atom(E), !,
     ctx_dom(Ctx, Dom),
-    (   dom_fluent_kind(Dom, E, _)
-    ->  fluent_value(Ctx, S, E, V)
-    ;   dom_is_def(Dom, E)
-    ->  expand_def(Ctx, E, Body), eval_body(Ctx, S, Body, V)
+    (   dom_expr_kind(Dom, E, K)
+    ->  (   K = fluent(_)
+        ->  fluent_value(Ctx, S, E, V)
+        ;   K == def
+        ->  expand_def(Ctx, E, Body), eval_body(Ctx, S, Body, V)
+        ;   V = E
+        )
     ;   V = E
     ).
 eval_value(Ctx, S, E, V) :- is_list(E), !, maplist(eval_value(Ctx, S), E, V).
 eval_value(Ctx, S, E, V) :-
     compound(E),
     ctx_dom(Ctx, Dom),
-    (   dom_fluent_kind(Dom, E, _)
+    (   dom_expr_kind(Dom, E, K) -> true ; K = none ),
+    (   K = fluent(_)
     ->  eval_args(Ctx, S, E, F),
         fluent_value(Ctx, S, F, V)
-    ;   dom_is_def(Dom, E)
+    ;   K == def
     ->  expand_def(Ctx, S, E, Body),
         eval_body(Ctx, S, Body, V)
-    ;   dom_is_data(Dom, E)
+    ;   K == data
     ->  eval_args(Ctx, S, E, V)
     ;   E = pproj(C, P)
     ->  ctx_projector(Ctx, Pj),
@@ -302,7 +307,7 @@ eval_action(Ctx, S, A0, A) :-
 effects(Ctx, A, S, Effects) :-
     ctx_dom(Ctx, Dom),
     findall(F-Raw,
-            ( catch(Dom:causes_val(A, F0, V0, C), E, throw(E)),
+            ( Dom:causes_val(A, F0, V0, C),
               holds(Ctx, C, S),
               eval_args(Ctx, S, F0, F),
               (   ground(F) -> true

@@ -196,8 +196,11 @@ proj(Ctx, P, S, W, Min, Path, Outs0-Pr0, Acc) :-
         First = first(none),
         (   limit(64, run_to_fork(Ctx, P, S, 0, Max, Path, R)),
             outcome(R, Ctx, W, Min, []-0.0, Sub),
-            keep_first(First, Sub),
-            completes(R, Sub)
+            (   completes(R, Sub)
+            ->  true
+            ;   keep_first(First, Sub),     % copied only when it is needed
+                fail
+            )
         ->  true
         ;   arg(1, First, Sub0), Sub0 \== none
         ->  Sub = Sub0

@@ -156,14 +156,20 @@ model_term(M) :- compound(M), \+ is_list(M).
 icp_subst(X, Y, T0, T) :-
     (   T0 == X
     ->  T = Y
-    ;   var(T0)
-    ->  T = T0
-    ;   atomic(T0)
-    ->  T = T0
-    ;   T0 =.. [F|As0],
-        maplist(icp_subst(X, Y), As0, As),
-        T =.. [F|As]
+    ;   compound(T0)
+    ->  compound_name_arguments(T0, F, As0),
+        subst_args(As0, X, Y, As, Changed),
+        (   Changed == true -> compound_name_arguments(T, F, As) ; T = T0 )
+    ;   T = T0
     ).
+
+%   A part in which X does not occur is kept as it is, not rebuilt (a
+%   pi's body is substituted at every step).
+subst_args([], _, _, [], _).
+subst_args([A|As], X, Y, [B|Bs], Changed) :-
+    icp_subst(X, Y, A, B),
+    (   A == B -> true ; Changed = true ),
+    subst_args(As, X, Y, Bs, Changed).
 
 %!  unhandled(+Where, +Grammar, +Term) is det.
 %
