@@ -179,13 +179,14 @@ derived_param(support_gain, 1.0).           % ... if its lane gains 1 m of clear
 derived_param(held_ball_approach, 0.4).     % m/cycle an interceptor closes in on a ball kicked
                                             % about: it turns after it, then dashes (the suite's
                                             % logs: median 0.38-0.50 from 1.2-10 m, 275 cycles)
-derived_param(held_ball_approach_fast, 0.7). % ... its runs over a hold's 6 cycles, in three
-derived_param(held_ball_approach_mid, 0.45). % speeds: fast (a ball held still: it runs straight
-derived_param(held_ball_approach_slow, 0.25). % in), middling, slow (re-aiming after a ball kicked
-derived_param(held_ball_fast_share, 0.4).   % about), their shares fitted to the holds the suite
-derived_param(held_ball_mid_share, 0.3).    % kept with an interceptor 2-6 m off (89 holds, two
-                                            % suites: kept 15 % from 2-3 m, 29 % from 3-4, 56 %
-                                            % from 4-5, all from 5-6; the model: 0, 30, 60, 100)
+derived_param(held_ball_approach_fast, 0.75). % ... its runs over a hold's 6 cycles, in three
+derived_param(held_ball_approach_mid, 0.55). % speeds: fast (a ball held still: it runs straight
+derived_param(held_ball_approach_slow, 0.3). % in), middling, slow (re-aiming after a ball kicked
+derived_param(held_ball_fast_share, 0.4).   % about), their shares fitted to the holds three
+derived_param(held_ball_mid_share, 0.35).   % suites kept with an interceptor 2-8 m off (165
+                                            % holds: kept 21 % from 2-3.5 m, 47 % from 3.5-4.5,
+                                            % 76 % from 4.5-5, 91 % from 5-6; the model: 0-25,
+                                            % 25-60, 60-100, 100)
 derived_param(dribble_length, 7.0).         % a dribble's kick aims 7 m ahead of the ball,
 derived_param(dribble_end_speed, 0.3).      % to arrive slowly (the holder runs onto it
                                             % after about 3 m, as the body's dribble does),

@@ -171,8 +171,8 @@ test(double_pass_under_prior) :-
     reliability(R),
     assertion(abs(P - R*R*4/6) < 1.0e-6).
 
-%   An interceptor closes in on a hold at one of three speeds (fast 0.7
-%   in 40 % of the runs, 0.45 in 30 %, else 0.25: soccer_models,
+%   An interceptor closes in on a hold at one of three speeds (fast 0.75
+%   in 40 % of the runs, 0.55 in 35 %, else 0.3: soccer_models,
 %   held_ball_approach_*): 2 m off the ball it is there within the hold's
 %   horizon, 5.5 m off it is not, 4 m off only its fast runs are; in
 %   Figure 8, 3.1 m off, only its slow runs are not there. The belief's
@@ -182,7 +182,7 @@ test(interceptor_slowed_by_a_hold) :-
            ( proj(holder_faced(D), [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P1, _),
              assertion(abs(P1 - P) < 1.0e-9) )),
     proj(figure8, [opp(1)-[intercept-1.0]], keeps_ball(2), project_hold(2), P8, _),
-    assertion(abs(P8 - 0.3) < 1.0e-9),
+    assertion(abs(P8 - 0.25) < 1.0e-9),
     start_obs(obs(C, ball(B, _), Ps)),
     behaviour_target(intercept, obs(C, ball(B, [0.1, 0.05]), Ps), opp(1), T1),
     assertion(T1 == B),
