@@ -15,7 +15,7 @@
 
     writes DIR/outcome.json from the server's outcome (DIR/run.json), the
     run's settings (META: key=value lines) and one line per client of
-    CLIENTS (side unum pid ended exit cycle cpu_seconds), and prints
+    CLIENTS (side unum pid ended exit cycle cpu_seconds peak_rss_mib), and prints
     `score L:R cycles N`.
 */
 :- use_module(library(optparse)).
@@ -132,6 +132,7 @@ write_outcome(Opts) :-
              clients: Clients, clients_died: Died,
              wall_seconds: Meta.wall_seconds, cpu_seconds:
                  _{server: Meta.cpu_server, clients: Meta.cpu_clients},
+             peak_rss_mib_max: Meta.peak_rss_mib_max,
              status: Meta.status,
              rcg: "run.rcg", server_outcome_file: "run.json" },
     atom_concat(Dir, '/outcome.json', OutFile),
@@ -165,10 +166,12 @@ clients(File, Clients) :-
     ;   Clients = []
     ).
 
-% side unum pid ended exit cycle cpu_seconds
+% side unum pid ended exit cycle cpu_seconds peak_rss_mib ("-": not known)
 client(Line, C) :-
-    split_string(Line, " ", "", [S, U, P, E, X, Cy, Cpu]),
+    split_string(Line, " ", "", [S, U, P, E, X, Cy, Cpu, Rss]),
     number_string(Un, U), number_string(Pid, P), value(X, Exit),
     (   Cy == "-" -> Cycle = null ; value(Cy, Cycle) ),
     (   Cpu == "-" -> CpuS = null ; value(Cpu, CpuS) ),
-    C = _{side: S, unum: Un, pid: Pid, ended: E, exit: Exit, cycle: Cycle, cpu_seconds: CpuS}.
+    (   Rss == "-" -> RssM = null ; value(Rss, RssM) ),
+    C = _{side: S, unum: Un, pid: Pid, ended: E, exit: Exit, cycle: Cycle, cpu_seconds: CpuS,
+          peak_rss_mib: RssM}.

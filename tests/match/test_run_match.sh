@@ -31,6 +31,8 @@ grep -q '"server_outcome":"time_over"' "$o"
 [ "$(grep -o '"ended":"stopped","exit":0,' "$o" | wc -l)" -eq 11 ] \
   || { echo "not 11 clients stopped with status 0"; cat "$out/outcome.json"; exit 1; }
 grep -q '"clients_died":\[\]' "$o"
+# each body's peak memory, measured before it was stopped (the issue's target: <= 30 MiB)
+grep -o '"peak_rss_mib":[0-9.]*' "$o" | cut -d: -f2 | awk '$1 > 0 && $1 <= 30 { n++ } END { if (n != 11) { print n " of 11 bodies with a peak memory in (0, 30] MiB"; exit 1 } }'
 
 # the game log: cycles 0..300, every one with 22 players, none of them off (state 0)
 rcg="$out/run.rcg"

@@ -40,5 +40,5 @@ read -r _ _ _ ended status at _ <<<"$died"
 [ "$ended" = died ] && [ "$status" -eq 137 ] && [ "$at" -ge 50 ] && [ "$at" -lt 1000 ] \
   || { echo "l 5 in the outcome: $died"; exit 1; }
 grep -q '"dropped_clients": *1' "$out/outcome.json"
-tr -d ' \n' <"$out/outcome.json" | grep -q '"clients_died":\[{"cpu_seconds":null,"cycle":[0-9]*,"ended":"died","exit":137,"pid":[0-9]*,"side":"l","unum":5}\]'
+tr -d ' \n' <"$out/outcome.json" | grep -q '"clients_died":\[{"cpu_seconds":null,"cycle":[0-9]*,"ended":"died","exit":137,"peak_rss_mib":null,"pid":[0-9]*,"side":"l","unum":5}\]'
 echo ok
