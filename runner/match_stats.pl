@@ -1,15 +1,16 @@
 :- module(match_stats,
           [ match_stats/2,        % +Game, -Stats
             stats_table/3,        % +Stats, +Header, -Markdown
-            stats_csv/2           % +Stats, -Csv
+            stats_csv/3           % +Stats, +Scope, -Csv
           ]).
 /** <module> Match statistics from a game log (scripts/match_stats)
 
     swipl runner/match_stats.pl RUN.rcg|DIR [--csv FILE] [--md FILE]
 
 Reads the game log (with DIR: DIR/run.rcg, and DIR/outcome.json of
-scripts/run_match for the header; DIR/stats.csv and DIR/stats.md are then
-written too) and prints a markdown table, one row per team:
+scripts/run_match for the header; DIR/stats.md, DIR/stats.csv (teams),
+DIR/stats_halves.csv and DIR/stats_players.csv are then written too) and
+prints markdown tables: one row per team, per team and half, per player:
 
   - touches: a kick that reached the ball (state 0x2), a successful tackle
     (0x1000 without 0x2000) or a catch (0x10), in the cycle the server
@@ -29,7 +30,11 @@ written too) and prints a markdown table, one row per team:
     team's;
   - ball location: the share of the play_on cycles the ball was in the
     team's own third (its goal's), the middle third, the opponents' third;
-  - goals: the score of the last cycle.
+  - goals: the score of the last cycle; per half, the goals called in it;
+    a player's, the goals its team scored with its kick the last touch.
+
+Halves are `half_time` seconds of `simulator_step` ms each (the log's
+server parameters; cycles 0 to N are the first half).
 */
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -63,7 +68,12 @@ run(Argv) :-
     match_stats(Game, Stats),
     header(OutcomeFile, Game, Header),
     stats_table(Stats, Header, Md),
-    stats_csv(Stats, Csv),
+    stats_csv(Stats, teams, Csv),
+    stats_csv(Stats, halves, CsvH), stats_csv(Stats, players, CsvP),
+    (   DefCsv == '' -> true
+    ;   atom_concat(Target, '/stats_halves.csv', FH), write_if(FH, CsvH),
+        atom_concat(Target, '/stats_players.csv', FP), write_if(FP, CsvP)
+    ),
     option(csv(CsvFile), Opts, DefCsv),
     option(md(MdFile), Opts, DefMd),
     write_if(CsvFile, Csv),
@@ -92,10 +102,13 @@ write_if(File, Text) :-
 
 %!  match_stats(+Game, -Stats) is det.
 %
-%   Stats = stats{cycles:N, play_on:N, teams:[l-TeamStats, r-TeamStats]},
+%   Stats = stats{cycles:N, play_on:N, half_cycles:N,
+%                 teams:[l-TeamStats, r-TeamStats], halves:[H-[l-TS, r-TS]],
+%                 players:[(Side-Unum)-PlayerStats]},
 %   TeamStats a dict of name, goals, shots, on_target, passes, completed,
 %   pass_pct, dribbles, possession_pct, own_third_pct, middle_pct,
-%   opp_third_pct.
+%   opp_third_pct; PlayerStats of goals, shots, on_target, passes,
+%   completed, pass_pct, dribbles.
 
 match_stats(Game, Stats) :-
     Frames = Game.frames,
@@ -111,7 +124,70 @@ match_stats(Game, Stats) :-
     ),
     team_stats(l, NL, SL, Verdicts, Poss, Thirds, TL),
     team_stats(r, NR, SR, Verdicts, Poss, Thirds, TR),
-    Stats = stats{cycles: Cycles, play_on: PlayOn, teams: [l-TL, r-TR]}.
+    goals(Frames, Goals),
+    half_cycles(Game, HC),
+    half_of(HC, Cycles, NHalves),
+    findall(H-[l-HL, r-HR],
+            ( between(1, NHalves, H),
+              include(frame_in_half(HC, H), Frames, HFrames),
+              include(verdict_in_half(HC, H), Verdicts, HVerdicts),
+              possession(HFrames, Touches, _, HPoss), thirds(HFrames, HThirds),
+              aggregate_all(count, ( member(goal(l, TG), Goals), half_of(HC, TG, H) ), GL),
+              aggregate_all(count, ( member(goal(r, TG), Goals), half_of(HC, TG, H) ), GR),
+              team_stats(l, NL, GL, HVerdicts, HPoss, HThirds, HL),
+              team_stats(r, NR, GR, HVerdicts, HPoss, HThirds, HR) ),
+            Halves),
+    players(Verdicts, Kicks, Goals, Players),
+    Stats = stats{cycles: Cycles, play_on: PlayOn, half_cycles: HC,
+                  teams: [l-TL, r-TR], halves: Halves, players: Players}.
+
+half_cycles(Game, HC) :-
+    param(Game, half_time, 300, Secs), param(Game, simulator_step, 100, Ms),
+    HC0 is round(Secs * 1000 / Ms),
+    ( HC0 > 0 -> HC = HC0 ; HC = 3000 ).
+
+half_of(HC, T, H) :- ( T =< HC -> H = 1 ; H is 1 + (T - 1) // HC ).
+
+frame_in_half(HC, H, F) :- half_of(HC, F.t, H).
+verdict_in_half(HC, H, verdict(_, _, T, _)) :- half_of(HC, T, H).
+
+%   goal(Side, Half, Cycle): a cycle whose play mode becomes goal_Side.
+goals(Frames, Goals) :-
+    goals(Frames, "", Goals0),
+    Goals = Goals0.
+goals([], _, []).
+goals([F|Fs], Prev, Goals) :-
+    (   goal_mode(F.pm, S), \+ goal_mode(Prev, S)
+    ->  Goals = [goal(S, F.t)|Rest]
+    ;   Goals = Rest
+    ),
+    goals(Fs, F.pm, Rest).
+
+goal_mode(PM, l) :- sub_string(PM, 0, _, _, "goal_l").
+goal_mode(PM, r) :- sub_string(PM, 0, _, _, "goal_r").
+
+%   Per player: its kicks' verdicts, and the goals its kick was the last touch of.
+players(Verdicts, Kicks, Goals, Players) :-
+    findall(S-U, member(verdict(S, U, _, _), Verdicts), Ks0), sort(Ks0, Ks),
+    maplist(player_stats(Verdicts, Kicks, Goals), Ks, Players).
+
+player_stats(Verdicts, Kicks, Goals, S-U, (S-U)-P) :-
+    include(kick_by(S, U), Verdicts, Mine),
+    count(verdict(_, _, _, shot(_)), Mine, Shots),
+    count(verdict(_, _, _, shot(on_target)), Mine, OnTarget),
+    count(verdict(_, _, _, pass(_)), Mine, Passes),
+    count(verdict(_, _, _, pass(completed)), Mine, Completed),
+    count(verdict(_, _, _, dribble), Mine, Dribbles),
+    pct(Completed, Passes, PassPct),
+    aggregate_all(count, ( member(goal(S, TG), Goals), scorer(Kicks, TG, S-U) ), Scored),
+    P = player{goals: Scored, shots: Shots, on_target: OnTarget, passes: Passes,
+               completed: Completed, pass_pct: PassPct, dribbles: Dribbles}.
+
+kick_by(S, U, verdict(S1, U1, _, _)) :- S1 == S, U1 == U.
+
+scorer(Kicks, TG, Who) :-
+    findall(T-(S-U), ( member(kick(T, _, S, U, _, _), Kicks), T < TG ), Before),
+    last(Before, _-Who).
 
 param(Game, Name, Default, Value) :-
     (   get_dict(params, Game, P), is_dict(P), get_dict(Name, P, V), number(V)
@@ -165,8 +241,9 @@ in_play(S, Mode) :-
     ;   Mode == "goal_kick_r", S == r
     ).
 
-%   verdict(Side, Unum, What) with What one of shot(OnTarget), pass(completed|failed), dribble, none.
-classify(Frames, Kicks, Decay, GoalWidth, kick(T0, T, S, U, Mode, Ball), verdict(S, U, What)) :-
+%   verdict(Side, Unum, Cycle, What) with What one of shot(OnTarget),
+%   pass(completed|failed), dribble, none; Cycle the kick's first.
+classify(Frames, Kicks, Decay, GoalWidth, kick(T0, T, S, U, Mode, Ball), verdict(S, U, T0, What)) :-
     (   \+ in_play(S, Mode)
     ->  What = none
     ;   shot_line(S, Ball, Decay, GoalWidth, Shot), Shot \== none
@@ -263,11 +340,11 @@ third(F, Lo0-M0-Hi0, Lo-M-Hi) :-
     ).
 
 team_stats(S, Name, Goals, Verdicts, l-PL+r-PR, thirds(Lo, Mid, Hi), T) :-
-    count(verdict(S, _, shot(_)), Verdicts, Shots),
-    count(verdict(S, _, shot(on_target)), Verdicts, OnTarget),
-    count(verdict(S, _, pass(_)), Verdicts, Passes),
-    count(verdict(S, _, pass(completed)), Verdicts, Completed),
-    count(verdict(S, _, dribble), Verdicts, Dribbles),
+    count(verdict(S, _, _, shot(_)), Verdicts, Shots),
+    count(verdict(S, _, _, shot(on_target)), Verdicts, OnTarget),
+    count(verdict(S, _, _, pass(_)), Verdicts, Passes),
+    count(verdict(S, _, _, pass(completed)), Verdicts, Completed),
+    count(verdict(S, _, _, dribble), Verdicts, Dribbles),
     pct(Completed, Passes, PassPct),
     (   S == l -> Own = PL, Their = PR, OwnThird = Lo, OppThird = Hi
     ;   Own = PR, Their = PL, OwnThird = Hi, OppThird = Lo
@@ -288,32 +365,53 @@ pct(A, B, P) :- P is round(1000 * A / B) / 10.
 
 % --- output
 
-columns([name-"team", goals-"goals", shots-"shots", on_target-"on target",
-         passes-"passes", completed-"completed", pass_pct-"pass %",
-         dribbles-"dribbles", possession_pct-"possession %",
-         own_third_pct-"ball in own third %", middle_pct-"middle third %",
-         opp_third_pct-"opponents' third %"]).
+columns(teams, [name-"team", goals-"goals", shots-"shots", on_target-"on target",
+                passes-"passes", completed-"completed", pass_pct-"pass %",
+                dribbles-"dribbles", possession_pct-"possession %",
+                own_third_pct-"ball in own third %", middle_pct-"middle third %",
+                opp_third_pct-"opponents' third %"]).
+columns(halves, [goals-"goals", shots-"shots", on_target-"on target", passes-"passes",
+                 completed-"completed", pass_pct-"pass %", possession_pct-"possession %"]).
+columns(players, [goals-"goals", shots-"shots", on_target-"on target", passes-"passes",
+                  completed-"completed", pass_pct-"pass %", dribbles-"dribbles"]).
+
+%   The rows of a scope: Key cells (side; side, half; side, unum) and the stats dict.
+rows(teams, Stats, Rows) :- findall([S]-T, member(S-T, Stats.teams), Rows).
+rows(halves, Stats, Rows) :-
+    findall([S, H]-T, ( member(H-Ts, Stats.halves), member(S-T, Ts) ), Rows).
+rows(players, Stats, Rows) :- findall([S, U]-P, member((S-U)-P, Stats.players), Rows).
+
+key_titles(teams, ["side"]).
+key_titles(halves, ["side", "half"]).
+key_titles(players, ["side", "player"]).
+
+table(Stats, Scope, Md) :-
+    columns(Scope, Cols), pairs_values(Cols, Titles), pairs_keys(Cols, Keys),
+    key_titles(Scope, KT), append(KT, Titles, AllTitles),
+    joined(AllTitles, " | ", TitleRow),
+    length(AllTitles, NT), length(Dashes, NT), maplist(=("---|"), Dashes), joined(Dashes, "", Rule),
+    rows(Scope, Stats, Rows),
+    findall(Row, ( member(KeyCells-T, Rows), maplist(cell(T), Keys, Cells),
+                   append(KeyCells, Cells, All), joined(All, " | ", R),
+                   format(string(Row), "| ~w |~n", [R]) ), RowTexts),
+    joined(RowTexts, "", Body),
+    format(string(Md), "| ~w |~n|~w~n~w", [TitleRow, Rule, Body]).
 
 stats_table(Stats, Header, Md) :-
-    columns(Cols),
-    pairs_values(Cols, Titles), pairs_keys(Cols, Keys),
-    joined(Titles, " | ", TitleRow),
-    length(Titles, NT), length(Dashes, NT), maplist(=("---|"), Dashes), joined(Dashes, "", Rule),
-    findall(Row, ( member(S-T, Stats.teams), maplist(cell(T), Keys, Cells),
-                   joined(Cells, " | ", CellRow),
-                   format(string(Row), "| ~w | ~w |~n", [S, CellRow]) ), Rows),
-    joined(Rows, "", Body),
-    format(string(Md), "~w~n~n| side | ~w |~n|---|~w~n~w~n~w play_on cycles of ~w.~n",
-           [Header, TitleRow, Rule, Body, Stats.play_on, Stats.cycles]).
+    table(Stats, teams, Teams), table(Stats, halves, Halves), table(Stats, players, Players),
+    format(string(Md), "~w~n~n~w~n~w play_on cycles of ~w.~n~n### Per half (~w cycles)~n~n~w~n### Per player~n~n~w",
+           [Header, Teams, Stats.play_on, Stats.cycles, Stats.half_cycles, Halves, Players]).
 
-stats_csv(Stats, Csv) :-
-    columns(Cols), pairs_keys(Cols, Keys),
-    joined(Keys, ",", KeyRow),
-    findall(Row, ( member(S-T, Stats.teams), maplist(cell(T), Keys, Cells),
-                   joined(Cells, ",", CellRow),
-                   format(string(Row), "~w,~w~n", [S, CellRow]) ), Rows),
-    joined(Rows, "", Body),
-    format(string(Csv), "side,~w~n~w", [KeyRow, Body]).
+stats_csv(Stats, Scope, Csv) :-
+    columns(Scope, Cols), pairs_keys(Cols, Keys),
+    key_titles(Scope, KT0), maplist([K, A]>>atom_string(A, K), KT0, KT),
+    append(KT, Keys, Head), joined(Head, ",", HeadRow),
+    rows(Scope, Stats, Rows),
+    findall(Row, ( member(KeyCells-T, Rows), maplist(cell(T), Keys, Cells),
+                   append(KeyCells, Cells, All), joined(All, ",", R),
+                   format(string(Row), "~w~n", [R]) ), RowTexts),
+    joined(RowTexts, "", Body),
+    format(string(Csv), "~w~n~w", [HeadRow, Body]).
 
 cell(T, K, S) :- get_dict(K, T, V), ( V == null -> S = "-" ; format(string(S), "~w", [V]) ).
 

@@ -61,16 +61,49 @@ test(a_compound_kick_is_one_pass) :-
     match_stats(G, Stats), memberchk(l-L, Stats.teams),
     assertion(L.passes == 1), assertion(L.completed == 1), assertion(L.dribbles == 0).
 
+test(per_player) :-
+    stats(S),
+    assertion(memberchk((l-2)-player{goals: 1, shots: 1, on_target: 1, passes: 1, completed: 1,
+                                     pass_pct: 100, dribbles: 0}, S.players)),
+    assertion(memberchk((l-3)-player{goals: 0, shots: 0, on_target: 0, passes: 1, completed: 0,
+                                     pass_pct: 0, dribbles: 1}, S.players)),
+    assertion(memberchk((l-4)-player{goals: 0, shots: 0, on_target: 0, passes: 1, completed: 1,
+                                     pass_pct: 100, dribbles: 0}, S.players)),
+    assertion(memberchk((r-2)-player{goals: 0, shots: 0, on_target: 0, passes: 1, completed: 0,
+                                     pass_pct: 0, dribbles: 0}, S.players)).
+
+% Halves of 10 cycles (half_time 1 s of 100 ms): l2 -> l3 in the first, a
+% goal of the right's r2 in the second after l3's pass to r2.
+test(per_half) :-
+    frames([ 0-[], 1-[l-2], 5-[l-3], 8-[], 12-[l-3], 15-[r-2], 20-[] ], Frames0),
+    maplist(goal_at(19), Frames0, Frames),
+    G = game{params: _{half_time: 1, simulator_step: 100}, frames: Frames},
+    match_stats(G, Stats),
+    assertion(Stats.half_cycles == 10),
+    memberchk(1-H1, Stats.halves), memberchk(2-H2, Stats.halves),
+    memberchk(l-L1, H1), memberchk(l-L2, H2), memberchk(r-R2, H2),
+    assertion(L1.passes == 1), assertion(L1.completed == 1), assertion(L1.goals == 0),
+    assertion(L2.passes == 1), assertion(L2.completed == 0),
+    assertion(R2.goals == 1),
+    assertion(memberchk((r-2)-P, Stats.players)), memberchk((r-2)-P, Stats.players),
+    assertion(P.goals == 1).
+
 test(csv_and_table) :-
     stats(S),
-    stats_csv(S, Csv),
+    stats_csv(S, players, CsvP),
+    assertion(sub_string(CsvP, 0, _, _, "side,player,goals,shots,on_target,passes,completed,pass_pct,dribbles\nl,2,1,1,1,1,1,100,0\n")),
+    stats_csv(S, teams, Csv),
     split_string(Csv, "\n", "", [Head, Row|_]),
     assertion(sub_string(Head, 0, _, _, "side,name,goals,shots,on_target,passes,completed,pass_pct")),
     assertion(sub_string(Row, 0, _, _, "l,Left,1,1,1,3,2,66.7,1,91.7,40,40,20")),
     stats_table(S, "## t", Md),
+    assertion(sub_string(Md, _, _, _, "### Per player")),
     assertion(sub_string(Md, _, _, _, "| l | Left | 1 | 1 | 1 | 3 | 2 | 66.7 | 1 | 91.7 | 40 | 40 | 20 |")).
 
 :- end_tests(match_stats).
+
+% goal_at(+T, +Frame, -Frame): from cycle T on, goal_r.
+goal_at(TG, F0, F) :- ( F0.t >= TG -> F = F0.put(pm, "goal_r") ; F = F0 ).
 
 % frames(+[T-Kickers], -Frames): play_on frames, the ball resting at the
 % centre, the listed players kicking in that cycle.

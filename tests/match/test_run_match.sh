@@ -4,7 +4,7 @@
 # off. It must end at time_over after 300 cycles with a non-empty outcome
 # (score, every body stopped by the runner with status 0), a game log with
 # all 22 players on the field in every cycle, no process and no segment
-# left, and scripts/match_stats must read it.
+# left, and the replay and scripts/match_stats must read it.
 #   tests/match/test_run_match.sh BUILD_DIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -14,7 +14,7 @@ trap 'rm -rf "$work"' EXIT
 out="$work/m"
 
 "$root/scripts/run_match" --left formation:"$root/agent_cpp/formations/442.json" --right bots \
-  --half-cycles 150 --halves 2 --sync --seed 1 --noise off --build "$build" --out "$out" >"$work/stdout" 2>"$work/stderr" \
+  --half-cycles 150 --halves 2 --sync --seed 1 --noise off --replay --build "$build" --out "$out" >"$work/stdout" 2>"$work/stderr" \
   || { echo "run_match failed:"; cat "$work/stdout" "$work/stderr"; exit 1; }
 cat "$work/stdout"
 last=$(tail -1 "$work/stdout")
@@ -49,10 +49,16 @@ for bb in $(grep -ho 'blackboard /[^ ]*' "$out"/agent_*.err | cut -d' ' -f2); do
   [ ! -e "/dev/shm$bb" ] || { echo "segment $bb left behind"; exit 1; }
 done
 
-# the statistics of the match: both teams, possession adding up to 100 %
+# the replay of the whole log
+grep -q "^replay $out/replay.html" "$work/stdout"
+grep -q 'frames' "$out/replay.html"
+
+# the statistics of the match: both teams, possession adding up to 100 %, per half and player
 "$root/scripts/match_stats" "$out" >"$work/stats.md"
 cat "$work/stats.md"
 grep -q '^| l | L442 | ' "$work/stats.md"
 grep -q '^| r | BotsR | ' "$work/stats.md"
+[ "$(wc -l <"$out/stats_halves.csv")" -eq 5 ] || { echo "not 4 rows per side and half"; cat "$out/stats_halves.csv"; exit 1; }
+head -1 "$out/stats_players.csv" | grep -q '^side,player,goals,shots,on_target,passes,completed,pass_pct,dribbles$'
 awk -F, 'NR > 1 && $10 != "-" { s += $10 } END { if (s < 99.8 || s > 100.2) { print "possession sums to " s; exit 1 } }' "$out/stats.csv"
 echo ok
