@@ -27,7 +27,25 @@ int cycles_to_ball(const WorldModel& wm, const PlayerState& p) {
   return kHorizon + 1 + static_cast<int>((wm.ball().pos - p.pos).norm());
 }
 
+bool in_own_penalty_area(const WorldModel& wm, const Vec2& p) {
+  const protocol::ServerParams& sp = wm.params();
+  return p.x() <= -sp.half_length() + sp.penalty_area_length &&
+         std::fabs(p.y()) <= 0.5 * sp.penalty_area_width;
+}
+
 }  // namespace
+
+bool FormationPlay::should_catch(const WorldModel& wm, int last_catch_cycle) {
+  const PlayerState* me = wm.self();
+  if (me == nullptr || !me->goalie || wm.playmode() != "play_on") return false;
+  const protocol::ServerParams& sp = wm.params();
+  if (wm.cycle() - last_catch_cycle < sp.catch_ban_cycle) return false;
+  if (wm.last_kicker() > 0) return false;  // a teammate's kick: a back pass
+  const Vec2 ball = wm.ball().pos;
+  // The catch area is catchable_area_l long along the catch direction.
+  return in_own_penalty_area(wm, ball) &&
+         (ball - me->pos).norm() <= sp.catchable_area_l - 0.1;
+}
 
 bool FormationPlay::ours_to_play(const std::string& pm) {
   if (pm == "play_on") return true;
@@ -43,6 +61,7 @@ int FormationPlay::chaser(const WorldModel& wm) {
   for (const PlayerState& p : wm.players()) {
     if (!p.own_team) continue;
     if (rolling && p.id() == wm.last_kicker()) continue;
+    if (p.goalie && !in_own_penalty_area(wm, wm.ball().pos)) continue;  // it keeps the goal
     const int k = cycles_to_ball(wm, p);
     if (k < best_cycles || (k == best_cycles && p.unum < best)) {
       best = p.unum;
@@ -91,6 +110,11 @@ BodyCommand FormationPlay::step(const WorldModel& wm) {
       restart_kick_cycle_ = -1;
   }
   const bool held_back = restart_kick_cycle_ >= 0;
+  if (should_catch(wm, last_catch_cycle_)) {
+    last_catch_cycle_ = wm.cycle();
+    last_ = Choice::kCatch;
+    return protocol::CatchCmd{normalize_angle(direction_of(wm.ball().pos - me->pos) - me->body)};
+  }
   if (me->kickable && ours && !held_back) {
     if (!kick_) {
       kick_ = choose_kick(wm);

@@ -163,3 +163,46 @@ TEST(FormationPlay, OnlyTheTeammateFirstAtTheBallGoesForIt) {
   (void)p8.step(eight.wm);
   EXPECT_EQ(p8.last_choice(), FormationPlay::Choice::kPosition);
 }
+
+TEST(FormationPlay, TheGoalieCatchesInItsPenaltyAreaButNotABackPass) {
+  Pitch p(1, {-50, 0}, {-49.4, 0.4}, "play_on", 90);
+  p.f.fs.players[0].goalie = true;
+  p.f.add_player('l', 2, {-40, 10});
+  p.wm.update(p.f.fs);
+  ASSERT_TRUE(p.wm.self()->goalie);
+  FormationPlay play(f442());
+  const BodyCommand c = play.step(p.wm);
+  EXPECT_EQ(play.last_choice(), FormationPlay::Choice::kCatch);
+  const auto* caught = std::get_if<protocol::CatchCmd>(&c);
+  ASSERT_NE(caught, nullptr);
+  // The ball is at 33.7 degrees, the body at 90: the catch turns -56.3.
+  EXPECT_NEAR(caught->dir, direction_of(Vec2(0.6, 0.4)) - 90, 1e-9);
+  // Not again within catch_ban_cycle (5) cycles of a catch.
+  EXPECT_FALSE(FormationPlay::should_catch(p.wm, p.wm.cycle() - 4));
+  EXPECT_TRUE(FormationPlay::should_catch(p.wm, p.wm.cycle() - 5));
+  // A teammate's kick last: a catch would be a back pass.
+  p.f.step(BodyCommand{});
+  p.f.fs.ball_pos = {-49.4, 0.4};
+  p.f.fs.players[1].kicked = true;
+  p.wm.update(p.f.fs);
+  ASSERT_EQ(p.wm.last_kicker(), 2);
+  EXPECT_FALSE(FormationPlay::should_catch(p.wm, -1000));
+  // Outside the penalty area, or not the goalie: no catch.
+  Pitch out(1, {-30, 0}, {-29.4, 0});
+  out.f.fs.players[0].goalie = true;
+  out.wm.update(out.f.fs);
+  EXPECT_FALSE(FormationPlay::should_catch(out.wm, -1000));
+  Pitch field(5, {-50, 0}, {-49.4, 0});
+  EXPECT_FALSE(FormationPlay::should_catch(field.wm, -1000));
+}
+
+TEST(FormationPlay, TheGoalieGoesForTheBallOnlyInItsPenaltyArea) {
+  Pitch far(7, {-5, 0}, {-19, 0});
+  far.f.add_player('l', 1, {-20, 0}).goalie = true;
+  far.wm.update(far.f.fs);
+  EXPECT_EQ(FormationPlay::chaser(far.wm), 7) << "the goalie keeps its goal";
+  Pitch near(7, {-30, 0}, {-45, 0});
+  near.f.add_player('l', 1, {-50, 0}).goalie = true;
+  near.wm.update(near.f.fs);
+  EXPECT_EQ(FormationPlay::chaser(near.wm), 1);
+}

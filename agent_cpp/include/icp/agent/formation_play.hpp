@@ -11,13 +11,14 @@
 namespace icp::agent {
 
 /// What a body with a formation and no controller plays by itself
-/// (`icp_agent --formation FILE`, docs/AGENT.md): with the ball at its feet
-/// it kicks (choose_kick); the teammate expected first at the ball
-/// (chaser) intercepts it; everyone else runs moveToStratPos. In the
-/// opponents' restarts nobody goes for the ball.
+/// (`icp_agent --formation FILE`, docs/AGENT.md): a goalie catches a ball
+/// it may catch (should_catch); with the ball at its feet a player kicks
+/// (choose_kick); the teammate expected first at the ball (chaser)
+/// intercepts it; everyone else runs moveToStratPos. In the opponents'
+/// restarts nobody goes for the ball.
 class FormationPlay {
  public:
-  enum class Choice { kPosition, kIntercept, kKick };
+  enum class Choice { kPosition, kIntercept, kKick, kCatch };
   explicit FormationPlay(std::shared_ptr<const Formation> formation)
       : position_(std::move(formation)) {}
 
@@ -29,9 +30,14 @@ class FormationPlay {
   static bool ours_to_play(const std::string& playmode);
   /// The teammate (unum) that reaches the ball first by a straight-line
   /// estimate at top speed (ties to the lower unum; the last kicker is left
-  /// out while the ball it kicked still rolls). The same for every teammate
-  /// that sees the same world, so exactly one of them goes.
+  /// out while the ball it kicked still rolls, the goalie unless the ball is
+  /// in its penalty area). The same for every teammate that sees the same
+  /// world, so exactly one of them goes.
   static int chaser(const WorldModel& wm);
+  /// Self is the goalie, in play_on, the ball within its catchable reach
+  /// and in its own penalty area, the last kick not a teammate's (the back
+  /// pass rule), and its last catch at least catch_ban_cycle cycles ago.
+  static bool should_catch(const WorldModel& wm, int last_catch_cycle);
   /// The kick for the ball at self's feet: goalShot within 25 m of the
   /// opponents' goal; else a directPass to the most advanced teammate 8 to
   /// 30 m away with no opponent within 4 m of it or 2 m of the ball's path;
@@ -45,6 +51,7 @@ class FormationPlay {
   /// Cycle of our kick that took a restart: no second touch before another
   /// player's (the referee's free-kick fault); -1 when not held back.
   int restart_kick_cycle_ = -1;
+  int last_catch_cycle_ = -1000;
   Choice last_ = Choice::kPosition;
 };
 
