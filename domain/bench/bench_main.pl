@@ -416,8 +416,8 @@ fig_notes(S, Fig) :-
     (   forall(member(T, Ts), faster(Fig, T, fine, middle))
     ->  format(S, "Unlike the paper, middle costs more than fine here although its plans have fewer actions: ", []),
         format(S, "a middle plan lets time pass with waitFor once per cycle, and each time the interpreter ", []),
-        format(S, "computes the earliest time of every waiting condition of every concurrent branch (a scan ", []),
-        format(S, "over cycle boundaries of the decaying ball), while a fine step is a plain discrete update. ", []),
+        format(S, "compiles every waiting condition of every concurrent branch and searches its earliest time ", []),
+        format(S, "(in closed form: the table after this one), while a fine step is a plain discrete update. ", []),
         format(S, "The paper's interpreter paid mostly per action; this one pays per waitFor.~n~n", [])
     ;   format(S, "The paper's order fine > middle > coarse does not hold for every task here.~n~n", [])
     ),
