@@ -2,6 +2,9 @@
 # Runs every benchmark the project has and writes their tables under docs/bench/.
 #   scripts/bench.sh BUILD_DIR
 set -uo pipefail
+source "$(dirname "$0")/lib/cli.sh"
+cli_standard_options "$0" "$@"
+cli_build_dir_arg "$0" "$@"
 cd "$(dirname "$0")/.."
 build=${1:-build}
 export ICP_ROOT=$(pwd) ICP_BUILD_DIR=$(pwd)/$build

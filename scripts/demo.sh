@@ -6,6 +6,9 @@
 # projected vs actual ball arrivals, and the game log and HTML replay.
 #   scripts/demo.sh [BUILD_DIR]        (default build; built by make demo)
 set -euo pipefail
+source "$(dirname "$0")/lib/cli.sh"
+cli_standard_options "$0" "$@"
+cli_build_dir_arg "$0" "$@"
 cd "$(dirname "$0")/.."
 build=${1:-build}
 echo "== the double pass: scripts/run_scenario --build $build --scenario double_pass --seed 1 --noise off --out out/demo"

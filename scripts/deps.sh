@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, only those that are missing.
 set -euo pipefail
+source "$(dirname "$0")/lib/cli.sh"
+cli_standard_options "$0" "$@"
+[ $# -eq 0 ] || { echo "deps.sh: unknown argument '$1' (see --help)" >&2; exit 2; }
 
 packages=(
   swi-prolog-nox g++ cmake make pkg-config procps

@@ -6,6 +6,9 @@
 # are written under docs/bench/.
 #   scripts/experiments.sh [BUILD_DIR]     (N=100 seeds each unless N is set)
 set -uo pipefail
+source "$(dirname "$0")/lib/cli.sh"
+cli_standard_options "$0" "$@"
+cli_build_dir_arg "$0" "$@"
 cd "$(dirname "$0")/.."
 build=${1:-build}
 n=${N:-100}

@@ -8,6 +8,7 @@
 :- use_module(icpgolog).
 :- use_module(icp_simenv, []).
 :- use_module(icp_trace, [term_text/2]).
+:- use_module(icp_version).
 :- use_module(library(http/json)).
 :- use_module(library(yall)).
 :- use_module(library(apply)).
@@ -29,6 +30,8 @@ SIGTERM (the trace is flushed and ends with `END(interrupted(Signal))`).
 
 opt_spec([ [opt(help), type(boolean), default(false), shortflags([h]), longflags([help]),
             help('show this help and exit')],
+            [opt(version), type(boolean), default(false), longflags([version]),
+            help('print the version and exit')],
            [opt(trace_json), type(atom), default(''), longflags(['trace-json']),
             help('write the trace (run) or the projected traces (project) as JSON lines to FILE')],
            [opt(env), type(atom), default(sim), longflags([env]),
@@ -88,6 +91,10 @@ icp_main(Argv0) :-
     catch(opt_parse(Spec, Argv, Opts0, Pos), E,
           ( print_message(error, E), halt(2) )),
     Opts = [extend(Exts)|Opts0],
+    (   option(version(true), Opts)
+    ->  icp_version(V), format("icpgolog ~w~n", [V]), halt(0)
+    ;   true
+    ),
     (   option(help(true), Opts)
     ->  usage_text, opt_help(Spec, Help), format("~w", [Help]),
         format("--domain FILE                  a domain file loaded after DOMAIN (repeatable)~n"),

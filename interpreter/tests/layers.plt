@@ -21,6 +21,7 @@ layer(icp_models,   0, syntax).
 layer(icp_trace,    0, syntax).
 layer(icp_simenv,   0, syntax).
 layer(icp_env,      0, syntax).
+layer(icp_version,  0, syntax).       % only reads CMakeLists.txt
 layer(icp_domain,   1, domain).
 layer(icp_state,    2, state).
 layer(icp_check,    2, checks).

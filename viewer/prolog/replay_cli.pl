@@ -16,6 +16,7 @@
 :- use_module(replay_html).
 :- use_module(headless).
 :- use_module(png).
+:- use_module('../../interpreter/prolog/icp_version').
 
 /** <module> The command line of icp_replay
 
@@ -66,6 +67,8 @@ run(Argv) :-
     ->  throw(usage('no game log given'))
     ;   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
     ->  help
+    ;   memberchk('--version', Argv)
+    ->  icp_version(V), format("icp_replay ~w~n", [V])
     ;   Argv = [snapshot|Rest]
     ->  snapshot_cmd(Rest)
     ;   Argv = [state|Rest]
