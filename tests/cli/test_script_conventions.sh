@@ -38,7 +38,7 @@ for p in interpreter/icpgolog viewer/icp_replay; do
 done
 timeout 60 interpreter/icpgolog check --no-such-option >/dev/null 2>"$tmp/err" && rc=0 || rc=$?
 [ "$rc" -eq 2 ] && [ -s "$tmp/err" ] || { echo "FAIL: icpgolog --no-such-option: exit $rc (want 2)"; fail=1; }
-changed=$(find docs out -newer "$tmp/stamp" -type f 2>/dev/null | head -3)
+changed=$(find docs $( [ -d out ] && echo out ) -newer "$tmp/stamp" -type f 2>/dev/null | head -3 || true)
 [ -z "$changed" ] || { echo "FAIL: the scripts wrote files: $changed"; fail=1; }
 [ "$fail" -eq 0 ] && echo "ok: ${#scripts[@]} scripts and 2 Prolog command lines: --version, --help, a bad option refused, nothing written"
 exit "$fail"
