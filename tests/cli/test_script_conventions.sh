@@ -14,7 +14,7 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 touch "$tmp/stamp"
 scripts=(run_scenario run_batch rcssserver_check shm_clean
-         bench.sh experiments.sh demo.sh deps.sh)
+         bench.sh experiments.sh demo.sh deps.sh run_match match_stats)
 for s in "${scripts[@]}"; do
   out=$(timeout 20 bash "scripts/$s" --version 2>/dev/null) && rc=0 || rc=$?
   [ "$rc" -eq 0 ] && [ "$out" = "$s $version" ] ||
