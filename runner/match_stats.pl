@@ -44,7 +44,7 @@ server parameters; cycles 0 to N are the first half).
 :- use_module(library(yall)).
 :- use_module(library(http/json)).
 :- prolog_load_context(directory, Dir),
-   atomic_list_concat([Dir, '/../viewer/prolog/rcg'], Rcg),
+   atomic_list_concat([Dir, '/../viewer/prolog/icp_rcg'], Rcg),
    use_module(Rcg).
 
 :- initialization(main, main).

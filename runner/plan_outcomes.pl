@@ -13,7 +13,7 @@
 
 The runner's judge of every decision (report.pl, the suite's calibration
 in batch_table.pl): a plan `plan(Agent, Kind, Time, Prob, Own, Partner,
-Paths)` reached its goal when the game log's frames (viewer/prolog/rcg.pl,
+Paths)` reached its goal when the game log's frames (viewer/prolog/icp_rcg.pl,
 `frame{t, ball:[X,Y|_], players:[[Side, Unum, _, _, X, Y|_], ...]}`) show
 it before an opponent had the ball and before the next decision: the
 partner, then the ball holder, controls the ball (double pass); the

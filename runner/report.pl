@@ -38,7 +38,7 @@
    atomic_list_concat([Dir, '/..'], R0),
    absolute_file_name(R0, Root),
    assertz(root_dir(Root)),
-   atomic_list_concat([Root, '/viewer/prolog/rcg'], Rcg),
+   atomic_list_concat([Root, '/viewer/prolog/icp_rcg'], Rcg),
    atom_concat(Rcg, '.pl', RcgFile),
    (   exists_file(RcgFile) -> use_module(Rcg) ; true ).
 
@@ -422,8 +422,8 @@ point_at(Pts, T, [X, Y]) :-
 
 game_frames(Dir, Frames) :-
     log_path(Dir, Log),
-    (   exists_file(Log), current_predicate(rcg:rcg_read_file/2)
-    ->  catch(( rcg:rcg_read_file(Log, G), Frames = G.frames ), _, Frames = [])
+    (   exists_file(Log), current_predicate(icp_rcg:rcg_read_file/2)
+    ->  catch(( icp_rcg:rcg_read_file(Log, G), Frames = G.frames ), _, Frames = [])
     ;   Frames = []
     ).
 

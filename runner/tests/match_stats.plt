@@ -20,7 +20,7 @@
 :- use_module(library(plunit)).
 :- prolog_load_context(directory, Dir),
    atomic_list_concat([Dir, '/../match_stats'], M), use_module(M),
-   atomic_list_concat([Dir, '/../../viewer/prolog/rcg'], R), use_module(R),
+   atomic_list_concat([Dir, '/../../viewer/prolog/icp_rcg'], R), use_module(R),
    atomic_list_concat([Dir, '/fixtures/passes.rcg'], F),
    retractall(fixture(_)), assertz(fixture(F)).
 :- dynamic fixture/1.

@@ -9,7 +9,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
-:- use_module('../../viewer/prolog/rcg').
+:- use_module('../../viewer/prolog/icp_rcg').
 :- initialization(main, main).
 
 main :-

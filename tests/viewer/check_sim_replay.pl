@@ -4,7 +4,7 @@
     that the page shows the ball and the players where the server's outcome
     JSON says they ended, and the outcome's play mode.  Exit 0 if so.
 */
-:- use_module('../../viewer/prolog/headless').
+:- use_module('../../viewer/prolog/icp_headless').
 :- use_module(library(http/json)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).

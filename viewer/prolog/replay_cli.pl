@@ -11,11 +11,11 @@
 :- use_module(library(pairs)).
 :- use_module(library(optparse)).
 :- use_module(library(http/json)).
-:- use_module(rcg).
+:- use_module(icp_rcg).
 :- use_module(agent_trace).
 :- use_module(replay_html).
-:- use_module(headless).
-:- use_module(png).
+:- use_module(icp_headless).
+:- use_module(icp_png).
 :- use_module('../../interpreter/prolog/icp_version').
 
 /** <module> The command line of icp_replay

@@ -5,11 +5,11 @@
     cycle (URL fragment #cycle=N, keys pressed through #keys=...), and its
     DOM dumped after its script ran: the state it wrote (<pre id="state">)
     and the texts it shows are checked against the fixture.  A screenshot
-    is decoded (viewer/prolog/png.pl) and must show the team colours.
+    is decoded (viewer/prolog/icp_png.pl) and must show the team colours.
 */
-:- use_module('../prolog/headless').
+:- use_module('../prolog/icp_headless').
 :- use_module('../prolog/replay_cli').
-:- use_module('../prolog/png').
+:- use_module('../prolog/icp_png').
 :- use_module(replay_fixture).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).

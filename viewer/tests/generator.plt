@@ -2,7 +2,7 @@
     Run: swipl tests/run_plunit.pl viewer/tests/generator.plt
 */
 :- use_module('../prolog/agent_trace').
-:- use_module('../prolog/rcg').
+:- use_module('../prolog/icp_rcg').
 :- use_module('../prolog/replay_html').
 :- use_module('../prolog/replay_cli').
 :- use_module(replay_fixture).

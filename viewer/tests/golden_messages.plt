@@ -3,7 +3,7 @@
     C++ parser and printer are tested against too): every message parses,
     and its tokens, in order, are the message's own.
 */
-:- use_module('../prolog/sexp').
+:- use_module('../prolog/icp_sexp').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -28,7 +28,7 @@ term_tokens(X) --> [X].
 list_tokens([]) --> [].
 list_tokens([X|Xs]) --> term_tokens(X), list_tokens(Xs).
 
-%   The message's tokens, read independently of sexp.pl: parentheses,
+%   The message's tokens, read independently of icp_sexp.pl: parentheses,
 %   quoted strings, and blank-separated words (numbers where they are).
 line_tokens([T|Ts]) --> blanks, token(T), !, line_tokens(Ts).
 line_tokens([]) --> blanks.

@@ -1,8 +1,8 @@
 /*  Tests of the s-expression reader and the rcg game log parser.
     Run: swipl tests/run_plunit.pl viewer/tests/rcg.plt
 */
-:- use_module('../prolog/sexp').
-:- use_module('../prolog/rcg').
+:- use_module('../prolog/icp_sexp').
+:- use_module('../prolog/icp_rcg').
 :- use_module(replay_fixture).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).

@@ -1,4 +1,4 @@
-:- module(headless,
+:- module(icp_headless,
           [ chromium_executable/1,      % -Path
             chromium_dump_dom/3,        % +Url, +Options, -Dom
             chromium_dump_dom/4,        % +Url, +Options, -Dom, -Console

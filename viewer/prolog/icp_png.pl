@@ -1,4 +1,4 @@
-:- module(png,
+:- module(icp_png,
           [ png_read_file/2,            % +File, -Image
             png_read_file/3,            % +File, -Image, +Options
             png_colour_stats/2,         % +Image, -Stats

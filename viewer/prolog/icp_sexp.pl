@@ -1,4 +1,4 @@
-:- module(sexp,
+:- module(icp_sexp,
           [ sexp_parse/2,               % +Codes, -Term
             sexp_parse_all/2,           % +Codes, -Terms
             sexp_parse_line/2           % +String, -Term

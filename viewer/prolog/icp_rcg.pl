@@ -1,4 +1,4 @@
-:- module(rcg,
+:- module(icp_rcg,
           [ rcg_read_file/2,            % +File, -Game
             rcg_read_stream/2,          % +Stream, -Game
             rcg_parse_string/2,         % +Text, -Game
@@ -9,7 +9,7 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(library(zlib)).
-:- use_module(sexp).
+:- use_module(icp_sexp).
 
 /** <module> Reading rcssserver's text game logs (rcg versions 4, 5 and 6)
 
@@ -55,7 +55,7 @@ The result is a dict:
 
 with strings for names and modes (ready for library(http/json)).
 
-@see sexp.pl for the token syntax.
+@see icp_sexp.pl for the token syntax.
 */
 
 :- multifile prolog:message//1.
