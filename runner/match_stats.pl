@@ -173,17 +173,23 @@ players(Verdicts, Kicks, Goals, Players) :-
 
 player_stats(Verdicts, Kicks, Goals, S-U, (S-U)-P) :-
     include(kick_by(S, U), Verdicts, Mine),
-    count(verdict(_, _, _, shot(_)), Mine, Shots),
-    count(verdict(_, _, _, shot(on_target)), Mine, OnTarget),
-    count(verdict(_, _, _, pass(_)), Mine, Passes),
-    count(verdict(_, _, _, pass(completed)), Mine, Completed),
-    count(verdict(_, _, _, dribble), Mine, Dribbles),
-    pct(Completed, Passes, PassPct),
+    kick_counts(Mine, player, C),
     aggregate_all(count, ( member(goal(S, TG), Goals), scorer(Kicks, TG, S-U) ), Scored),
-    P = player{goals: Scored, shots: Shots, on_target: OnTarget, passes: Passes,
-               completed: Completed, pass_pct: PassPct, dribbles: Dribbles}.
+    P = C.put(goals, Scored).
+
+%   The shots, passes and dribbles among Verdicts, as the tables count
+%   them, in a dict tagged Tag.
+kick_counts(Verdicts, Tag, Tag{shots: Shots, on_target: OnTarget, passes: Passes,
+                              completed: Completed, pass_pct: PassPct, dribbles: Dribbles}) :-
+    count(verdict(_, _, _, shot(_)), Verdicts, Shots),
+    count(verdict(_, _, _, shot(on_target)), Verdicts, OnTarget),
+    count(verdict(_, _, _, pass(_)), Verdicts, Passes),
+    count(verdict(_, _, _, pass(completed)), Verdicts, Completed),
+    count(verdict(_, _, _, dribble), Verdicts, Dribbles),
+    pct(Completed, Passes, PassPct).
 
 kick_by(S, U, verdict(S1, U1, _, _)) :- S1 == S, U1 == U.
+kick_side(S, verdict(S1, _, _, _)) :- S1 == S.
 
 scorer(Kicks, TG, Who) :-
     findall(T-(S-U), ( member(kick(T, _, S, U, _, _), Kicks), T < TG ), Before),
@@ -340,21 +346,17 @@ third(F, Lo0-M0-Hi0, Lo-M-Hi) :-
     ).
 
 team_stats(S, Name, Goals, Verdicts, l-PL+r-PR, thirds(Lo, Mid, Hi), T) :-
-    count(verdict(S, _, _, shot(_)), Verdicts, Shots),
-    count(verdict(S, _, _, shot(on_target)), Verdicts, OnTarget),
-    count(verdict(S, _, _, pass(_)), Verdicts, Passes),
-    count(verdict(S, _, _, pass(completed)), Verdicts, Completed),
-    count(verdict(S, _, _, dribble), Verdicts, Dribbles),
-    pct(Completed, Passes, PassPct),
+    include(kick_side(S), Verdicts, Ours),
+    kick_counts(Ours, counts, C),
     (   S == l -> Own = PL, Their = PR, OwnThird = Lo, OppThird = Hi
     ;   Own = PR, Their = PL, OwnThird = Hi, OppThird = Lo
     ),
     TotalPoss is Own + Their, pct(Own, TotalPoss, PossPct),
     N is Lo + Mid + Hi,
     pct(OwnThird, N, OwnPct), pct(Mid, N, MidPct), pct(OppThird, N, OppPct),
-    T = team{name: Name, goals: Goals, shots: Shots, on_target: OnTarget,
-             passes: Passes, completed: Completed, pass_pct: PassPct,
-             dribbles: Dribbles, possession_pct: PossPct,
+    T = team{name: Name, goals: Goals, shots: C.shots, on_target: C.on_target,
+             passes: C.passes, completed: C.completed, pass_pct: C.pass_pct,
+             dribbles: C.dribbles, possession_pct: PossPct,
              own_third_pct: OwnPct, middle_pct: MidPct, opp_third_pct: OppPct}.
 
 count(Pattern, List, N) :-
