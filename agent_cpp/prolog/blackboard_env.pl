@@ -31,7 +31,9 @@ words:
     `set(world, World)`;
   - liveness: a body that dies or exits gives `lost(body_died)` /
     `lost(body_exited)`, after `failed(Action, body_lost)` for each ability
-    still running; a restarted body gives `failed(Action, body_restarted)`.
+    still running; a body that exits after it reported the server's
+    `time_over` (the end of the game; not passed on as a play mode) gives
+    `over(time_over)`; a restarted body gives `failed(Action, body_restarted)`.
     With `restart_grace(S)` a body that died is waited for S seconds:
     one restarted on the segment within them (`icp_agent --reconnect`)
     is no loss, and the controller carries on.
@@ -84,7 +86,7 @@ blob of library(blackboard), which belongs to the opening thread.
 %   Other options are ignored. Raises the errors of bb_open/2 (existence,
 %   permission, version mismatch).
 
-env_open(Options, bb_env(BB, Sigs, st(false, Grace))) :-
+env_open(Options, bb_env(BB, Sigs, st(false, Grace, false))) :-
     must_be(list, Options),
     option(restart_grace(Grace), Options, 0),
     must_be(nonneg, Grace),
@@ -286,7 +288,22 @@ env_wait(bb_env(BB, _, St), Timeout, Events) :-
     wait_loop(BB, Deadline, Events0),
     arg(2, St, Grace),
     ride_out_restart(Events0, BB, Grace, Events1),
-    attach_snapshot(BB, St, Events1, Events).
+    attach_snapshot(BB, St, Events1, Events2),
+    game_over(St, Events2, Events).
+
+%   The body reports the server's time_over (the game is over; the body
+%   exits when the server falls silent). The controller goes on as before
+%   (its plan's last steps are still taken), and the body's exit is then
+%   the end of the game, `over(time_over)`, not the loss of the body.
+game_over(St, Events0, Events) :-
+    (   selectchk(exog(playmode(time_over)), Events0, Events1)
+    ->  nb_setarg(3, St, true)
+    ;   Events1 = Events0
+    ),
+    (   arg(3, St, true)
+    ->  maplist([E0, E]>>( E0 == lost(body_exited) -> E = over(time_over) ; E = E0 ), Events1, Events)
+    ;   Events = Events1
+    ).
 
 %   A body that died may be restarted on its segment (by a supervisor, or
 %   the runner): within the grace its death is not the end of the run.

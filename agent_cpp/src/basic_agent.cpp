@@ -338,6 +338,12 @@ int BasicAgent::serve(const std::atomic<bool>& stop) {
                      if (hear.message == "time_over" && !time_over_) {
                        log_.log(Logger::kInfo, "cycle {}: time over", hear.time);
                        time_over_ = true;
+                       // The controller learns that the game is over, not only,
+                       // later, that its body is gone.
+                       if (bb_.controller().state == bb::PeerState::kAttached) {
+                         push(bb::Event::kPlaymode, 0, "time_over");
+                         flush_events();
+                       }
                      }
                    },
                    // Answers to the connection's init, and what the body does not use.

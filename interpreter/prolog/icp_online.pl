@@ -44,7 +44,8 @@ to wait that long (otherwise the option `idle_timeout`); after `max_idle`
 consecutive empty waits it stops with status `blocked`.
 
 Status: `done` (the program is final), `blocked`, `failed(A, Reason)`,
-`lost(Reason)`, `limit(N)` (option `max_actions`), or `error(E)` for a
+`lost(Reason)`, `over(Reason)` (the environment ended the run, e.g. the
+game is over), `limit(N)` (option `max_actions`), or `error(E)` for a
 run-time error (printed with print_message/2; the returned state is the
 one in which the failing step was tried).
 */
@@ -230,8 +231,8 @@ apply_events([E|Es], Ctx, S0, S, Stop) :-
 
 %!  apply_event(+Ctx, +E, +S0, -S, -Stop) is det.
 %
-%   Take in one event of the environment. Stop is `none`, or
-%   `lost(Reason)`. An event naming an undeclared action or fluent is
+%   Take in one event of the environment. Stop is `none`, `lost(Reason)`
+%   or `over(Reason)`. An event naming an undeclared action or fluent is
 %   reported as a warning and ignored.
 apply_event(Ctx, E, S0, S, Stop) :-
     catch(apply_event_(Ctx, E, S0, S, Stop), Err,
@@ -260,6 +261,7 @@ apply_event_(Ctx, time(T), S0, S, none) :- !,
 apply_event_(Ctx, done(A), S0, S, none) :- !, optional_exog(Ctx, done(A), S0, S).
 apply_event_(Ctx, failed(A, R), S0, S, none) :- !, optional_exog(Ctx, failed(A, R), S0, S).
 apply_event_(_, lost(R), S, S, lost(R)) :- !.
+apply_event_(_, over(R), S, S, over(R)) :- !.
 apply_event_(_, E, _, _, _) :- domain_error(icp_environment_event, E).
 
 %   done/1 and failed/2 are applied as exogenous actions when the domain

@@ -16,6 +16,9 @@ for p in 2 3; do
   # own event of it came in the same batch)
   n=$(grep -c '^exog(changePlaymode(play_on))$' "$dir/trace$p.txt")
   [ "$n" -eq 1 ] || fail "player $p's trace reports play_on $n times"
+  # the game's end is the end of the run, not the loss of the body
+  end=$(tail -1 "$dir/trace$p.txt")
+  [ "$end" = "END(over(time_over))" ] || fail "player $p's agent ended with $end"
 done
 # the same plan, step by step: the six skills of the double pass both agents
 # attribute to each player (what they decide after the outcome, while the
