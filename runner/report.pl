@@ -92,8 +92,9 @@ report(Dir, Opts, Code) :-
     format("~nGame log: ~w~n", [Log]),
     (   Replay == none -> true ; format("Replay:   ~w~n", [Replay]) ),
     format("Traces:   ~w/trace<N>.txt, ~w/trace<N>.jsonl~n", [Dir, Dir]),
-    decisions(Traces, Frames, Cycle, Decisions),
+    decisions(Traces, Frames, Cycle, Played, Decisions),
     (   stale_end(Name, Cycle, Decisions) -> Stale = 1 ; Stale = 0 ),
+    print_plays(Played, Decisions, Cycle),
     print_decisions(Decisions),
     write_summary(Dir, Name, Cycle, Success, Agree, PlanText, Arrivals, Decisions, Stale),
     format("RESULT outcome=~w success=~w cycles=~w agree=~w plans=~w dir=~w~n",
@@ -470,17 +471,47 @@ error_text(_, _, "-").
 % ---------------------------------------------------------------------------
 % decisions and what became of them
 
-%!  decisions(+Traces, +Frames, +End, -Decisions) is det.
+%!  decisions(+Traces, +Frames, +End, -Plans, -Decisions) is det.
 %
 %   The plans of the first agent that made any (both agents decide from
 %   the ball holder's view, so one agent's plans are the team's), each
 %   judged from the game log by plan_outcomes/4.
-decisions(Traces, Frames, End, Ds) :-
+decisions(Traces, Frames, End, Ps, Ds) :-
     (   member(T, Traces), plans(T, Ps0), Ps0 \== []
     ->  include({End}/[P]>>(arg(3, P, T0), T0 < End), Ps0, Ps)
     ;   Ps = []
     ),
     plan_outcomes(Ps, Frames, End, Ds).
+
+%   One plain line per plan played: who plays the ball to whom, over which
+%   cycles (up to the next decision or the end of the run), and what became
+%   of it, as plan_outcomes/4 judged it.
+print_plays([], _, _) :- !.
+print_plays(Ps, Ds, End) :-
+    format("~nPLAYED:~n", []),
+    print_plays_(Ps, Ds, End).
+
+print_plays_([], _, _).
+print_plays_([plan(_, K, T0, _, Own, Partner, _)|Ps], [decision(_, _, _, S)|Ds], End) :-
+    (   Ps = [plan(_, _, T1, _, _, _, _)|_] -> Until = T1 ; Until = End ),
+    play_text(K, Own, Partner, What),
+    play_result(K, S, Own, Partner, Result),
+    format("  ~w, cycles ~w-~w: ~w~n", [What, T0, Until, Result]),
+    print_plays_(Ps, Ds, End).
+
+play_text(double_pass, O, P, T) :- !, format(atom(T), "double pass ~w -> ~w -> ~w", [O, P, O]).
+play_text(direct_pass, O, P, T) :- !, format(atom(T), "direct pass ~w -> ~w", [O, P]).
+play_text(goal_shot, O, _, T) :- !, format(atom(T), "goal shot by ~w", [O]).
+play_text(K, O, _, T) :- format(atom(T), "~w by ~w", [K, O]).   % hold, dribble, a user's plan
+
+play_result(_, cut, _, _, 'cut off by the end of the run') :- !.
+play_result(_, 0, _, _, failed) :- !.
+play_result(double_pass, 1, O, _, R) :- !, format(atom(R), "succeeded (ball controlled by ~w)", [O]).
+play_result(direct_pass, 1, _, P, R) :- !, format(atom(R), "succeeded (ball controlled by ~w)", [P]).
+play_result(hold, 1, O, _, R) :- !, format(atom(R), "succeeded (ball kept by ~w)", [O]).
+play_result(dribble, 1, O, _, R) :- !, format(atom(R), "succeeded (ball controlled by ~w)", [O]).
+play_result(goal_shot, 1, _, _, 'succeeded (goal)') :- !.
+play_result(_, 1, _, _, succeeded).
 
 decision_json(decision(K, T, P, S), _{plan:K, t:T, prob:P, success:S}).
 

@@ -29,6 +29,9 @@ diff <(plan "$dir/trace2.txt") <(plan "$dir/trace3.txt") || fail "the agents' pl
 # each agent executed only its own part
 grep -q '"action":"kickTo(3' "$dir/trace3.jsonl" || fail "player 3 did not play the ball back"
 grep '"kind":"send"' "$dir/trace2.jsonl" | grep -q '"action":"kickTo(3.*"own":true' && fail "player 2 sent player 3's kick"
+# the console says in one plain line what was played and what became of it
+grep -qxF '  double pass 2 -> 3 -> 2, cycles 0-29: succeeded (ball controlled by 2)' "$dir.log" ||
+  fail "no plain line for the double pass: $(grep -A2 '^PLAYED:' "$dir.log")"
 # the projection predicted the first pass's arrival to within a cycle
 line=$(grep -E '^  2 +double_pass +0 +first_pass' "$dir.log") || fail "no arrival line"
 err=$(sed -E 's/.* (-?[0-9]+) cycles, .*/\1/' <<<"$line")
