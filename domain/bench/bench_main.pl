@@ -114,12 +114,18 @@ paper(direct_pass_po, middle, 42, 2.95).
 paper(direct_pass_po, coarse, 41, 0.67).
 
 figure10(Dom, Opts, Rows) :-
+    rows_per_case('', Opts, figure10_row(Dom), Rows).
+
+%   A row for every task at every granularity, by Make (called with the
+%   task, the granularity, the warm-up and timed runs), with a progress line
+%   for each, What before the task's name.
+rows_per_case(What, Opts, Make, Rows) :-
     option(runs(R), Opts), option(warmup(W), Opts),
     findall(T-G, ( bench_task(T, _, _, _), bench_granularity(G) ), Cases),
     length(Cases, NC),
     findall(Row, ( nth1(I, Cases, T-G),
-                   progress("[~d/~d] ~w ~w", [I, NC, T, G]),
-                   figure10_row(Dom, T, G, W, R, Row) ), Rows).
+                   progress("[~d/~d] ~w~w ~w", [I, NC, What, T, G]),
+                   call(Make, T, G, W, R, Row) ), Rows).
 
 figure10_row(Dom, T, G, W, R, row(T, G, NOpts, AvgActs, NTraces, Med, P90, Best, Exp, Probs)) :-
     bench_task(T, Start, _, Exp),
@@ -150,12 +156,7 @@ project_all(Ctx, S, T, G) :-
 % cycle boundary (option wakeup(scan)), in the same run, runs alternating
 
 wake_compare(Dom, Opts, Rows) :-
-    option(runs(R), Opts), option(warmup(W), Opts),
-    findall(T-G, ( bench_task(T, _, _, _), bench_granularity(G) ), Cases),
-    length(Cases, NC),
-    findall(Row, ( nth1(I, Cases, T-G),
-                   progress("[~d/~d] wake-up: closed form against scan, ~w ~w", [I, NC, T, G]),
-                   wake_row(Dom, T, G, W, R, Row) ), Rows).
+    rows_per_case('wake-up: closed form against scan, ', Opts, wake_row(Dom), Rows).
 
 wake_row(Dom, T, G, W, R, wake(T, G, ScanMed, ClosedMed, Same)) :-
     bench_task(T, Start, _, _),
