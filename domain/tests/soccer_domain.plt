@@ -154,9 +154,15 @@ test(partner_plans_same_double_pass) :-
     assertion(Status == done),
     assertion(Ex3 = [receivePass(3), holdBall(3, 100, Free), kickTo(3, Free, 0.8)]),
     assertion(memberchk(moveToPos(2, Free), Ex2)),
-    include([L]>>sub_string(L, _, _, _, "nextSkill"), L2, S2),
-    include([L]>>sub_string(L, _, _, _, "nextSkill"), L3, S3),
+    skill_lines(L2, S2),
+    skill_lines(L3, S3),
     assertion(S2 == S3).
+
+%   The skills an agent's trace shows, whether its own or followed for a
+%   teammate (marked "(for P)").
+skill_lines(Lines, Skills) :-
+    include([L]>>sub_string(L, _, _, _, "nextSkill"), Lines, Ls),
+    maplist([L, K]>>( sub_string(L, B, _, _, "   (for ") -> sub_string(L, 0, B, _, K) ; K = L ), Ls, Skills).
 
 %   A pass on its way belongs to its receiver: 3 goes for it, not 2, who
 %   is nearer (an aborted plan left the pass to nobody).

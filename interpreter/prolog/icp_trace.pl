@@ -20,7 +20,7 @@ Events (Prolog terms given to trace_event/3):
 
 | event | human line (like the paper's Figure 9) |
 |---|---|
-| `send(A, Actor, Own)` | `send(nextSkill(2), [directPass, [3, pass_NORMAL]])` |
+| `send(A, Actor, Own)` | `send(nextSkill(2), [directPass, [3, pass_NORMAL]])`; an action of another agent's (`Own` false), followed but not sent: `send(nextSkill(3), receivePass)   (for 3)` |
 | `project(C, P, Prob, Cached, NConfigs, NTraces, Pruned)` | `Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (# of initial configs: 1, # of traces: 4)` or `Prob. Proj. Test pproj(owner=3,try_direct_pass(2,3)) = 0.2950 (cached result)`: what was projected (as written, cut to 160 characters with `...`; the JSON line has it whole), then the figures of the paper's Figure 9 |
 | `wait(Conds)` | `WAITING FOR EXOGENOUS ACTIONS...` |
 | `exog(A)` | `exog(changePlaymode(play_on))` |
@@ -79,10 +79,13 @@ human(Out, _, E) :-
     catch(trace_line_hook(E, Line), _, fail),
     !,
     format(Out, "~w~n", [Line]).
-human(Out, _, send(A, Actor, _)) :- !,
+human(Out, _, send(A, Actor, Own)) :- !,
     skill_term(A, Actor, Skill),
     (   Actor == none
     ->  format(Out, "send(~q)~n", [A])
+    ;   Own == false
+    ->  % a teammate's action, followed in this agent's program, not sent
+        format(Out, "send(nextSkill(~q), ~q)   (for ~q)~n", [Actor, Skill, Actor])
     ;   format(Out, "send(nextSkill(~q), ~q)~n", [Actor, Skill])
     ).
 human(Out, _, project(C, P, Prob, true, _, _, _)) :- !,

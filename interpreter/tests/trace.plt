@@ -50,6 +50,14 @@ test(domain_hook_lines) :-
                      trace_event(Sink, 0, print(broken)) )),
     assertion(S == "HOOKED 1\nwrite(plain)\nwrite(broken)\n").
 
+%   An action the agent only follows for a teammate says whose it is.
+test(teammates_action_marked) :-
+    trace_sink([human(current_output)], Sink),
+    with_output_to(string(S),
+                   ( trace_event(Sink, 0, send(receivePass(3), 3, false)),
+                     trace_event(Sink, 0, send(intercept(2), 2, true)) )),
+    assertion(S == "send(nextSkill(3), receivePass)   (for 3)\nsend(nextSkill(2), intercept)\n").
+
 test(figure9_human_lines) :-
     test_lines([agent(2)], Lines),
     assertion(Lines == ["send(nextSkill(2), intercept)",

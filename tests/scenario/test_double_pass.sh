@@ -20,10 +20,13 @@ for p in 2 3; do
   end=$(tail -1 "$dir/trace$p.txt")
   [ "$end" = "END(over(time_over))" ] || fail "player $p's agent ended with $end"
 done
+# what an agent only follows for its teammate is marked as the teammate's
+grep -qxF 'send(nextSkill(3), receivePass)   (for 3)' "$dir/trace2.txt" || fail "player 2's trace does not mark 3's receivePass"
+grep -qxF 'send(nextSkill(3), receivePass)' "$dir/trace3.txt" || fail "player 3's own receivePass is marked"
 # the same plan, step by step: the six skills of the double pass both agents
 # attribute to each player (what they decide after the outcome, while the
 # run is being stopped, depends on when each one is stopped)
-plan() { grep -F 'nextSkill' "$1" | head -6; }
+plan() { grep -F 'nextSkill' "$1" | sed 's/   (for [0-9]*)$//' | head -6; }
 [ "$(plan "$dir/trace2.txt" | wc -l)" -eq 6 ] || fail "player 2's plan has fewer than six skills"
 diff <(plan "$dir/trace2.txt") <(plan "$dir/trace3.txt") || fail "the agents' plans differ"
 # each agent executed only its own part
