@@ -21,6 +21,23 @@ if(ICP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The libFuzzer harnesses (tests/*/test_fuzz_*.sh build them without CMake
+# too): every one with the fuzzer and the address and undefined-behaviour
+# sanitizers, which only clang has.
+set(ICP_FUZZ_TARGETS OFF)
+if(ICP_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(ICP_FUZZ_TARGETS ON)
+  else()
+    message(WARNING "ICP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); fuzz targets skipped")
+  endif()
+endif()
+function(icp_add_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
 find_package(GTest REQUIRED)

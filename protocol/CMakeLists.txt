@@ -38,26 +38,18 @@ gtest_discover_tests(icp_protocol_tests)
 # The libFuzzer harness as a CMake target (configure with clang and
 # -DICP_FUZZ=ON); tests/protocol/test_fuzz_command_parser.sh builds it
 # without CMake.
-if(ICP_FUZZ)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(icp_protocol_fuzz_command_parser tests/fuzz_command_parser.cpp
-      src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/command_parser.cpp
-      src/command_printer.cpp src/command_limits.cpp)
-    target_include_directories(icp_protocol_fuzz_command_parser PRIVATE include)
-    target_compile_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(icp_protocol_fuzz_command_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-    # The body's reader of server messages, with the basic agent's world model;
-    # tests/protocol/test_fuzz_server_message.sh builds it without CMake.
-    add_executable(icp_protocol_fuzz_server_message tests/fuzz_server_message.cpp
-      src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/param_table.cpp
-      src/server_message_parser.cpp src/server_message_printer.cpp src/observation_parser.cpp
-      ${PROJECT_SOURCE_DIR}/agent_cpp/src/world_model.cpp)
-    target_include_directories(icp_protocol_fuzz_server_message PRIVATE include
-      ${PROJECT_SOURCE_DIR}/agent_cpp/include)
-    target_link_libraries(icp_protocol_fuzz_server_message PRIVATE Eigen3::Eigen fmt::fmt)
-    target_compile_options(icp_protocol_fuzz_server_message PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(icp_protocol_fuzz_server_message PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "ICP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); protocol fuzz target skipped")
-  endif()
+if(ICP_FUZZ_TARGETS)
+  icp_add_fuzz_target(icp_protocol_fuzz_command_parser tests/fuzz_command_parser.cpp
+    src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/command_parser.cpp
+    src/command_printer.cpp src/command_limits.cpp)
+  target_include_directories(icp_protocol_fuzz_command_parser PRIVATE include)
+  # The body's reader of server messages, with the basic agent's world model;
+  # tests/protocol/test_fuzz_server_message.sh builds it without CMake.
+  icp_add_fuzz_target(icp_protocol_fuzz_server_message tests/fuzz_server_message.cpp
+    src/sexp.cpp src/number_format.cpp src/play_mode.cpp src/param_table.cpp
+    src/server_message_parser.cpp src/server_message_printer.cpp src/observation_parser.cpp
+    ${PROJECT_SOURCE_DIR}/agent_cpp/src/world_model.cpp)
+  target_include_directories(icp_protocol_fuzz_server_message PRIVATE include
+    ${PROJECT_SOURCE_DIR}/agent_cpp/include)
+  target_link_libraries(icp_protocol_fuzz_server_message PRIVATE Eigen3::Eigen fmt::fmt)
 endif()

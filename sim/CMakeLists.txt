@@ -66,17 +66,11 @@ gtest_discover_tests(icp_sim_tests)
 
 # The libFuzzer harness of the scenario loader (configure with clang and
 # -DICP_FUZZ=ON); tests/sim/test_fuzz_scenario.sh builds it without CMake.
-if(ICP_FUZZ)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    set(proto ${PROJECT_SOURCE_DIR}/protocol/src)
-    add_executable(icp_sim_fuzz_scenario tests/fuzz_scenario.cpp src/scenario.cpp
-      ${proto}/param_table.cpp ${proto}/play_mode.cpp ${proto}/sexp.cpp ${proto}/number_format.cpp)
-    target_include_directories(icp_sim_fuzz_scenario PRIVATE include
-      ${PROJECT_SOURCE_DIR}/protocol/include)
-    target_link_libraries(icp_sim_fuzz_scenario PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
-    target_compile_options(icp_sim_fuzz_scenario PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(icp_sim_fuzz_scenario PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "ICP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); scenario fuzz target skipped")
-  endif()
+if(ICP_FUZZ_TARGETS)
+  set(proto ${PROJECT_SOURCE_DIR}/protocol/src)
+  icp_add_fuzz_target(icp_sim_fuzz_scenario tests/fuzz_scenario.cpp src/scenario.cpp
+    ${proto}/param_table.cpp ${proto}/play_mode.cpp ${proto}/sexp.cpp ${proto}/number_format.cpp)
+  target_include_directories(icp_sim_fuzz_scenario PRIVATE include
+    ${PROJECT_SOURCE_DIR}/protocol/include)
+  target_link_libraries(icp_sim_fuzz_scenario PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 endif()
