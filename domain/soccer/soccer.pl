@@ -510,22 +510,18 @@ proc(opponent_intercepts(Opp, TargetPlayer, Model),
 
 legal_playmode(PM) :- atom(PM), legal_pm(PM), !.
 
-legal_pm(before_kick_off).  legal_pm(play_on).  legal_pm(time_over).
-legal_pm(kick_off_own).     legal_pm(kick_off_opp).
-legal_pm(kick_in_own).      legal_pm(kick_in_opp).
-legal_pm(free_kick_own).    legal_pm(free_kick_opp).
-legal_pm(corner_kick_own).  legal_pm(corner_kick_opp).
-legal_pm(goal_kick_own).    legal_pm(goal_kick_opp).
-legal_pm(goal_own).         legal_pm(goal_opp).
-legal_pm(drop_ball).        legal_pm(first_half_over).
-%  The server's infringements (rcssserver's offside, fouls, back pass,
-%  free-kick and catch faults): own = ours committed it.
-legal_pm(offside_own).            legal_pm(offside_opp).
-legal_pm(foul_charge_own).        legal_pm(foul_charge_opp).
-legal_pm(back_pass_own).          legal_pm(back_pass_opp).
-legal_pm(free_kick_fault_own).    legal_pm(free_kick_fault_opp).
-legal_pm(catch_fault_own).        legal_pm(catch_fault_opp).
-legal_pm(indirect_free_kick_own). legal_pm(indirect_free_kick_opp).
+legal_pm(PM) :- memberchk(PM, [before_kick_off, play_on, time_over, drop_ball, first_half_over]).
+legal_pm(PM) :-
+    sub_atom(PM, B, 4, 0, Side), memberchk(Side, ['_own', '_opp']),
+    sub_atom(PM, 0, B, _, Mode), sided_pm(Mode).
+
+%  The modes for one side: own = ours (our kick-off, or ours committed the
+%  server's infringement: offside, fouls, back pass, free-kick and catch
+%  faults).
+sided_pm(M) :-
+    memberchk(M, [kick_off, kick_in, free_kick, corner_kick, goal_kick, goal,
+                  offside, foul_charge, back_pass, free_kick_fault, catch_fault,
+                  indirect_free_kick]).
 
 known_pos(P, Pos) :- catch(val(playerPos(P), Pos), _, fail), is_list(Pos).
 
